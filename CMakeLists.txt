@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(Singletrack VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every program lands directly in the build folder (build/singletrack-run, ...).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(SINGLETRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SINGLETRACK_VALIDATE "Enable expensive whole-structure checks" OFF)
+option(SINGLETRACK_BUILD_TESTS "Build the test suite" ON)
+option(SINGLETRACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+if(SINGLETRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where content lives: the source tree first, then what the build generates.
+set(SINGLETRACK_SOURCE_CONTENT_DIR ${CMAKE_SOURCE_DIR}/content)
+set(SINGLETRACK_BUILD_CONTENT_DIR ${CMAKE_BINARY_DIR}/content)
+
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+if(SINGLETRACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

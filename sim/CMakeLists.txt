@@ -1,0 +1,36 @@
+# sim: the simulation library. No OpenGL here: render/ and tools/ build on it.
+add_library(singletrack_sim STATIC
+  io/content_paths.cpp
+  io/overrides.cpp
+  io/paths.cpp
+  io/toml_reader.cpp
+  terrain/heightmap.cpp
+  terrain/png_image.cpp
+  terrain/procedural.cpp
+  terrain/surfaces.cpp
+  terrain/track_io.cpp
+  terrain/track_resolve.cpp
+  world/contacts.cpp
+  world/internal_edges.cpp
+  world/world.cpp
+  vehicle/sphere.cpp
+  vehicle/vehicle_file.cpp
+  scenario/environment.cpp
+  scenario/scenario.cpp
+  scenario/simulation.cpp
+  scenario/telemetry.cpp
+)
+add_library(singletrack::sim ALIAS singletrack_sim)
+target_include_directories(singletrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(singletrack_sim PUBLIC PkgConfig::BULLET PkgConfig::TOMLPP
+                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json)
+target_compile_definitions(singletrack_sim PRIVATE
+  SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
+  SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}"
+  # toml++ compiled as a header-only library in every user: keep its exceptions on.
+  TOML_EXCEPTIONS=1)
+if(SINGLETRACK_VALIDATE)
+  target_compile_definitions(singletrack_sim PUBLIC SINGLETRACK_VALIDATE=1)
+endif()
+singletrack_warnings(singletrack_sim)

@@ -1,0 +1,58 @@
+// What the runner steps: a body (the test sphere, later the single-track vehicle) in a World.
+// The runner hands it the controls of the moment before each step and reads its state after.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "singletrack/heightmap.hpp"
+
+namespace singletrack {
+
+// The rider's controls at one instant (scenario [[input]] entries set them). Ranges are
+// checked by the scenario loader.
+struct Controls {
+  double throttle = 0.0;  // 0..1, fraction of the power available
+  double power_w = 0.0;   // fixed propulsion power, W, when power_override is set
+  bool power_override = false;
+  double brake_front = 0.0;  // 0..1
+  double brake_rear = 0.0;   // 0..1
+  double lean_deg = 0.0;     // target roll, + = lean right
+  double rider_lean = 0.0;   // -1..+1, back..forward
+};
+
+// Where a run starts: z comes from the terrain.
+struct StartState {
+  double x = 0.0;
+  double y = 0.0;
+  double heading_rad = 0.0;  // counter-clockwise from +x
+  double speed_mps = 0.0;    // along the heading, on the ground
+};
+
+struct BodyState {
+  Vec3d position;            // reference point, m
+  Vec3d velocity;            // m/s
+  double heading_rad = 0.0;  // counter-clockwise from +x
+  double roll_rad = 0.0;     // lean from the world vertical, + = right (seen from behind)
+  double pitch_rad = 0.0;    // + = nose up
+  bool ground_contact = false;
+};
+
+// Effective physical parameters of a run, by name, for the summary (sorted by name).
+using ParamList = std::map<std::string, double>;
+
+class Body {
+ public:
+  virtual ~Body() = default;
+  virtual std::string kind() const = 0;
+  // Applies the controls of this instant (forces, targets) before Bullet steps.
+  virtual void before_step(const Controls& controls, double dt) = 0;
+  // Updates derived state after Bullet stepped.
+  virtual void after_step(double dt) = 0;
+  virtual BodyState state() const = 0;
+  virtual void effective_params(ParamList& out) const = 0;
+};
+
+}  // namespace singletrack

@@ -1,0 +1,64 @@
+// Scenario files: what to run (track, vehicle, start, environment, parameter overrides) and
+// the input timeline that drives it. See docs/SCENARIOS.md for the format.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "singletrack/body.hpp"
+
+namespace singletrack {
+
+// From time t on, the controls named here take these values; others keep theirs.
+struct InputEntry {
+  double t = 0.0;
+  std::vector<std::pair<std::string, double>> values;  // control name, value
+};
+
+struct Scenario {
+  std::string file;           // where it was read from (errors, summary)
+  std::filesystem::path dir;  // relative track/vehicle paths resolve here first
+  std::string track;          // content name, path or procedural spec
+  std::string vehicle;        // content name or path
+  double duration_s = 0.0;
+  int step_hz = 240;
+  int output_hz = 100;
+  std::optional<double> start_x, start_y, start_heading_deg;  // absent: the track's start pose
+  double start_speed_mps = 0.0;
+  toml::table environment;  // overrides of content/environment.toml
+  toml::table params;       // overrides of the vehicle file, by dotted key
+  std::vector<InputEntry> inputs;
+};
+
+// Reads a scenario file and applies `--set KEY=VALUE` assignments before validating.
+// Throws InputError(file, key, reason).
+Scenario load_scenario(const std::filesystem::path& file,
+                       const std::vector<std::string>& assignments = {});
+
+// The same from TOML text (tests, tools); `name` stands for the file in errors.
+Scenario parse_scenario_text(const std::string& text, const std::string& name,
+                             const std::filesystem::path& dir = ".",
+                             const std::vector<std::string>& assignments = {});
+
+// Applies one "KEY=VALUE" assignment to a scenario document. KEY is a dotted path
+// (duration_s, start.x, environment.altitude_m, params.sphere.mass_kg); VALUE is read as a TOML
+// value (number, bool, "string") or, failing that, taken as a bare string.
+void apply_assignment(toml::table& doc, const std::string& assignment);
+
+// The control names a scenario may set, with their ranges.
+struct ControlSpec {
+  const char* name;
+  double min;
+  double max;
+};
+const std::vector<ControlSpec>& control_specs();
+
+// Sets the controls an input entry names.
+void apply_input(const InputEntry& entry, Controls& controls);
+
+}  // namespace singletrack

@@ -1,0 +1,92 @@
+// One run of a scenario, stepped at its fixed rate: the track, the Bullet world, the body and
+// the input timeline. run_scenario() steps it to the end and writes telemetry; a controller or
+// the play app can step it itself.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "singletrack/body.hpp"
+#include "singletrack/environment.hpp"
+#include "singletrack/scenario.hpp"
+#include "singletrack/telemetry.hpp"
+#include "singletrack/track.hpp"
+#include "singletrack/vehicle.hpp"
+#include "singletrack/world.hpp"
+
+namespace singletrack {
+
+struct RunSummary {
+  std::string scenario;
+  std::string track;
+  std::string vehicle;
+  double duration_s = 0.0;
+  long long steps = 0;
+  double wall_s = 0.0;
+  BodyState final_state;
+  double distance_m = 0.0;
+  double max_speed_mps = 0.0;
+  std::vector<Event> events;
+  ParamList params;
+};
+
+class Simulation {
+ public:
+  // Builds the track, world and body. Throws InputError for bad content.
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+
+  double time_s() const { return double(step_) / scenario_.step_hz; }
+  long long step_index() const { return step_; }
+  long long total_steps() const { return total_steps_; }
+  bool done() const { return step_ >= total_steps_; }
+  double dt() const { return 1.0 / scenario_.step_hz; }
+
+  // One fixed step: inputs at t, the body's forces, Bullet, events.
+  void step();
+
+  const Scenario& scenario() const { return scenario_; }
+  const Track& track() const { return *track_; }
+  const Environment& environment() const { return environment_; }
+  const Body& body() const { return *body_; }
+  World& world() { return *world_; }
+  const Controls& controls() const { return controls_; }
+  const std::vector<Event>& events() const { return events_; }
+
+  std::vector<std::string> columns() const;
+  TelemetryRow row();  // the current state; takes the events since the previous row
+  RunSummary summary() const;
+
+ private:
+  void record_event(const std::string& type);
+
+  Scenario scenario_;
+  std::shared_ptr<const Track> track_;
+  Environment environment_;
+  VehicleDescription vehicle_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<Body> body_;
+  Controls controls_;
+  std::size_t next_input_ = 0;
+  long long step_ = 0;
+  long long total_steps_ = 0;
+  std::vector<Event> events_;
+  std::size_t events_reported_ = 0;
+  // Contact state for takeoff/landing events (debounced).
+  std::optional<bool> airborne_;
+  long long steps_without_contact_ = 0;
+  double distance_m_ = 0.0;
+  double max_speed_mps_ = 0.0;
+  Vec3d last_position_;
+};
+
+// Runs a scenario to its end, writing rows at output_hz (the first at t = 0) into `sink`.
+RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink);
+
+// The summary as JSON text.
+std::string summary_json(const RunSummary& summary);
+
+}  // namespace singletrack

@@ -1,0 +1,78 @@
+// The Bullet world a run steps: the track's heightfield and obstacles as static ground, and
+// whatever bodies the vehicle adds. Holds the Track (Bullet does not copy heightfield data).
+#pragma once
+
+#include <btBulletDynamicsCommon.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "singletrack/track.hpp"
+
+class btHeightfieldTerrainShape;
+
+namespace singletrack {
+
+// What a static collision object of the ground is made of; stored as the Bullet object's user
+// pointer so the contact callback can set friction from the surface under each contact.
+struct GroundTag {
+  const Heightmap* heightmap = nullptr;  // set for the terrain: surface per sample
+  std::uint8_t surface = 0;              // for obstacles: their one surface
+  bool is_terrain = false;
+  bool internal_edge_fix = false;  // terrain only: straighten internal-edge normals
+};
+
+struct RayHit {
+  btVector3 point;
+  btVector3 normal;     // of the hit triangle or shape
+  double fraction = 0;  // along from -> to
+  const btCollisionObject* object = nullptr;
+};
+
+struct WorldSettings {
+  double gravity_mps2 = 9.80665;
+  // Straightens contact normals at the heightfield's internal edges (world/internal_edges.hpp).
+  bool internal_edge_fix = true;
+};
+
+class World {
+ public:
+  World(std::shared_ptr<const Track> track, const WorldSettings& settings);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const Track& track() const { return *track_; }
+  btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
+  const btDiscreteDynamicsWorld& dynamics() const { return *dynamics_; }
+  const btCollisionObject& terrain_object() const { return *terrain_; }
+
+  // Advances the simulation by exactly dt seconds (one Bullet step, no interpolation).
+  void step(double dt);
+
+  // First hit of the static ground (terrain and obstacles) along from -> to.
+  std::optional<RayHit> ray_cast(const btVector3& from, const btVector3& to) const;
+
+  // World position of the heightfield's local origin: Bullet centres the shape on its grid and
+  // at (min + max) / 2 of its height range.
+  btVector3 terrain_origin() const { return terrain_origin_; }
+
+ private:
+  std::shared_ptr<const Track> track_;
+  WorldSettings settings_;
+  std::unique_ptr<btDefaultCollisionConfiguration> config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
+  std::unique_ptr<btHeightfieldTerrainShape> terrain_shape_;
+  std::unique_ptr<btCollisionObject> terrain_;
+  GroundTag terrain_tag_;
+  std::vector<std::unique_ptr<btCollisionShape>> obstacle_shapes_;
+  std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects_;
+  std::vector<std::unique_ptr<GroundTag>> obstacle_tags_;
+  btVector3 terrain_origin_;
+};
+
+}  // namespace singletrack

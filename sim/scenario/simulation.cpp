@@ -1,0 +1,186 @@
+#include "singletrack/simulation.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "singletrack/error.hpp"
+
+namespace singletrack {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// A body counts as airborne once it has had no ground contact for this long, s: a rolling
+// contact can drop out for a step without anything having left the ground.
+constexpr double kAirborneAfterS = 0.05;
+
+double speed_of(const Vec3d& v) {
+  return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+}
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
+  track_ = std::make_shared<const Track>(
+      resolve_track(scenario_.track, scenario_.dir, scenario_.file, "track"));
+  environment_ = load_environment(&scenario_.environment, scenario_.file);
+  vehicle_ =
+      load_vehicle(scenario_.vehicle, scenario_.dir, scenario_.file, "vehicle", &scenario_.params);
+
+  StartState start;
+  start.x = scenario_.start_x.value_or(track_->start.x);
+  start.y = scenario_.start_y.value_or(track_->start.y);
+  start.heading_rad = scenario_.start_heading_deg ? *scenario_.start_heading_deg / kRadToDeg
+                                                  : track_->start.heading_rad;
+  start.speed_mps = scenario_.start_speed_mps;
+  if (!track_->heightmap.contains(start.x, start.y))
+    throw InputError(scenario_.file, "start", "start point lies outside the track's terrain");
+
+  WorldSettings settings;
+  settings.gravity_mps2 = environment_.gravity_mps2;
+  world_ = std::make_unique<World>(track_, settings);
+  body_ = make_body(vehicle_, *world_, environment_, start);
+  total_steps_ = std::max<long long>(1, std::llround(scenario_.duration_s * scenario_.step_hz));
+  last_position_ = body_->state().position;
+}
+
+Simulation::~Simulation() {
+  body_.reset();  // the body leaves the world before the world goes
+  world_.reset();
+}
+
+void Simulation::record_event(const std::string& type) {
+  const BodyState s = body_->state();
+  events_.push_back({time_s(), type, speed_of(s.velocity), s.position});
+}
+
+void Simulation::step() {
+  // Inputs take effect from their time on (an entry at t applies at the first step at or after t).
+  const double t = time_s();
+  while (next_input_ < scenario_.inputs.size() &&
+         scenario_.inputs[next_input_].t <= t + 0.5 * dt()) {
+    apply_input(scenario_.inputs[next_input_], controls_);
+    ++next_input_;
+  }
+  body_->before_step(controls_, dt());
+  world_->step(dt());
+  ++step_;
+  body_->after_step(dt());
+
+  const BodyState s = body_->state();
+  const long long airborne_steps = std::llround(std::ceil(kAirborneAfterS * scenario_.step_hz));
+  steps_without_contact_ = s.ground_contact ? 0 : steps_without_contact_ + 1;
+  if (!airborne_) {
+    airborne_ = !s.ground_contact;
+  } else if (*airborne_ && s.ground_contact) {
+    airborne_ = false;
+    record_event("landing");
+  } else if (!*airborne_ && steps_without_contact_ >= airborne_steps) {
+    airborne_ = true;
+    record_event("takeoff");
+  }
+
+  const double dx = s.position.x - last_position_.x, dy = s.position.y - last_position_.y,
+               dz = s.position.z - last_position_.z;
+  distance_m_ += std::sqrt(dx * dx + dy * dy + dz * dz);
+  last_position_ = s.position;
+  max_speed_mps_ = std::max(max_speed_mps_, speed_of(s.velocity));
+}
+
+std::vector<std::string> Simulation::columns() const {
+  return {"t",  "x",         "y",           "z",        "vx",        "vy",
+          "vz", "speed_mps", "heading_deg", "roll_deg", "pitch_deg", "event"};
+}
+
+TelemetryRow Simulation::row() {
+  const BodyState s = body_->state();
+  TelemetryRow r;
+  r.values = {time_s(),
+              s.position.x,
+              s.position.y,
+              s.position.z,
+              s.velocity.x,
+              s.velocity.y,
+              s.velocity.z,
+              speed_of(s.velocity),
+              s.heading_rad * kRadToDeg,
+              s.roll_rad * kRadToDeg,
+              s.pitch_rad * kRadToDeg};
+  for (; events_reported_ < events_.size(); ++events_reported_) {
+    if (!r.events.empty()) r.events += ';';
+    r.events += events_[events_reported_].type;
+  }
+  return r;
+}
+
+RunSummary Simulation::summary() const {
+  RunSummary out;
+  out.scenario = scenario_.file;
+  out.track = track_->name;
+  out.vehicle = vehicle_.name;
+  out.duration_s = time_s();
+  out.steps = step_;
+  out.final_state = body_->state();
+  out.distance_m = distance_m_;
+  out.max_speed_mps = max_speed_mps_;
+  out.events = events_;
+  body_->effective_params(out.params);
+  out.params["g"] = environment_.gravity_mps2;
+  out.params["air_density"] = environment_.air_density();
+  out.params["air_pressure_pa"] = environment_.pressure_pa();
+  out.params["altitude_m"] = environment_.altitude_m;
+  out.params["temperature_c"] = environment_.temperature_c;
+  out.params["step_hz"] = scenario_.step_hz;
+  out.params["dt_s"] = dt();
+  return out;
+}
+
+RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Simulation sim(scenario);
+  if (sink) {
+    sink->begin(sim.columns());
+    sink->row(sim.row());
+  }
+  long long next_row = 1;
+  while (!sim.done()) {
+    sim.step();
+    // Row k is due at the first step at or after k / output_hz (integer arithmetic, no drift).
+    if (sim.step_index() * scenario.output_hz >= next_row * scenario.step_hz) {
+      if (sink) sink->row(sim.row());
+      while (sim.step_index() * scenario.output_hz >= next_row * scenario.step_hz) ++next_row;
+    }
+  }
+  RunSummary summary = sim.summary();
+  summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+std::string summary_json(const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["track"] = s.track;
+  j["vehicle"] = s.vehicle;
+  j["duration_s"] = s.duration_s;
+  j["steps"] = s.steps;
+  j["wall_s"] = s.wall_s;
+  j["final"] = {{"x", s.final_state.position.x},
+                {"y", s.final_state.position.y},
+                {"z", s.final_state.position.z},
+                {"speed_mps", speed_of(s.final_state.velocity)}};
+  j["distance_m"] = s.distance_m;
+  j["max_speed_mps"] = s.max_speed_mps;
+  j["events"] = nlohmann::ordered_json::array();
+  for (const Event& e : s.events)
+    j["events"].push_back({{"t", e.t},
+                           {"type", e.type},
+                           {"speed_mps", e.speed_mps},
+                           {"x", e.position.x},
+                           {"y", e.position.y},
+                           {"z", e.position.z}});
+  j["params"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : s.params) j["params"][k] = v;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace singletrack

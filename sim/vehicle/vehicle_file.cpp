@@ -1,0 +1,60 @@
+#include "io/overrides.hpp"
+#include "io/toml_reader.hpp"
+#include "singletrack/content_paths.hpp"
+#include "singletrack/error.hpp"
+#include "singletrack/vehicle.hpp"
+#include "vehicle/sphere.hpp"
+
+namespace singletrack {
+
+namespace fs = std::filesystem;
+
+VehicleDescription load_vehicle(const std::string& value, const fs::path& base_dir,
+                                const std::string& file, const std::string& key,
+                                const toml::table* overrides) {
+  if (value.empty()) throw InputError(file, key, "empty vehicle name");
+  const fs::path p(value);
+  std::optional<fs::path> found;
+  const bool looks_like_path =
+      p.is_absolute() || value.find('/') != std::string::npos || p.extension() == ".toml";
+  std::error_code ec;
+  if (looks_like_path) {
+    for (const fs::path& c :
+         p.is_absolute() ? std::vector<fs::path>{p} : std::vector<fs::path>{base_dir / p, p})
+      if (fs::is_regular_file(c, ec)) {
+        found = c;
+        break;
+      }
+    if (!found) throw InputError(file, key, "no vehicle file at '" + value + "'");
+  } else {
+    found = find_content(fs::path("vehicles") / (value + ".toml"));
+    if (!found)
+      throw InputError(file, key,
+                       "no such vehicle '" + value + "' (content/vehicles/" + value + ".toml)");
+  }
+
+  VehicleDescription v;
+  v.name = value;
+  v.file = found->string();
+  v.table = io::parse_toml_file(*found);
+  if (overrides) io::apply_dotted_overrides(v.table, *overrides, file, "params");
+  io::TableReader root(v.table, v.file);
+  v.kind = root.string("kind");
+  if (v.kind != "sphere")
+    root.fail("kind", "unknown vehicle kind '" + v.kind + "' (known: sphere)");
+  return v;
+}
+
+std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world, const Environment&,
+                                const StartState& start) {
+  io::TableReader root(vehicle.table, vehicle.file);
+  root.accept("kind");
+  if (vehicle.kind == "sphere") {
+    const SphereParams params = SphereParams::read(root.required_table("sphere"));
+    root.finish();
+    return std::make_unique<SphereBody>(params, world, start);
+  }
+  root.fail("kind", "unknown vehicle kind '" + vehicle.kind + "'");
+}
+
+}  // namespace singletrack

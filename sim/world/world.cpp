@@ -1,0 +1,134 @@
+#include "singletrack/world.hpp"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+
+#include "singletrack/surfaces.hpp"
+#include "world/internal_edges.hpp"
+
+namespace singletrack {
+
+namespace {
+
+const GroundTag* ground_tag(const btCollisionObjectWrapper* w) {
+  return static_cast<const GroundTag*>(w->getCollisionObject()->getUserPointer());
+}
+
+// Called by Bullet for every contact point it adds or refreshes with a ground object (those
+// carry CF_CUSTOM_MATERIAL_CALLBACK). Sets friction and rolling resistance from the surface
+// under the contact and straightens normals at the heightfield's internal edges.
+bool on_ground_contact(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                       const btCollisionObjectWrapper* w1, int, int) {
+  const GroundTag* tag0 = ground_tag(w0);
+  const GroundTag* tag1 = ground_tag(w1);
+  const bool ground_is_b = tag1 != nullptr;
+  const GroundTag* tag = ground_is_b ? tag1 : tag0;
+  if (!tag) return false;
+  const btCollisionObjectWrapper* ground = ground_is_b ? w1 : w0;
+  const btCollisionObject* body = (ground_is_b ? w0 : w1)->getCollisionObject();
+
+  std::uint8_t surface_id = tag->surface;
+  if (tag->is_terrain) {
+    const btVector3& p = ground_is_b ? cp.m_positionWorldOnB : cp.m_positionWorldOnA;
+    surface_id = tag->heightmap->surface_at(p.x(), p.y());
+    if (tag->internal_edge_fix &&
+        ground->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE)
+      straighten_terrain_contact(cp, ground, ground_is_b ? w0 : w1, ground_is_b, *tag->heightmap);
+  }
+  const Surface& surface = SurfaceTable::standard().by_id(surface_id);
+  // A body's friction is a factor on the surface's mu; its rolling friction is the lever arm
+  // (m) that turns the surface's crr into a resisting torque: torque = crr * N * lever.
+  cp.m_combinedFriction = btScalar(body->getFriction() * surface.mu);
+  cp.m_combinedRollingFriction = btScalar(body->getRollingFriction() * surface.crr);
+  cp.m_combinedSpinningFriction = 0;
+  cp.m_combinedRestitution = btScalar(body->getRestitution());
+  return true;
+}
+
+}  // namespace
+
+World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
+    : track_(std::move(track)), settings_(settings) {
+  gContactAddedCallback = &on_ground_contact;
+  config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+  dynamics_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                        solver_.get(), config_.get());
+  dynamics_->setGravity(btVector3(0, 0, btScalar(-settings.gravity_mps2)));
+  // Friction in both tangent directions: with Bullet's default single direction (taken from
+  // the sliding velocity, or an arbitrary tangent when there is none) a body starting at rest on
+  // a slope is pushed sideways.
+  dynamics_->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+
+  const Heightmap& hm = track_->heightmap;
+  const float lo = hm.min_height();
+  const float hi = hm.max_height();
+  // Flat terrain: give Bullet a non-empty height range.
+  const btScalar min_h = lo, max_h = hi > lo ? hi : lo + 1.0f;
+  terrain_shape_ = std::make_unique<btHeightfieldTerrainShape>(
+      hm.width(), hm.height(), hm.samples().data(), min_h, max_h, 2, false);
+  terrain_shape_->setLocalScaling(btVector3(btScalar(hm.cell_m()), btScalar(hm.cell_m()), 1));
+  // Bullet places the grid centred on the shape's origin, heights relative to (min + max) / 2.
+  terrain_origin_ = btVector3(btScalar(hm.origin_x() + 0.5 * (hm.width() - 1) * hm.cell_m()),
+                              btScalar(hm.origin_y() + 0.5 * (hm.height() - 1) * hm.cell_m()),
+                              btScalar(0.5 * (double(min_h) + double(max_h))));
+  auto terrain_tag = std::make_unique<GroundTag>();
+  terrain_tag->heightmap = &hm;
+  terrain_tag->is_terrain = true;
+  terrain_tag->internal_edge_fix = settings.internal_edge_fix;
+  terrain_ = std::make_unique<btCollisionObject>();
+  terrain_->setCollisionShape(terrain_shape_.get());
+  terrain_->setWorldTransform(btTransform(btQuaternion::getIdentity(), terrain_origin_));
+  terrain_->setCollisionFlags(terrain_->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
+                              btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  terrain_->setUserPointer(terrain_tag.get());
+  obstacle_tags_.push_back(std::move(terrain_tag));
+  dynamics_->addCollisionObject(terrain_.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+
+  for (const BoxObstacle& o : track_->obstacles) {
+    auto shape = std::make_unique<btBoxShape>(btVector3(
+        btScalar(o.half_extents.x), btScalar(o.half_extents.y), btScalar(o.half_extents.z)));
+    auto tag = std::make_unique<GroundTag>();
+    tag->surface = o.surface;
+    auto obj = std::make_unique<btCollisionObject>();
+    obj->setCollisionShape(shape.get());
+    obj->setWorldTransform(
+        btTransform(btQuaternion(btVector3(0, 0, 1), btScalar(o.yaw_rad)),
+                    btVector3(btScalar(o.center.x), btScalar(o.center.y), btScalar(o.center.z))));
+    obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
+                           btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    obj->setUserPointer(tag.get());
+    dynamics_->addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
+                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    obstacle_shapes_.push_back(std::move(shape));
+    obstacle_objects_.push_back(std::move(obj));
+    obstacle_tags_.push_back(std::move(tag));
+  }
+}
+
+World::~World() {
+  // Remove every object still in the world before the world goes (bodies are removed by
+  // their owners; the static ground is ours).
+  for (auto& o : obstacle_objects_) dynamics_->removeCollisionObject(o.get());
+  dynamics_->removeCollisionObject(terrain_.get());
+}
+
+void World::step(double dt) {
+  // maxSubSteps = 0: one step of exactly dt, no internal accumulator or interpolation.
+  dynamics_->stepSimulation(btScalar(dt), 0, btScalar(dt));
+}
+
+std::optional<RayHit> World::ray_cast(const btVector3& from, const btVector3& to) const {
+  btCollisionWorld::ClosestRayResultCallback cb(from, to);
+  cb.m_collisionFilterGroup = btBroadphaseProxy::AllFilter;
+  cb.m_collisionFilterMask = btBroadphaseProxy::StaticFilter;
+  dynamics_->rayTest(from, to, cb);
+  if (!cb.hasHit()) return std::nullopt;
+  return RayHit{cb.m_hitPointWorld, cb.m_hitNormalWorld, cb.m_closestHitFraction,
+                cb.m_collisionObject};
+}
+
+}  // namespace singletrack

@@ -1,0 +1,32 @@
+include(GoogleTest)
+
+add_library(singletrack_test_support STATIC support/test_support.cpp)
+target_include_directories(singletrack_test_support PUBLIC support ${CMAKE_SOURCE_DIR}/sim)
+target_link_libraries(singletrack_test_support PUBLIC singletrack::sim GTest::gtest GTest::gtest_main)
+singletrack_warnings(singletrack_test_support)
+
+# One binary per area; every TEST becomes its own ctest entry.
+function(singletrack_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE singletrack_test_support nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE
+    SINGLETRACK_RUN_PATH="$<TARGET_FILE:singletrack-run>"
+    MAKE_HILLS_PATH="$<TARGET_FILE:make_hills>"
+    SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
+    SINGLETRACK_DEFAULT_SCENARIO="${SINGLETRACK_SOURCE_CONTENT_DIR}/scenarios/default.toml")
+  singletrack_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+singletrack_test(unit_tests
+  unit/heightmap_test.cpp
+  unit/procedural_test.cpp
+  unit/scenario_test.cpp
+  unit/sphere_physics_test.cpp
+  unit/surfaces_environment_test.cpp
+  unit/track_io_test.cpp)
+
+singletrack_test(cli_tests
+  cli/make_hills_test.cpp
+  cli/singletrack_run_test.cpp)
+add_dependencies(cli_tests singletrack-run make_hills)

@@ -1,0 +1,137 @@
+// singletrack-run as a user runs it: exit codes, error messages, output files, determinism.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace singletrack {
+namespace {
+
+const std::string kRunner = SINGLETRACK_RUN_PATH;
+
+const char* kScenario = R"(
+track = "incline:grade_pct=8"
+vehicle = "sphere"
+duration_s = 3.0
+step_hz = 240
+output_hz = 100
+[start]
+heading_deg = 180.0
+speed_mps = 1.0
+)";
+
+TEST(SingletrackRun, WritesTelemetryAndSummary) {
+  test::TempDir dir;
+  test::write_file(dir / "s.toml", kScenario);
+  const auto r =
+      test::run_process({kRunner, (dir / "s.toml").string(), "--out", (dir / "t.csv").string(),
+                         "--summary", (dir / "s.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = test::read_file(dir / "t.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,x,y,z,vx,vy,vz,speed_mps,heading_deg,roll_deg,pitch_deg,event");
+  // 3 s at 100 Hz: rows at t = 0, 0.01, ..., 3.0.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 301);
+  const auto j = nlohmann::json::parse(test::read_file(dir / "s.json"));
+  for (const char* key : {"scenario", "track", "vehicle", "duration_s", "steps", "wall_s", "final",
+                          "distance_m", "max_speed_mps", "events", "params"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"], 720);
+  EXPECT_EQ(j["track"], "incline:grade_pct=8");
+  for (const char* key : {"x", "y", "z", "speed_mps"}) EXPECT_TRUE(j["final"].contains(key)) << key;
+  for (const char* key : {"mass_kg", "radius_m", "g", "air_density"})
+    EXPECT_TRUE(j["params"].contains(key)) << key;
+  // Speed after 3 s from 1 m/s at (5/7) g sin(atan 0.08).
+  const double g = j["params"]["g"];
+  EXPECT_NEAR(j["final"]["speed_mps"].get<double>(),
+              1.0 + 3.0 * 5.0 / 7.0 * g * std::sin(std::atan(0.08)), 0.05);
+}
+
+TEST(SingletrackRun, SameScenarioSameBytes) {
+  test::TempDir dir;
+  test::write_file(dir / "s.toml", kScenario);
+  for (const char* name : {"a.csv", "b.csv"})
+    ASSERT_EQ(test::run_process(
+                  {kRunner, (dir / "s.toml").string(), "--out", (dir / name).string(), "-q"})
+                  .exit_code,
+              0);
+  const std::string a = test::read_file(dir / "a.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, test::read_file(dir / "b.csv"));
+}
+
+TEST(SingletrackRun, SetOverridesAScenarioKey) {
+  test::TempDir dir;
+  test::write_file(dir / "s.toml", kScenario);
+  const auto r =
+      test::run_process({kRunner, (dir / "s.toml").string(), "--set", "duration_s=1", "--set",
+                         "params.sphere.mass_kg=10", "--summary", (dir / "s.json").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::read_file(dir / "s.json"));
+  EXPECT_EQ(j["steps"], 240);
+  EXPECT_EQ(j["params"]["mass_kg"], 10.0);
+}
+
+struct Bad {
+  const char* name;
+  std::string scenario;
+  std::string key_in_message;
+};
+
+// gtest prints parameters by name, not as bytes.
+void PrintTo(const Bad& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class SingletrackRunBadInput : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(SingletrackRunBadInput, ExitsTwoNamingFileAndKey) {
+  test::TempDir dir;
+  test::write_file(dir / "bad.toml", GetParam().scenario);
+  const auto r = test::run_process({kRunner, (dir / "bad.toml").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("bad.toml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(GetParam().key_in_message), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SingletrackRunBadInput,
+    ::testing::Values(
+        Bad{"unknown_key", "track = \"flat\"\nvehicle = \"sphere\"\nduration_s = 1.0\nwheels = 3\n",
+            ": wheels: unknown key"},
+        Bad{"wrong_type", "track = \"flat\"\nvehicle = \"sphere\"\nduration_s = true\n",
+            ": duration_s: expected a number"},
+        Bad{"nan", "track = \"flat\"\nvehicle = \"sphere\"\nduration_s = nan\n",
+            ": duration_s: must be a finite number"},
+        Bad{"negative_duration", "track = \"flat\"\nvehicle = \"sphere\"\nduration_s = -2.0\n",
+            ": duration_s: "},
+        Bad{"missing_track", "vehicle = \"sphere\"\nduration_s = 1.0\n", ": track: missing"},
+        Bad{"no_such_track", "track = \"atlantis\"\nvehicle = \"sphere\"\nduration_s = 1.0\n",
+            ": track: no such track"}),
+    [](const ::testing::TestParamInfo<Bad>& p) { return std::string(p.param.name); });
+
+TEST(SingletrackRun, MissingScenarioFileAndBadArgumentsExitTwo) {
+  EXPECT_EQ(test::run_process({kRunner, "/nonexistent/scenario.toml"}).exit_code, 2);
+  EXPECT_EQ(test::run_process({kRunner}).exit_code, 2);
+  EXPECT_EQ(test::run_process({kRunner, "x.toml", "--bogus"}).exit_code, 2);
+}
+
+TEST(SingletrackRun, UnwritableOutputIsABadInputError) {
+  test::TempDir dir;
+  test::write_file(dir / "s.toml", kScenario);
+  const auto r =
+      test::run_process({kRunner, (dir / "s.toml").string(), "--out", "/nonexistent/dir/t.csv"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+}
+
+TEST(SingletrackRun, DefaultScenarioRuns) {
+  const auto r = test::run_process({kRunner, SINGLETRACK_DEFAULT_SCENARIO});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"distance_m\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace singletrack
