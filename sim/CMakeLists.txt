@@ -13,7 +13,13 @@ add_library(singletrack_sim STATIC
   world/contacts.cpp
   world/internal_edges.cpp
   world/world.cpp
+  vehicle/lean_filter.cpp
+  vehicle/single_track.cpp
   vehicle/sphere.cpp
+  vehicle/stabiliser.cpp
+  vehicle/steering_law.cpp
+  vehicle/tyre.cpp
+  vehicle/vehicle_params.cpp
   vehicle/vehicle_file.cpp
   scenario/environment.cpp
   scenario/scenario.cpp

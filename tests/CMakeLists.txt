@@ -24,7 +24,8 @@ singletrack_test(unit_tests
   unit/scenario_test.cpp
   unit/sphere_physics_test.cpp
   unit/surfaces_environment_test.cpp
-  unit/track_io_test.cpp)
+  unit/track_io_test.cpp
+  unit/vehicle_test.cpp)
 
 singletrack_test(cli_tests
   cli/make_hills_test.cpp

@@ -66,6 +66,7 @@ void Simulation::step() {
   ++step_;
   body_->after_step(dt());
 
+  for (const std::string& e : body_->take_events()) record_event(e);
   const BodyState s = body_->state();
   const long long airborne_steps = std::llround(std::ceil(kAirborneAfterS * scenario_.step_hz));
   steps_without_contact_ = s.ground_contact ? 0 : steps_without_contact_ + 1;
@@ -87,8 +88,13 @@ void Simulation::step() {
 }
 
 std::vector<std::string> Simulation::columns() const {
-  return {"t",  "x",         "y",           "z",        "vx",        "vy",
-          "vz", "speed_mps", "heading_deg", "roll_deg", "pitch_deg", "event"};
+  std::vector<std::string> numeric = {
+      "t", "x", "y", "z", "vx", "vy", "vz", "speed_mps", "heading_deg", "roll_deg", "pitch_deg"};
+  std::vector<std::string> text;
+  body_->telemetry_columns(numeric, text);
+  numeric.insert(numeric.end(), text.begin(), text.end());
+  numeric.push_back("event");
+  return numeric;
 }
 
 TelemetryRow Simulation::row() {
@@ -105,6 +111,7 @@ TelemetryRow Simulation::row() {
               s.heading_rad * kRadToDeg,
               s.roll_rad * kRadToDeg,
               s.pitch_rad * kRadToDeg};
+  body_->telemetry_values(r.values, r.texts);
   for (; events_reported_ < events_.size(); ++events_reported_) {
     if (!r.events.empty()) r.events += ';';
     r.events += events_[events_reported_].type;

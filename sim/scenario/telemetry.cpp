@@ -17,6 +17,10 @@ void CsvTelemetry::row(const TelemetryRow& row) {
     line += io::format_double(v);
     line += ',';
   }
+  for (const auto& t : row.texts) {
+    line += t;
+    line += ',';
+  }
   line += row.events;
   line += '\n';
   out_ << line;
@@ -26,6 +30,14 @@ std::size_t MemoryTelemetry::index(const std::string& column) const {
   for (std::size_t i = 0; i < columns_.size(); ++i)
     if (columns_[i] == column) return i;
   throw std::out_of_range("no telemetry column '" + column + "'");
+}
+
+std::vector<std::string> MemoryTelemetry::text_column(const std::string& name) const {
+  const std::size_t i = index(name);
+  const std::size_t first_text = rows_.empty() ? 0 : rows_.front().values.size();
+  std::vector<std::string> out;
+  for (const auto& r : rows_) out.push_back(r.texts.at(i - first_text));
+  return out;
 }
 
 std::vector<double> MemoryTelemetry::column(const std::string& name) const {

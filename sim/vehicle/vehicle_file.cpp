@@ -3,6 +3,7 @@
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/vehicle.hpp"
+#include "vehicle/single_track.hpp"
 #include "vehicle/sphere.hpp"
 
 namespace singletrack {
@@ -40,19 +41,24 @@ VehicleDescription load_vehicle(const std::string& value, const fs::path& base_d
   if (overrides) io::apply_dotted_overrides(v.table, *overrides, file, "params");
   io::TableReader root(v.table, v.file);
   v.kind = root.string("kind");
-  if (v.kind != "sphere")
-    root.fail("kind", "unknown vehicle kind '" + v.kind + "' (known: sphere)");
+  if (v.kind != "sphere" && v.kind != "single_track")
+    root.fail("kind", "unknown vehicle kind '" + v.kind + "' (known: sphere, single_track)");
   return v;
 }
 
-std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world, const Environment&,
-                                const StartState& start) {
+std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world,
+                                const Environment& environment, const StartState& start) {
   io::TableReader root(vehicle.table, vehicle.file);
   root.accept("kind");
   if (vehicle.kind == "sphere") {
     const SphereParams params = SphereParams::read(root.required_table("sphere"));
     root.finish();
     return std::make_unique<SphereBody>(params, world, start);
+  }
+  if (vehicle.kind == "single_track") {
+    const VehicleParams params = VehicleParams::read(root);
+    root.finish();
+    return std::make_unique<SingleTrackBody>(params, world, environment, start);
   }
   root.fail("kind", "unknown vehicle kind '" + vehicle.kind + "'");
 }

@@ -47,6 +47,11 @@ bool on_ground_contact(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, 
 
 }  // namespace
 
+void world_pre_tick(btDynamicsWorld* dynamics, btScalar dt) {
+  auto* world = static_cast<World*>(dynamics->getWorldUserInfo());
+  for (auto& [id, fn] : world->pre_steps_) fn(double(dt));
+}
+
 World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
     : track_(std::move(track)), settings_(settings) {
   gContactAddedCallback = &on_ground_contact;
@@ -57,6 +62,7 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
   dynamics_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                         solver_.get(), config_.get());
   dynamics_->setGravity(btVector3(0, 0, btScalar(-settings.gravity_mps2)));
+  dynamics_->setInternalTickCallback(&world_pre_tick, this, true);
   // Friction in both tangent directions: with Bullet's default single direction (taken from
   // the sliding velocity, or an arbitrary tangent when there is none) a body starting at rest on
   // a slope is pushed sideways.
@@ -119,6 +125,15 @@ World::~World() {
 void World::step(double dt) {
   // maxSubSteps = 0: one step of exactly dt, no internal accumulator or interpolation.
   dynamics_->stepSimulation(btScalar(dt), 0, btScalar(dt));
+}
+
+int World::add_pre_step(std::function<void(double)> fn) {
+  pre_steps_.emplace_back(next_pre_step_id_, std::move(fn));
+  return next_pre_step_id_++;
+}
+
+void World::remove_pre_step(int id) {
+  std::erase_if(pre_steps_, [id](const auto& p) { return p.first == id; });
 }
 
 std::optional<RayHit> World::ray_cast(const btVector3& from, const btVector3& to) const {

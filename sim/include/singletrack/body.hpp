@@ -53,6 +53,14 @@ class Body {
   virtual void after_step(double dt) = 0;
   virtual BodyState state() const = 0;
   virtual void effective_params(ParamList& out) const = 0;
+
+  // Telemetry columns of the body's own, after the common ones: numeric, then text.
+  virtual void telemetry_columns(std::vector<std::string>& /*numeric*/,
+                                 std::vector<std::string>& /*text*/) const {}
+  virtual void telemetry_values(std::vector<double>& /*numeric*/,
+                                std::vector<std::string>& /*text*/) const {}
+  // Events the body raised during the last step ("over_the_bars", ...), then forgotten.
+  virtual std::vector<std::string> take_events() { return {}; }
 };
 
 }  // namespace singletrack

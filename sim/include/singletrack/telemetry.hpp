@@ -17,8 +17,9 @@ struct Event {
 };
 
 struct TelemetryRow {
-  std::vector<double> values;  // one per column except "event"
-  std::string events;          // ';'-separated events since the previous row
+  std::vector<double> values;      // the numeric columns, in order
+  std::vector<std::string> texts;  // then the text columns (e.g. surface)
+  std::string events;              // then "event": ';'-separated events since the previous row
 };
 
 class TelemetrySink {
@@ -52,6 +53,7 @@ class MemoryTelemetry : public TelemetrySink {
   // Index of a column (throws std::out_of_range if absent) and its values over the run.
   std::size_t index(const std::string& column) const;
   std::vector<double> column(const std::string& name) const;
+  std::vector<std::string> text_column(const std::string& name) const;
 
  private:
   std::vector<std::string> columns_;

@@ -4,6 +4,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -51,6 +52,11 @@ class World {
   // Advances the simulation by exactly dt seconds (one Bullet step, no interpolation).
   void step(double dt);
 
+  // Called at the start of every Bullet step, before forces are integrated (Bullet's pre-tick
+  // callback): where vehicles apply their forces, inside the step. Returns an id for removal.
+  int add_pre_step(std::function<void(double dt)> fn);
+  void remove_pre_step(int id);
+
   // First hit of the static ground (terrain and obstacles) along from -> to.
   std::optional<RayHit> ray_cast(const btVector3& from, const btVector3& to) const;
 
@@ -73,6 +79,9 @@ class World {
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects_;
   std::vector<std::unique_ptr<GroundTag>> obstacle_tags_;
   btVector3 terrain_origin_;
+  std::vector<std::pair<int, std::function<void(double)>>> pre_steps_;
+  int next_pre_step_id_ = 0;
+  friend void world_pre_tick(btDynamicsWorld* world, btScalar dt);
 };
 
 }  // namespace singletrack

@@ -1,0 +1,445 @@
+#include "vehicle/single_track.hpp"
+
+#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "singletrack/surfaces.hpp"
+#include "vehicle/stabiliser.hpp"
+#include "vehicle/steering_law.hpp"
+#include "vehicle/tyre.hpp"
+
+namespace singletrack {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+// The wheel ray starts this many wheel radii above the suspension mount, so a hard landing that
+// drives the hub below the surface still finds the ground above it.
+constexpr double kRayStartRadii = 1.0;
+// Past full compression the bump stop takes over, this many times stiffer than the spring.
+constexpr double kBumpStopStiffnessFactor = 20.0;
+// Rolling resistance fades in over this contact speed, m/s, so a bike at rest is not pushed to
+// and fro by it.
+constexpr double kRollingFadeMps = 0.1;
+// Under this horizontal speed the velocity has no meaningful direction for eq. 3's Ay, m/s.
+constexpr double kYawSlipMinSpeedMps = 0.5;
+
+btVector3 bt(const Vec3d& v) {
+  return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
+}
+
+double wrap_angle(double a) {
+  return std::remainder(a, 2.0 * std::numbers::pi);
+}
+
+// Frame orientation from heading and nose-up pitch.
+btQuaternion orientation(double heading, double pitch) {
+  return btQuaternion(btVector3(0, 0, 1), btScalar(heading)) *
+         btQuaternion(btVector3(0, 1, 0), btScalar(-pitch));
+}
+
+}  // namespace
+
+SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
+                                 const Environment& environment, const StartState& start)
+    : params_(params),
+      world_(world),
+      environment_(environment),
+      lean_filter_(params.lean_filter),
+      roll_washout_(params.stabiliser.roll_washout_m) {
+  const Heightmap& hm = world.track().heightmap;
+  const double L = params_.steering.wheelbase_m;
+  const Vec2 com = params_.com();
+  const double g = environment.gravity_mps2;
+
+  // Suspension mounts: with the static loads (rear carries m g (L - x_com) / L) each spring sags
+  // so that the hubs sit one radius above the ground at rest, as the vehicle file describes.
+  const double load_rear = params_.total_mass_kg() * g * (L - com.x) / L;
+  const double load_front = params_.total_mass_kg() * g * com.x / L;
+  auto mount = [](const WheelParams& w, double x, double load) {
+    const double sag = load / w.spring_n_per_m;
+    return btVector3(btScalar(x), 0, btScalar(w.radius_m + w.suspension_length_m - sag));
+  };
+  rear_ = {&params_.rear, &state_.rear, mount(params_.rear, 0.0, load_rear)};
+  front_ = {&params_.front, &state_.front, mount(params_.front, L, load_front)};
+
+  // Start pose: the rear contact at the start point, nose along the heading, pitched with the
+  // ground between the two contacts.
+  const double c = std::cos(start.heading_rad), s = std::sin(start.heading_rad);
+  const double h_rear = hm.height(start.x, start.y);
+  const double h_front = hm.height(start.x + L * c, start.y + L * s);
+  const double pitch = std::atan2(h_front - h_rear, L);
+  const btQuaternion q = orientation(start.heading_rad, pitch);
+  const btVector3 origin(btScalar(start.x), btScalar(start.y), btScalar(h_rear));
+  const btVector3 frame_com_body(btScalar(params_.frame.com.x), 0, btScalar(params_.frame.com.z));
+  const btVector3 rider_com_body(btScalar(params_.rider.body.com.x), 0,
+                                 btScalar(params_.rider.body.com.z));
+  const btVector3 velocity = quatRotate(q, btVector3(1, 0, 0)) * btScalar(start.speed_mps);
+
+  // Frame: mass and inertia from the parameters, not from its collision box (seed 000 sec. 3.2).
+  frame_shape_ = std::make_unique<btBoxShape>(bt(params_.frame.half_size_m));
+  frame_motion_ = std::make_unique<btDefaultMotionState>(
+      btTransform(q, origin + quatRotate(q, frame_com_body)));
+  btRigidBody::btRigidBodyConstructionInfo frame_info(btScalar(params_.frame.mass_kg),
+                                                      frame_motion_.get(), frame_shape_.get(),
+                                                      bt(params_.frame.inertia_kg_m2));
+  frame_info.m_friction = 0.6f;
+  frame_ = std::make_unique<btRigidBody>(frame_info);
+  frame_->setActivationState(DISABLE_DEACTIVATION);
+  frame_->setLinearVelocity(velocity);
+
+  rider_shape_ = std::make_unique<btBoxShape>(bt(params_.rider.body.half_size_m));
+  rider_motion_ = std::make_unique<btDefaultMotionState>(
+      btTransform(q, origin + quatRotate(q, rider_com_body)));
+  btRigidBody::btRigidBodyConstructionInfo rider_info(btScalar(params_.rider.body.mass_kg),
+                                                      rider_motion_.get(), rider_shape_.get(),
+                                                      bt(params_.rider.body.inertia_kg_m2));
+  rider_info.m_friction = 0.6f;
+  rider_ = std::make_unique<btRigidBody>(rider_info);
+  rider_->setActivationState(DISABLE_DEACTIVATION);
+  rider_->setLinearVelocity(velocity);
+
+  world.dynamics().addRigidBody(frame_.get());
+  world.dynamics().addRigidBody(rider_.get());
+
+  // The rider's mount: seed 000's "linear motor" (sec. 4.4), a spring-damper on each linear
+  // axis with travel limits, rotations locked to the frame. Its rest point is preloaded by the
+  // rider's weight so the rider sits where the vehicle file puts him.
+  rider_rest_in_frame_ = rider_com_body - frame_com_body;
+  btTransform in_frame(btQuaternion::getIdentity(), rider_rest_in_frame_);
+  btTransform in_rider = btTransform::getIdentity();
+  rider_mount_ =
+      std::make_unique<btGeneric6DofSpring2Constraint>(*frame_, *rider_, in_frame, in_rider);
+  const Vec3d& travel = params_.rider.travel_m;
+  rider_mount_->setLinearLowerLimit(-bt(travel));
+  rider_mount_->setLinearUpperLimit(bt(travel));
+  rider_mount_->setAngularLowerLimit(btVector3(0, 0, 0));
+  rider_mount_->setAngularUpperLimit(btVector3(0, 0, 0));
+  const double k[3] = {params_.rider.spring_n_per_m.x, params_.rider.spring_n_per_m.y,
+                       params_.rider.spring_n_per_m.z};
+  const double d[3] = {params_.rider.damping_n_s_per_m.x, params_.rider.damping_n_s_per_m.y,
+                       params_.rider.damping_n_s_per_m.z};
+  for (int i = 0; i < 3; ++i) {
+    rider_mount_->enableSpring(i, true);
+    rider_mount_->setStiffness(i, btScalar(k[i]));
+    rider_mount_->setDamping(i, btScalar(d[i]));
+  }
+  rider_mount_->setEquilibriumPoint(0, 0);
+  rider_mount_->setEquilibriumPoint(1, 0);
+  rider_mount_->setEquilibriumPoint(2, btScalar(params_.rider.body.mass_kg * g / k[2]));
+  world.dynamics().addConstraint(rider_mount_.get(), true);
+
+  state_.rear.spin_rad_s = start.speed_mps / params_.rear.radius_m;
+  state_.front.spin_rad_s = start.speed_mps / params_.front.radius_m;
+  pre_step_id_ = world.add_pre_step([this](double dt) { pre_step(dt); });
+}
+
+SingleTrackBody::~SingleTrackBody() {
+  world_.remove_pre_step(pre_step_id_);
+  world_.dynamics().removeConstraint(rider_mount_.get());
+  world_.dynamics().removeRigidBody(rider_.get());
+  world_.dynamics().removeRigidBody(frame_.get());
+}
+
+btVector3 SingleTrackBody::body_point(double x, double y, double z) const {
+  const btVector3 frame_com_body(btScalar(params_.frame.com.x), 0, btScalar(params_.frame.com.z));
+  return frame_->getWorldTransform() *
+         (btVector3(btScalar(x), btScalar(y), btScalar(z)) - frame_com_body);
+}
+
+btVector3 SingleTrackBody::com_world() const {
+  const btScalar mf = btScalar(params_.frame.mass_kg), mr = btScalar(params_.rider.body.mass_kg);
+  return (frame_->getCenterOfMassPosition() * mf + rider_->getCenterOfMassPosition() * mr) /
+         (mf + mr);
+}
+
+void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, double brake_torque,
+                                   double dt) {
+  const WheelParams& p = *w.params;
+  WheelState& st = *w.state;
+  const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
+  const btVector3 up = basis.getColumn(2);
+  const btVector3 mount = body_point(w.mount.x(), w.mount.y(), w.mount.z());
+  const double above = kRayStartRadii * p.radius_m;
+  const btVector3 from = mount + up * btScalar(above);
+  const btVector3 to = mount - up * btScalar(p.suspension_length_m + p.radius_m);
+  const auto hit = world_.ray_cast(from, to);
+  const double ray_length = above + p.suspension_length_m + p.radius_m;
+  const double spring_length =
+      hit ? hit->fraction * ray_length - above - p.radius_m : p.suspension_length_m;
+
+  if (!hit || spring_length >= p.suspension_length_m) {
+    // In the air: the wheel hangs at full extension and spins on, slowed by its brake.
+    st.contact = false;
+    st.suspension_m = p.suspension_length_m;
+    st.compression_m = 0;
+    st.load_n = st.f_long_n = st.f_lat_n = st.rolling_n = 0;
+    st.slip_angle_rad = st.slip_ratio = 0;
+    const double sign = st.spin_rad_s >= 0 ? 1.0 : -1.0;
+    const double spun = st.spin_rad_s - sign * brake_torque * dt / p.spin_inertia_kg_m2;
+    st.spin_rad_s = spun * sign < 0 ? 0.0 : spun;
+    st.spin_angle_rad = std::fmod(st.spin_angle_rad + st.spin_rad_s * dt, 2 * std::numbers::pi);
+    return;
+  }
+
+  // Suspension: spring on compression from full extension, damper on its rate, bump stop.
+  const double compression = p.suspension_length_m - spring_length;
+  const double rate = st.contact ? (compression - st.compression_m) / dt : 0.0;
+  double spring = p.spring_n_per_m * compression + p.damping_n_s_per_m * rate;
+  if (compression > p.suspension_travel_m)
+    spring += kBumpStopStiffnessFactor * p.spring_n_per_m * (compression - p.suspension_travel_m);
+  const double load = std::max(spring, 0.0);
+
+  // Contact normal: the heightmap's smooth gradient on terrain, the shape's normal elsewhere.
+  const btVector3 point = hit->point;
+  btVector3 normal = hit->normal;
+  const Heightmap& hm = world_.track().heightmap;
+  const auto* tag = static_cast<const GroundTag*>(hit->object->getUserPointer());
+  std::uint8_t surface_id = tag ? tag->surface : 0;
+  if (tag && tag->is_terrain) {
+    normal = bt(hm.normal(point.x(), point.y()));
+    surface_id = hm.surface_at(point.x(), point.y());
+  }
+  const Surface& surface = SurfaceTable::standard().by_id(surface_id);
+
+  // Tyre frame on the ground: along the wheel's heading, and across it (+ = left).
+  btVector3 along = heading_dir - normal * heading_dir.dot(normal);
+  along.safeNormalize();
+  const btVector3 across = normal.cross(along);
+  const btVector3 rel = point - frame_->getCenterOfMassPosition();
+  const btVector3 v_point = frame_->getLinearVelocity() + frame_->getAngularVelocity().cross(rel);
+
+  TyreInput in;
+  in.load_n = load;
+  in.mu = surface.mu;
+  in.v_long_mps = v_point.dot(along);
+  in.v_lat_mps = v_point.dot(across);
+  in.spin_rad_s = st.spin_rad_s;
+  in.brake_torque_nm = brake_torque;
+  in.radius_m = p.radius_m;
+  in.spin_inertia = p.spin_inertia_kg_m2;
+  in.dt = dt;
+  const TyreOutput out = tyre_forces(params_.tyre, in);
+
+  // Rolling resistance (seed 001 sec. 2.5.2): crr times the normal load, against the rolling.
+  const double rolling =
+      surface.crr * load * std::clamp(in.v_long_mps / kRollingFadeMps, -1.0, 1.0);
+  const btVector3 force = normal * btScalar(load) + along * btScalar(out.f_long_n - rolling) +
+                          across * btScalar(out.f_lat_n);
+  frame_->applyForce(force, rel);
+
+  st.contact = true;
+  st.suspension_m = spring_length;
+  st.compression_m = compression;
+  st.load_n = load;
+  st.spin_rad_s = out.spin_rad_s;
+  st.spin_angle_rad = std::fmod(st.spin_angle_rad + st.spin_rad_s * dt, 2 * std::numbers::pi);
+  st.slip_angle_rad = out.slip_angle_rad;
+  st.slip_ratio = out.slip_ratio;
+  st.f_long_n = out.f_long_n;
+  st.f_lat_n = out.f_lat_n;
+  st.rolling_n = std::fabs(rolling);
+  st.surface = surface_id;
+  st.contact_point = point;
+  st.contact_normal = normal;
+}
+
+void SingleTrackBody::pre_step(double dt) {
+  const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
+  const btVector3 fwd = basis.getColumn(0), left = basis.getColumn(1);
+  const btVector3 v = frame_->getLinearVelocity();
+  const btVector3 omega = frame_->getAngularVelocity();
+  const BodyState pose = state();
+  const double speed = double(v.length());
+  const double horizontal_speed = std::hypot(double(v.x()), double(v.y()));
+  state_.yaw_rate_rad_s = omega.z();
+
+  // Rider input -> gradual leaning (seed 001 sec. 3.4) -> steering law (seed 000 eq. 3).
+  state_.lean_target_rad = lean_filter_.update(controls_.lean_deg * kDeg, dt);
+  const double yaw_slip =
+      horizontal_speed > kYawSlipMinSpeedMps
+          ? wrap_angle(pose.heading_rad - std::atan2(double(v.y()), double(v.x())))
+          : 0.0;
+  state_.steer_rad =
+      handlebar_angle(params_.steering, pose.roll_rad, state_.lean_target_rad, yaw_slip, speed);
+  const double zeta = ground_steer_angle(state_.steer_rad, params_.caster_rad());
+  // Bars to the right turn the front wheel's heading clockwise about the frame's up axis.
+  const btVector3 front_heading = fwd * btScalar(std::cos(zeta)) - left * btScalar(std::sin(zeta));
+
+  // Rider's weight forward/back: the mount's rest point moves along the frame.
+  rider_mount_->setEquilibriumPoint(0, btScalar(controls_.rider_lean * params_.rider.lean_shift_m));
+
+  // Wheels: casts, suspension, tyres.
+  update_wheel(rear_, fwd, controls_.brake_rear * params_.rear.max_brake_torque_nm, dt);
+  update_wheel(front_, front_heading, controls_.brake_front * params_.front.max_brake_torque_nm,
+               dt);
+
+  // Thrust (seed 000 sec. 4.2, seed 001 sec. 2.6.1): F = P CB / v on the frame at the thrust
+  // point, capped by what the rear tyre can transmit.
+  const double power =
+      controls_.power_override ? controls_.power_w : controls_.throttle * params_.drive.max_power_w;
+  double thrust = 0.0;
+  if (state_.rear.contact && power > 0) {
+    const double v_floor = std::max(speed, params_.drive.min_speed_mps);
+    const double mu = SurfaceTable::standard().by_id(state_.rear.surface).mu;
+    thrust =
+        std::min(power * params_.drive.drivetrain_efficiency / v_floor, mu * state_.rear.load_n);
+    btVector3 dir = fwd - state_.rear.contact_normal * fwd.dot(state_.rear.contact_normal);
+    dir.safeNormalize();
+    const btVector3 at = body_point(params_.drive.thrust_point.x, 0, params_.drive.thrust_point.z);
+    frame_->applyForce(dir * btScalar(thrust), at - frame_->getCenterOfMassPosition());
+  }
+  state_.power_w = power;
+  state_.thrust_n = thrust;
+
+  // Air drag (seed 001 sec. 2.5.4): 1/2 rho Cd S v^2 against the motion, at the centre of mass.
+  const double rho = environment_.air_density();
+  const double drag = 0.5 * rho * params_.aero.cd * params_.aero.frontal_area_m2 * speed * speed;
+  if (speed > 0)
+    frame_->applyForce(-v.normalized() * btScalar(drag),
+                       com_world() - frame_->getCenterOfMassPosition());
+  state_.drag_n = drag;
+
+  // Gyroscopic reaction of the spinning wheels (seed 000 sec. 2): tau = L x Omega on the frame,
+  // L = I omega along each axle (the front axle turned by the steer angle).
+  const btVector3 front_axle = left * btScalar(std::cos(zeta)) + fwd * btScalar(std::sin(zeta));
+  const btVector3 momentum =
+      left * btScalar(params_.rear.spin_inertia_kg_m2 * state_.rear.spin_rad_s) +
+      front_axle * btScalar(params_.front.spin_inertia_kg_m2 * state_.front.spin_rad_s);
+  frame_->applyTorque(momentum.cross(omega));
+
+  // Stabiliser (seed 000 sec. 4.3): roll towards the target roll (washed out), pitch towards
+  // the ground's pitch plus the rider's lean; yaw free.
+  // Rates from the angles themselves: the body's angular velocity also carries the constraint
+  // solver's position corrections, and a damper on those would leave a steady torque.
+  const double roll_rate = has_last_angles_ ? wrap_angle(pose.roll_rad - last_roll_rad_) / dt : 0.0;
+  const double pitch_rate = has_last_angles_ ? (pose.pitch_rad - last_pitch_rad_) / dt : 0.0;
+  last_roll_rad_ = pose.roll_rad;
+  last_pitch_rad_ = pose.pitch_rad;
+  has_last_angles_ = true;
+  const double roll_error = roll_washout_.update(state_.lean_target_rad - pose.roll_rad, speed, dt);
+  const double roll_torque = stabiliser_torque(params_.stabiliser.roll, roll_error, 0.0, roll_rate);
+  const Heightmap& hm = world_.track().heightmap;
+  const btVector3 rear_ground = body_point(0, 0, 0);
+  const btVector3 front_ground = body_point(params_.steering.wheelbase_m, 0, 0);
+  const double run = std::hypot(double(front_ground.x() - rear_ground.x()),
+                                double(front_ground.y() - rear_ground.y()));
+  const double ground_pitch = std::atan2(
+      hm.height(front_ground.x(), front_ground.y()) - hm.height(rear_ground.x(), rear_ground.y()),
+      std::max(run, 1e-6));
+  const double pitch_target =
+      ground_pitch - controls_.rider_lean * params_.stabiliser.rider_lean_pitch_deg * kDeg;
+  const double pitch_torque =
+      stabiliser_torque(params_.stabiliser.pitch, pitch_target, pose.pitch_rad, pitch_rate);
+  frame_->applyTorque(fwd * btScalar(roll_torque) - left * btScalar(pitch_torque));
+  state_.stabiliser_roll_nm = roll_torque;
+  state_.stabiliser_pitch_nm = pitch_torque;
+
+  // Pitch-over: the rear wheel off the ground and the nose down past the threshold.
+  if (!state_.over_the_bars && !state_.rear.contact &&
+      pose.pitch_rad < -params_.crash.pitch_over_deg * kDeg) {
+    state_.over_the_bars = true;
+    pending_events_.push_back("over_the_bars");
+  }
+}
+
+BodyState SingleTrackBody::state() const {
+  BodyState s;
+  const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
+  const btVector3 fwd = basis.getColumn(0), up = basis.getColumn(2);
+  const btVector3 origin = body_point(0, 0, 0);
+  const btVector3 v = frame_->getLinearVelocity();
+  s.position = {origin.x(), origin.y(), origin.z()};
+  s.velocity = {v.x(), v.y(), v.z()};
+  s.heading_rad = std::atan2(double(fwd.y()), double(fwd.x()));
+  s.pitch_rad = std::asin(std::clamp(double(fwd.z()), -1.0, 1.0));
+  // Roll: the frame's up axis from the vertical plane through its forward axis, + = right.
+  btVector3 left_h = btVector3(0, 0, 1).cross(fwd);
+  if (left_h.length2() > 1e-12) {
+    left_h.normalize();
+    const btVector3 vertical = fwd.cross(left_h);
+    s.roll_rad = std::atan2(-double(up.dot(left_h)), double(up.dot(vertical)));
+  }
+  s.ground_contact = state_.front.contact || state_.rear.contact;
+  return s;
+}
+
+std::vector<std::string> SingleTrackBody::take_events() {
+  std::vector<std::string> out;
+  out.swap(pending_events_);
+  return out;
+}
+
+void SingleTrackBody::effective_params(ParamList& out) const {
+  params_.list(out);
+  const Surface& s = SurfaceTable::standard().by_id(state_.rear.surface);
+  out["mu"] = s.mu;
+  out["crr"] = s.crr;
+}
+
+void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
+                                        std::vector<std::string>& text) const {
+  for (const char* c : {"steer_deg",
+                        "lean_target_deg",
+                        "yaw_rate_dps",
+                        "turn_radius_m",
+                        "power_w",
+                        "thrust_n",
+                        "drag_n",
+                        "rolling_n",
+                        "front_load_n",
+                        "rear_load_n",
+                        "front_slip_angle_deg",
+                        "rear_slip_angle_deg",
+                        "front_slip_ratio",
+                        "rear_slip_ratio",
+                        "front_contact",
+                        "rear_contact",
+                        "front_spin_rad_s",
+                        "rear_spin_rad_s",
+                        "front_compression_m",
+                        "rear_compression_m",
+                        "stabiliser_roll_nm",
+                        "stabiliser_pitch_nm"})
+    numeric.emplace_back(c);
+  text.emplace_back("surface");
+}
+
+void SingleTrackBody::telemetry_values(std::vector<double>& v,
+                                       std::vector<std::string>& text) const {
+  const double speed = double(frame_->getLinearVelocity().length());
+  const double yaw = state_.yaw_rate_rad_s;
+  const double radius =
+      std::fabs(yaw) > 1e-9 ? speed / std::fabs(yaw) : std::numeric_limits<double>::infinity();
+  const VehicleState& s = state_;
+  v.insert(v.end(), {s.steer_rad / kDeg,
+                     s.lean_target_rad / kDeg,
+                     yaw / kDeg,
+                     radius,
+                     s.power_w,
+                     s.thrust_n,
+                     s.drag_n,
+                     s.front.rolling_n + s.rear.rolling_n,
+                     s.front.load_n,
+                     s.rear.load_n,
+                     s.front.slip_angle_rad / kDeg,
+                     s.rear.slip_angle_rad / kDeg,
+                     s.front.slip_ratio,
+                     s.rear.slip_ratio,
+                     s.front.contact ? 1.0 : 0.0,
+                     s.rear.contact ? 1.0 : 0.0,
+                     s.front.spin_rad_s,
+                     s.rear.spin_rad_s,
+                     s.front.compression_m,
+                     s.rear.compression_m,
+                     s.stabiliser_roll_nm,
+                     s.stabiliser_pitch_nm});
+  text.push_back(
+      SurfaceTable::standard().by_id(s.rear.contact ? s.rear.surface : s.front.surface).name);
+}
+
+}  // namespace singletrack

@@ -1,0 +1,105 @@
+// The single-track vehicle: a frame rigid body (mass and inertia from parameters, seed 000 sec.
+// 3.2), a rider body on a spring-damper mount (seed 000 sec. 4.4), and two in-line raycast
+// wheels of our own, run inside Bullet's step. Every motion comes from forces: suspension and
+// tyre forces at the contacts, thrust at the thrust point, drag, gyroscopic torque and the
+// stabiliser's bounded torques.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "singletrack/body.hpp"
+#include "singletrack/environment.hpp"
+#include "singletrack/world.hpp"
+#include "vehicle/lean_filter.hpp"
+#include "vehicle/stabiliser.hpp"
+#include "vehicle/vehicle_params.hpp"
+
+class btGeneric6DofSpring2Constraint;
+
+namespace singletrack {
+
+// Mutable state of one wheel (its constant description is WheelParams).
+struct WheelState {
+  bool contact = false;
+  double suspension_m = 0;    // spring length, mount to hub
+  double compression_m = 0;   // from full extension
+  double load_n = 0;          // normal load
+  double spin_rad_s = 0;      // + = rolling forward
+  double spin_angle_rad = 0;  // for animation
+  double slip_angle_rad = 0;
+  double slip_ratio = 0;
+  double f_long_n = 0, f_lat_n = 0;
+  double rolling_n = 0;  // rolling-resistance force magnitude
+  std::uint8_t surface = 0;
+  btVector3 contact_point{0, 0, 0};
+  btVector3 contact_normal{0, 0, 1};
+};
+
+// Everything about the vehicle that changes, for telemetry, rendering and replays.
+struct VehicleState {
+  double lean_target_rad = 0;  // the filtered target roll
+  double steer_rad = 0;        // handlebar angle, + = right
+  double power_w = 0, thrust_n = 0, drag_n = 0;
+  double stabiliser_roll_nm = 0, stabiliser_pitch_nm = 0;
+  double yaw_rate_rad_s = 0;
+  WheelState front, rear;
+  bool over_the_bars = false;
+};
+
+class SingleTrackBody : public Body {
+ public:
+  SingleTrackBody(const VehicleParams& params, World& world, const Environment& environment,
+                  const StartState& start);
+  ~SingleTrackBody() override;
+
+  std::string kind() const override { return "single_track"; }
+  void before_step(const Controls& controls, double) override { controls_ = controls; }
+  void after_step(double) override {}
+  BodyState state() const override;
+  void effective_params(ParamList& out) const override;
+  void telemetry_columns(std::vector<std::string>& numeric,
+                         std::vector<std::string>& text) const override;
+  void telemetry_values(std::vector<double>& numeric,
+                        std::vector<std::string>& text) const override;
+  std::vector<std::string> take_events() override;
+
+  const VehicleParams& params() const { return params_; }
+  const VehicleState& vehicle_state() const { return state_; }
+  const btRigidBody& frame() const { return *frame_; }
+  const btRigidBody& rider() const { return *rider_; }
+
+ private:
+  struct Wheel;
+  void pre_step(double dt);
+  void update_wheel(Wheel& w, const btVector3& heading_on_ground_dir, double brake, double dt);
+  btVector3 body_point(double x, double y, double z) const;  // body frame (rest origin) -> world
+  btVector3 com_world() const;
+
+  VehicleParams params_;
+  World& world_;
+  Environment environment_;
+  Controls controls_;
+  LeanFilter lean_filter_;
+  RollWashout roll_washout_;
+  VehicleState state_;
+  std::vector<std::string> pending_events_;
+  int pre_step_id_ = -1;
+  double last_roll_rad_ = 0, last_pitch_rad_ = 0;  // for the stabiliser's rates
+  bool has_last_angles_ = false;
+
+  std::unique_ptr<btBoxShape> frame_shape_, rider_shape_;
+  std::unique_ptr<btDefaultMotionState> frame_motion_, rider_motion_;
+  std::unique_ptr<btRigidBody> frame_, rider_;
+  std::unique_ptr<btGeneric6DofSpring2Constraint> rider_mount_;
+  btVector3 rider_rest_in_frame_;  // rider COM at rest, frame-COM coordinates
+  struct Wheel {
+    const WheelParams* params;
+    WheelState* state;
+    btVector3 mount;  // body frame (rest origin) coordinates of the suspension mount
+  };
+  Wheel front_{}, rear_{};
+};
+
+}  // namespace singletrack

@@ -1,0 +1,53 @@
+#include "vehicle/tyre.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace singletrack {
+
+TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
+  TyreOutput out;
+  const double n = std::max(in.load_n, 0.0);
+  const double v_ref = std::max(std::fabs(in.v_long_mps), p.slip_min_speed_mps);
+  out.slip_angle_rad = std::atan2(in.v_lat_mps, v_ref);
+  const double f_lat = -p.cornering_stiffness_per_rad * n * out.slip_angle_rad;
+
+  // Implicit spin: I (w' - w) / dt = -F(w') R - T_b sign(w), F(w') = K (w' R - v) / v_ref.
+  const double r = in.radius_m;
+  const double k = p.longitudinal_stiffness * n / v_ref;  // N per (m/s) of slip velocity
+  const double inertia = in.spin_inertia;
+  const double dt = in.dt;
+  const double spin_sign =
+      in.spin_rad_s > 0 ? 1.0 : (in.spin_rad_s < 0 ? -1.0 : (in.v_long_mps >= 0 ? 1.0 : -1.0));
+  double brake = in.brake_torque_nm * spin_sign;
+  double w =
+      (inertia / dt * in.spin_rad_s + k * r * in.v_long_mps - brake) / (inertia / dt + k * r * r);
+  // The brake stops the wheel, it never drives it backwards: a locked wheel stays at zero.
+  if (w * spin_sign < 0) {
+    w = 0.0;
+    brake = 0.0;
+  }
+  double f_long = k * (w * r - in.v_long_mps);
+  out.spin_rad_s = w;
+  out.slip_ratio = (w * r - in.v_long_mps) / v_ref;
+
+  // Friction circle.
+  const double limit = in.mu * n;
+  const double total = std::hypot(f_long, f_lat);
+  double f_lat_out = f_lat;
+  if (total > limit && total > 0) {
+    const double s = limit / total;
+    f_long *= s;
+    f_lat_out *= s;
+    // The wheel turns as the saturated force and the brake let it.
+    const double w_sat =
+        in.spin_rad_s + dt * (-f_long * r - in.brake_torque_nm * spin_sign) / inertia;
+    out.spin_rad_s = (w_sat * spin_sign < 0) ? 0.0 : w_sat;
+    out.slip_ratio = (out.spin_rad_s * r - in.v_long_mps) / v_ref;
+  }
+  out.f_long_n = f_long;
+  out.f_lat_n = f_lat_out;
+  return out;
+}
+
+}  // namespace singletrack

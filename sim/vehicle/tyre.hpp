@@ -1,0 +1,36 @@
+// Tyre forces at a contact from slip, bounded by the friction circle mu N.
+//
+// Lateral: F_lat = -C_alpha N alpha, alpha = atan(v_lat / max(|v_long|, v_min)) the slip angle.
+// Longitudinal: F_long = C_kappa N kappa, kappa = (omega R - v_long) / max(|v_long|, v_min) the
+// slip ratio. The wheel's spin is integrated implicitly with the brake torque in the same step
+// (a wheel's inertia is tiny against the tyre's stiffness: an explicit step would ring).
+// If |(F_long, F_lat)| exceeds mu N both are scaled onto the circle.
+#pragma once
+
+#include "vehicle/vehicle_params.hpp"
+
+namespace singletrack {
+
+struct TyreInput {
+  double load_n = 0;           // normal load N
+  double mu = 0;               // surface friction coefficient
+  double v_long_mps = 0;       // contact velocity along the wheel's heading on the ground
+  double v_lat_mps = 0;        // contact velocity across it (+ = left)
+  double spin_rad_s = 0;       // wheel spin at the start of the step (+ = rolling forward)
+  double brake_torque_nm = 0;  // available brake torque (>= 0), opposes spin
+  double radius_m = 0;
+  double spin_inertia = 0;
+  double dt = 0;
+};
+
+struct TyreOutput {
+  double f_long_n = 0;    // along the wheel heading (+ = forward)
+  double f_lat_n = 0;     // across (+ = left)
+  double spin_rad_s = 0;  // wheel spin at the end of the step
+  double slip_ratio = 0;
+  double slip_angle_rad = 0;  // + = contact sliding left
+};
+
+TyreOutput tyre_forces(const TyreParams& params, const TyreInput& in);
+
+}  // namespace singletrack

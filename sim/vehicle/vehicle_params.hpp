@@ -1,0 +1,116 @@
+// The constant description of a single-track vehicle (bicycle or motocross bike with its
+// rider), read and validated from content/vehicles/<name>.toml. Body coordinates: x forward,
+// y left, z up, origin at the rear tyre's ground contact with the bike upright at rest.
+#pragma once
+
+#include <string>
+
+#include "io/toml_reader.hpp"
+#include "singletrack/body.hpp"
+
+namespace singletrack {
+
+struct Vec2 {
+  double x = 0, z = 0;  // forward, up (body frame, at rest), m
+};
+
+struct WheelParams {
+  double radius_m = 0;
+  double spin_inertia_kg_m2 = 0;   // about the axle
+  double suspension_length_m = 0;  // spring length at full extension, m
+  double suspension_travel_m = 0;  // how far it can compress from full extension, m
+  double spring_n_per_m = 0;
+  double damping_n_s_per_m = 0;
+  double max_brake_torque_nm = 0;  // at brake input 1
+};
+
+struct TyreParams {
+  double cornering_stiffness_per_rad = 0;  // lateral force per unit load per radian of slip angle
+  double longitudinal_stiffness = 0;       // longitudinal force per unit load per unit slip ratio
+  double slip_min_speed_mps = 0;           // below this the slip denominators are floored
+};
+
+struct SteeringParams {
+  double wheelbase_m = 0;
+  double head_angle_deg = 0;  // steering axis from the horizontal (seed 001 table 2.1)
+  double trail_m = 0;
+  double steer_lock_deg = 0;
+  double cs = 0, cn = 0, cy = 0;  // seed 000 eq. 3 gains, m/s
+  double min_speed_mps = 0;       // speed floor in eq. 3 (it divides by v)
+};
+
+struct LeanFilterParams {
+  double max_accel_dps2 = 0;   // seed 001 sec. 3.4: 150 deg/s^2
+  double max_rate_dps = 0;     // 50 deg/s
+  double stop_window_deg = 0;  // 5 deg
+};
+
+struct StabiliserAxis {
+  bool enabled = true;
+  double spring_nm_per_rad = 0;
+  double damping_nm_s_per_rad = 0;
+  double max_torque_nm = 0;
+};
+
+struct StabiliserParams {
+  StabiliserAxis roll, pitch;
+  double rider_lean_pitch_deg = 0;  // pitch target offset at rider_lean = +1 (nose down)
+  double roll_washout_m = 0;        // travel over which a standing roll error is forgotten
+};
+
+struct BodyPart {
+  double mass_kg = 0;
+  Vec2 com;             // at rest
+  Vec3d inertia_kg_m2;  // principal moments about its COM, body axes
+  Vec3d half_size_m;    // collision box half sizes
+};
+
+struct RiderParams {
+  BodyPart body;
+  Vec3d spring_n_per_m;  // linear spring of the rider's mount, per body axis
+  Vec3d damping_n_s_per_m;
+  Vec3d travel_m;           // +- limit of the mount along each axis
+  double lean_shift_m = 0;  // rider_lean +1 moves the rest position this far forward
+};
+
+struct DriveParams {
+  double max_power_w = 0;            // throttle 1 (until the rider/engine model)
+  double drivetrain_efficiency = 0;  // CB, seed 001 sec. 2.5.1
+  Vec2 thrust_point;                 // where the propulsion force acts, body frame at rest
+  double min_speed_mps = 0;          // floor of v in F = P CB / v
+};
+
+struct AeroParams {
+  double cd = 0;  // seed 001 table 2.4
+  double frontal_area_m2 = 0;
+};
+
+struct CrashParams {
+  double pitch_over_deg = 0;  // nose-down pitch with the rear wheel airborne: over the bars
+};
+
+struct VehicleParams {
+  std::string name;
+  BodyPart frame;
+  RiderParams rider;
+  WheelParams front, rear;
+  TyreParams tyre;
+  SteeringParams steering;
+  LeanFilterParams lean_filter;
+  StabiliserParams stabiliser;
+  DriveParams drive;
+  AeroParams aero;
+  CrashParams crash;
+
+  static VehicleParams read(const io::TableReader& root);
+
+  double total_mass_kg() const { return frame.mass_kg + rider.body.mass_kg; }
+  // Combined centre of mass at rest (body frame).
+  Vec2 com() const;
+  // Caster angle lambda (steering axis from the vertical): the complement of the head angle.
+  double caster_rad() const;
+  // Adds every effective parameter to the summary list.
+  void list(ParamList& out) const;
+};
+
+}  // namespace singletrack

@@ -1,0 +1,260 @@
+// The single-track vehicle against the laws it claims (seed 000 secs. 2-4, seed 001 ch. 2):
+// it stays up, leans into turns whose radius is the force balance r = v^2 / (g tan phi),
+// countersteers by itself, and settles at the speed where power balances the resistances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "singletrack/error.hpp"
+#include "test_support.hpp"
+
+namespace singletrack {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string scenario(const std::string& vehicle, const std::string& track, double duration,
+                     double speed, const std::string& inputs = "", double heading = 0.0,
+                     double start_x = 0.0) {
+  return "track = \"" + track + "\"\nvehicle = \"" + vehicle +
+         "\"\nduration_s = " + std::to_string(duration) +
+         "\noutput_hz = 20\n[start]\nspeed_mps = " + std::to_string(speed) +
+         "\nheading_deg = " + std::to_string(heading) + "\nx = " + std::to_string(start_x) + "\n" +
+         inputs;
+}
+
+// Long straight runs: an 8 km plane (exact at any cell size), starting near its -x edge.
+const std::string kLongFlat = "flat:size_m=8000,cell_m=4";
+constexpr double kLongStartX = -3900.0;
+
+// --- Settling ---------------------------------------------------------------------------------
+
+class Settling : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+
+TEST_P(Settling, StaysUprightWithinItsSuspensionTravelFor60s) {
+  const auto& [vehicle, speed] = GetParam();
+  const test::Run run = test::run_text(scenario(vehicle, "flat", 60.0, speed));
+  const auto roll = run.telemetry.column("roll_deg");
+  const auto heading = run.telemetry.column("heading_deg");
+  const auto front = run.telemetry.column("front_compression_m");
+  const auto rear = run.telemetry.column("rear_compression_m");
+  const auto front_contact = run.telemetry.column("front_contact");
+  const auto rear_contact = run.telemetry.column("rear_contact");
+  for (std::size_t i = 1; i < roll.size(); ++i) {
+    ASSERT_LT(std::fabs(roll[i]), 2.0) << "fell over at row " << i;
+    ASSERT_LT(std::fabs(heading[i]), 2.0) << "heading drift at row " << i;
+    ASSERT_EQ(front_contact[i], 1.0);
+    ASSERT_EQ(rear_contact[i], 1.0);
+    // Sagged under the static load, never bottomed out.
+    ASSERT_GT(front[i], 0.0);
+    ASSERT_GT(rear[i], 0.0);
+    ASSERT_LT(front[i], run.summary.params.at("front_travel_m"));
+    ASSERT_LT(rear[i], run.summary.params.at("rear_travel_m"));
+  }
+  EXPECT_TRUE(run.summary.events.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, Settling,
+                         ::testing::Combine(::testing::Values("bicycle", "motocross"),
+                                            ::testing::Values(0.0, 5.0, 10.0, 15.0)));
+
+// Power that holds speed v on the flat: P CB = v (m g Crr + 1/2 rho Cd S v^2).
+double holding_power(const std::string& vehicle, double v) {
+  const test::Run probe = test::run_text(scenario(vehicle, "flat", 0.1, 0.0));
+  const auto& p = probe.summary.params;
+  return v *
+         (p.at("mass_total_kg") * p.at("g") * p.at("crr") +
+          0.5 * p.at("air_density") * p.at("cd") * p.at("frontal_area_m2") * v * v) /
+         p.at("drivetrain_efficiency");
+}
+
+// --- Steady turn --------------------------------------------------------------------------------
+
+class SteadyTurn : public ::testing::TestWithParam<std::tuple<std::string, double, double>> {};
+
+// Holding a target lean phi at speed v, the path's radius is r = v^2 / (g tan phi) (seed 001 sec.
+// 2.3.2) and the roll equals the target.
+TEST_P(SteadyTurn, RadiusFollowsTheLeanLaw) {
+  const auto& [vehicle, speed, lean] = GetParam();
+  // Power for the straight-line resistances keeps the speed roughly steady; the law is checked
+  // at the speed of each instant.
+  const test::Run run = test::run_text(
+      scenario(vehicle, "flat", 14.0, speed,
+               "[[input]]\nt = 0.0\npower_w = " + std::to_string(holding_power(vehicle, speed)) +
+                   "\n[[input]]\nt = 1.0\nlean_deg = " + std::to_string(lean) + "\n"));
+  const double g = run.summary.params.at("g");
+  const auto t = run.telemetry.column("t");
+  const auto v = run.telemetry.column("speed_mps");
+  const auto roll = run.telemetry.column("roll_deg");
+  const auto radius = run.telemetry.column("turn_radius_m");
+  const auto yaw = run.telemetry.column("yaw_rate_dps");
+  int checked = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 8.0) continue;
+    const double phi = std::fabs(roll[i]) * kDeg;
+    const double law = v[i] * v[i] / (g * std::tan(phi));
+    EXPECT_NEAR(radius[i], law, 0.05 * law)
+        << vehicle << " v=" << speed << " lean=" << lean << " t=" << t[i];
+    EXPECT_NEAR(roll[i], lean, 1.0) << "t=" << t[i];
+    // Leaning right turns right: clockwise, negative yaw rate.
+    EXPECT_LT(yaw[i] * lean, 0.0);
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pairs, SteadyTurn,
+                         ::testing::Values(std::make_tuple("bicycle", 6.0, 15.0),
+                                           std::make_tuple("bicycle", 9.0, 25.0),
+                                           std::make_tuple("bicycle", 12.0, -20.0),
+                                           std::make_tuple("motocross", 8.0, 20.0),
+                                           std::make_tuple("motocross", 12.0, -30.0),
+                                           std::make_tuple("motocross", 15.0, 15.0)));
+
+// --- Countersteering
+// ------------------------------------------------------------------------------
+
+class Countersteer : public ::testing::TestWithParam<std::string> {};
+
+// Seed 001 sec. 2.3.3 / seed 000 sec. 2: to turn right the bars first go left, which leans the
+// bike right; only then do they turn into the turn. Nothing in the code steers left on purpose:
+// it comes out of eq. 3 and the tyre forces.
+TEST_P(Countersteer, EnteringARightTurnTheBarsFirstGoLeft) {
+  const test::Run run = test::run_text(
+      scenario(GetParam(), "flat", 4.0, 8.0, "[[input]]\nt = 0.5\nlean_deg = 20.0\n"));
+  const auto t = run.telemetry.column("t");
+  const auto steer = run.telemetry.column("steer_deg");
+  const auto roll = run.telemetry.column("roll_deg");
+  std::size_t first = 0;
+  while (first < steer.size() && std::fabs(steer[first]) < 0.2) ++first;
+  ASSERT_LT(first, steer.size());
+  EXPECT_LT(steer[first], 0.0) << "the first steer at turn entry must be to the left";
+  double most_left = 0;
+  for (std::size_t i = first; i < steer.size() && t[i] < 1.5; ++i)
+    most_left = std::min(most_left, steer[i]);
+  EXPECT_LT(most_left, -1.0);
+  // Then the bike leans right and the bars turn right to hold the turn.
+  EXPECT_GT(roll.back(), 15.0);
+  EXPECT_GT(steer.back(), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, Countersteer, ::testing::Values("bicycle", "motocross"));
+
+// --- Terminal speed
+// -------------------------------------------------------------------------------
+
+// The speed where P CB = v (m g Crr + 1/2 rho Cd S v^2), by bisection.
+double terminal_speed(double power, double cb, double m, double g, double crr, double rho,
+                      double cd, double s) {
+  double lo = 0.0, hi = 200.0;
+  for (int i = 0; i < 200; ++i) {
+    const double v = 0.5 * (lo + hi);
+    (v * (m * g * crr + 0.5 * rho * cd * s * v * v) < power * cb ? lo : hi) = v;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double final_speed(const test::Run& run) {
+  return run.telemetry.column("speed_mps").back();
+}
+
+class TerminalSpeed : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+
+TEST_P(TerminalSpeed, PowerBalancesRollingAndDrag) {
+  const auto& [vehicle, power] = GetParam();
+  const test::Run probe = test::run_text(scenario(vehicle, "flat", 0.1, 0.0));
+  const auto& p = probe.summary.params;
+  const double expected =
+      terminal_speed(power, p.at("drivetrain_efficiency"), p.at("mass_total_kg"), p.at("g"),
+                     p.at("crr"), p.at("air_density"), p.at("cd"), p.at("frontal_area_m2"));
+  // Start 10 % slow; the approach is exponential with a time constant of some 20 s.
+  const test::Run run = test::run_text(
+      scenario(vehicle, kLongFlat, 150.0, 0.9 * expected,
+               "[[input]]\nt = 0.0\npower_w = " + std::to_string(power) + "\n", 0.0, kLongStartX));
+  EXPECT_NEAR(final_speed(run), expected, 0.02 * expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Powers, TerminalSpeed,
+                         ::testing::Values(std::make_tuple("bicycle", 150.0),
+                                           std::make_tuple("bicycle", 400.0),
+                                           std::make_tuple("motocross", 5000.0)));
+
+TEST(TerminalSpeed, CoastingDownAnInclineSettlesWhereGravityBalancesDragAndRolling) {
+  const double grade = 0.06;
+  const test::Run probe = test::run_text(scenario("bicycle", "flat", 0.1, 0.0));
+  const auto& p = probe.summary.params;
+  const double alpha = std::atan(grade);
+  const double m = p.at("mass_total_kg"), g = p.at("g");
+  // m g sin(alpha) = m g cos(alpha) Crr + 1/2 rho Cd S v^2
+  const double expected =
+      std::sqrt((m * g * std::sin(alpha) - m * g * std::cos(alpha) * p.at("crr")) /
+                (0.5 * p.at("air_density") * p.at("cd") * p.at("frontal_area_m2")));
+  const test::Run run =
+      test::run_text(scenario("bicycle", "incline:grade_pct=6,size_m=8000,cell_m=4", 120.0,
+                              0.9 * expected, "", 180.0, 3900.0));
+  EXPECT_NEAR(final_speed(run), expected, 0.02 * expected);
+}
+
+TEST(TerminalSpeed, AtAltitudeTheThinnerAirMakesItFasterByTheDensityRatio) {
+  const double power = 300.0;
+  auto run_at = [&](double altitude) {
+    return test::run_text(scenario("bicycle", kLongFlat, 150.0, 10.0,
+                                   "[environment]\naltitude_m = " + std::to_string(altitude) +
+                                       "\n[[input]]\nt = 0.0\npower_w = " + std::to_string(power) +
+                                       "\n",
+                                   0.0, kLongStartX));
+  };
+  const test::Run low = run_at(0.0), high = run_at(2000.0);
+  const auto& pl = low.summary.params;
+  const auto& ph = high.summary.params;
+  EXPECT_LT(ph.at("air_density"), pl.at("air_density") * 0.82);
+  auto expect = [&](const ParamList& p) {
+    return terminal_speed(power, p.at("drivetrain_efficiency"), p.at("mass_total_kg"), p.at("g"),
+                          p.at("crr"), p.at("air_density"), p.at("cd"), p.at("frontal_area_m2"));
+  };
+  const double predicted_ratio = expect(ph) / expect(pl);
+  EXPECT_GT(predicted_ratio, 1.05);
+  EXPECT_NEAR(final_speed(high) / final_speed(low), predicted_ratio, 0.01 * predicted_ratio);
+}
+
+// --- Parameters
+// -----------------------------------------------------------------------------------
+
+TEST(VehicleParams, SummaryListsTheEffectiveParameters) {
+  const test::Run run =
+      test::run_text(scenario("bicycle", "flat", 0.1, 0.0, "[params]\n\"rider.mass_kg\" = 80.0\n"));
+  const auto& p = run.summary.params;
+  for (const char* key :
+       {"mass_total_kg", "crr", "cd", "frontal_area_m2", "air_density", "drivetrain_efficiency",
+        "wheelbase_m", "com_height_m", "com_to_front_contact_m", "com_to_rear_contact_m",
+        "thrust_point_height_m", "max_power_w", "cs", "cn", "cy"})
+    EXPECT_TRUE(p.count(key)) << key;
+  EXPECT_DOUBLE_EQ(p.at("mass_total_kg"), 89.0);
+  EXPECT_NEAR(p.at("com_to_front_contact_m") + p.at("com_to_rear_contact_m"), p.at("wheelbase_m"),
+              1e-12);
+  // Seed 001 sec. 2.1: head angle 72-75 deg, trail 35-75 mm.
+  EXPECT_GE(p.at("head_angle_deg"), 72.0);
+  EXPECT_LE(p.at("head_angle_deg"), 75.0);
+  EXPECT_GE(p.at("trail_m"), 0.035);
+  EXPECT_LE(p.at("trail_m"), 0.075);
+  EXPECT_NEAR(p.at("drivetrain_efficiency"), 0.96, 1e-12);
+}
+
+TEST(VehicleParams, BadValuesAreErrorsNamingTheKey) {
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"params.frame.mass_kg=-1", "frame.mass_kg"},
+           {"params.steering.head_angle_deg=20", "steering.head_angle_deg"},
+           {"params.rear_wheel.spring_n_per_m=100", "rear_wheel.spring_n_per_m"},
+           {"params.tyre.grip=2", "params.tyre.grip"}}) {
+    try {
+      test::run_text(scenario("bicycle", "flat", 0.1, 0.0), {set});
+      ADD_FAILURE() << set << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.key().find(key), std::string::npos) << set << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace singletrack
