@@ -31,3 +31,10 @@ singletrack_test(cli_tests
   cli/make_hills_test.cpp
   cli/singletrack_run_test.cpp)
 add_dependencies(cli_tests singletrack-run make_hills)
+
+# Benchmarks: built with the tests, run by hand (docs/PERFORMANCE.md), never a ctest.
+if(SINGLETRACK_BUILD_BENCHMARKS)
+  add_executable(vehicle_bench bench/vehicle_bench.cpp)
+  target_link_libraries(vehicle_bench PRIVATE singletrack::sim benchmark::benchmark)
+  singletrack_warnings(vehicle_bench)
+endif()

@@ -1,0 +1,86 @@
+// Cost of one vehicle step against bare Bullet baselines on the same heightfield (issue
+// "Single-track vehicle", performance): the full bicycle step, a box resting on the terrain,
+// and a body held up by two raycast springs without touching it.
+//
+//   build/vehicle_bench --benchmark_min_time=2
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "singletrack/procedural.hpp"
+#include "singletrack/scenario.hpp"
+#include "singletrack/simulation.hpp"
+#include "singletrack/world.hpp"
+
+namespace singletrack {
+namespace {
+
+// 1025 x 1025 samples at 0.25 m: the size of a baked content track.
+const char* kTrack = "flat:size_m=256,cell_m=0.25";
+constexpr double kDt = 1.0 / 240;
+
+void BM_BicycleStep(benchmark::State& state) {
+  const Scenario s = parse_scenario_text(std::string("track = \"") + kTrack +
+                                             "\"\nvehicle = \"bicycle\"\nduration_s = 86400.0\n"
+                                             "[start]\nx = -100.0\nspeed_mps = 8.0\n[[input]]\nt = 0.0\n"
+                                             "power_w = 250.0\nlean_deg = 10.0\n",
+                                         "bench");
+  Simulation sim(s);
+  for (int i = 0; i < 240; ++i) sim.step();  // settled into the turn
+  for (auto _ : state) sim.step();
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BicycleStep);
+
+void BM_BareBulletBoxResting(benchmark::State& state) {
+  auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
+  World world(track, WorldSettings{});
+  btBoxShape shape(btVector3(0.5f, 0.25f, 0.25f));
+  btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.25f)));
+  btVector3 inertia;
+  shape.calculateLocalInertia(10.0f, inertia);
+  btRigidBody body(btRigidBody::btRigidBodyConstructionInfo(10.0f, &motion, &shape, inertia));
+  body.setActivationState(DISABLE_DEACTIVATION);
+  world.dynamics().addRigidBody(&body);
+  for (int i = 0; i < 240; ++i) world.step(kDt);
+  for (auto _ : state) world.step(kDt);
+  world.dynamics().removeRigidBody(&body);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BareBulletBoxResting);
+
+// What a raycast-wheeled body can approach: two ray casts and two spring forces per step, no
+// terrain contact for Bullet to solve.
+void BM_BareBulletTwoRayHover(benchmark::State& state) {
+  auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
+  World world(track, WorldSettings{});
+  btBoxShape shape(btVector3(0.5f, 0.1f, 0.1f));
+  btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.6f)));
+  btVector3 inertia;
+  shape.calculateLocalInertia(10.0f, inertia);
+  btRigidBody body(btRigidBody::btRigidBodyConstructionInfo(10.0f, &motion, &shape, inertia));
+  body.setActivationState(DISABLE_DEACTIVATION);
+  body.setDamping(0.5f, 0.5f);
+  world.dynamics().addRigidBody(&body);
+  const int id = world.add_pre_step([&](double) {
+    for (float x : {-0.5f, 0.5f}) {
+      const btVector3 mount = body.getWorldTransform() * btVector3(x, 0, 0);
+      const auto hit = world.ray_cast(mount, mount - btVector3(0, 0, 1.0f));
+      if (!hit) continue;
+      const float compression = 0.6f - (mount.z() - hit->point.z());
+      if (compression > 0)
+        body.applyForce(btVector3(0, 0, 2000.0f * compression), mount - body.getCenterOfMassPosition());
+    }
+  });
+  for (int i = 0; i < 480; ++i) world.step(kDt);
+  for (auto _ : state) world.step(kDt);
+  world.remove_pre_step(id);
+  world.dynamics().removeRigidBody(&body);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BareBulletTwoRayHover);
+
+}  // namespace
+}  // namespace singletrack
+
+BENCHMARK_MAIN();
