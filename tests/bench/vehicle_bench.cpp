@@ -20,11 +20,12 @@ const char* kTrack = "flat:size_m=256,cell_m=0.25";
 constexpr double kDt = 1.0 / 240;
 
 void BM_BicycleStep(benchmark::State& state) {
-  const Scenario s = parse_scenario_text(std::string("track = \"") + kTrack +
-                                             "\"\nvehicle = \"bicycle\"\nduration_s = 86400.0\n"
-                                             "[start]\nx = -100.0\nspeed_mps = 8.0\n[[input]]\nt = 0.0\n"
-                                             "power_w = 250.0\nlean_deg = 10.0\n",
-                                         "bench");
+  const Scenario s =
+      parse_scenario_text(std::string("track = \"") + kTrack +
+                              "\"\nvehicle = \"bicycle\"\nduration_s = 86400.0\n"
+                              "[start]\nx = -100.0\nspeed_mps = 8.0\n[[input]]\nt = 0.0\n"
+                              "power_w = 250.0\nlean_deg = 10.0\n",
+                          "bench");
   Simulation sim(s);
   for (int i = 0; i < 240; ++i) sim.step();  // settled into the turn
   for (auto _ : state) sim.step();
@@ -69,7 +70,8 @@ void BM_BareBulletTwoRayHover(benchmark::State& state) {
       if (!hit) continue;
       const float compression = 0.6f - (mount.z() - hit->point.z());
       if (compression > 0)
-        body.applyForce(btVector3(0, 0, 2000.0f * compression), mount - body.getCenterOfMassPosition());
+        body.applyForce(btVector3(0, 0, 2000.0f * compression),
+                        mount - body.getCenterOfMassPosition());
     }
   });
   for (int i = 0; i < 480; ++i) world.step(kDt);

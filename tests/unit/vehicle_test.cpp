@@ -218,6 +218,32 @@ TEST(TerminalSpeed, AtAltitudeTheThinnerAirMakesItFasterByTheDensityRatio) {
   EXPECT_NEAR(final_speed(high) / final_speed(low), predicted_ratio, 0.01 * predicted_ratio);
 }
 
+// --- Pitch-over ---------------------------------------------------------------------------------
+
+// Braking harder than the pitch-over limit a = g l_f / h (l_f the COM's distance to the front
+// contact, h its height) lifts the rear wheel and throws the rider over the bars; braking below
+// it stops the bike on both wheels.
+TEST(PitchOver, FrontBrakeBeyondTheLimitGoesOverTheBars) {
+  const test::Run hard = test::run_text(
+      scenario("bicycle", "flat", 3.0, 10.0, "[[input]]\nt = 0.5\nbrake_front = 1.0\n"));
+  const auto& p = hard.summary.params;
+  // The full front brake can out-pull the limit: its torque over the radius beats m g l_f / h.
+  const double limit_force =
+      p.at("mass_total_kg") * p.at("g") * p.at("com_to_front_contact_m") / p.at("com_height_m");
+  ASSERT_GT(p.at("front_max_brake_torque_nm") / p.at("front_radius_m"), limit_force);
+  bool over = false;
+  for (const Event& e : hard.summary.events) over = over || e.type == "over_the_bars";
+  EXPECT_TRUE(over);
+
+  const test::Run gentle = test::run_text(
+      scenario("bicycle", "flat", 6.0, 10.0, "[[input]]\nt = 0.5\nbrake_front = 0.3\n"));
+  for (const Event& e : gentle.summary.events) EXPECT_NE(e.type, "over_the_bars");
+  const auto rear_contact = gentle.telemetry.column("rear_contact");
+  for (std::size_t i = 1; i < rear_contact.size(); ++i)
+    EXPECT_EQ(rear_contact[i], 1.0) << "row " << i;  // row 0: before the first step
+  EXPECT_LT(final_speed(gentle), 0.5);
+}
+
 // --- Parameters
 // -----------------------------------------------------------------------------------
 
