@@ -27,6 +27,8 @@ constexpr double kBumpStopStiffnessFactor = 20.0;
 constexpr double kRollingFadeMps = 0.1;
 // Under this horizontal speed the velocity has no meaningful direction for eq. 3's Ay, m/s.
 constexpr double kYawSlipMinSpeedMps = 0.5;
+// Compression over which a spring's preload builds up from zero, m.
+constexpr double kPreloadRampM = 0.001;
 
 btVector3 bt(const Vec3d& v) {
   return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
@@ -61,7 +63,7 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
   const double load_rear = params_.total_mass_kg() * g * (L - com.x) / L;
   const double load_front = params_.total_mass_kg() * g * com.x / L;
   auto mount = [](const WheelParams& w, double x, double load) {
-    const double sag = load / w.spring_n_per_m;
+    const double sag = (load - w.spring_preload_n) / w.spring_n_per_m;
     return btVector3(btScalar(x), 0, btScalar(w.radius_m + w.suspension_length_m - sag));
   };
   rear_ = {&params_.rear, &state_.rear, mount(params_.rear, 0.0, load_rear)};
@@ -158,7 +160,7 @@ btVector3 SingleTrackBody::com_world() const {
 }
 
 void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, double brake_torque,
-                                   double dt) {
+                                   double extra_load_n, double dt) {
   const WheelParams& p = *w.params;
   WheelState& st = *w.state;
   const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
@@ -189,10 +191,12 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   // Suspension: spring on compression from full extension, damper on its rate, bump stop.
   const double compression = p.suspension_length_m - spring_length;
   const double rate = st.contact ? (compression - st.compression_m) / dt : 0.0;
-  double spring = p.spring_n_per_m * compression + p.damping_n_s_per_m * rate;
+  // The preload comes in over the first millimetre, so touching down is not a step in force.
+  double spring = p.spring_preload_n * std::min(1.0, compression / kPreloadRampM) +
+                  p.spring_n_per_m * compression + p.damping_n_s_per_m * rate;
   if (compression > p.suspension_travel_m)
     spring += kBumpStopStiffnessFactor * p.spring_n_per_m * (compression - p.suspension_travel_m);
-  const double load = std::max(spring, 0.0);
+  const double load = std::max(spring, 0.0) + extra_load_n;
 
   // Contact normal: the heightmap's smooth gradient on terrain, the shape's normal elsewhere.
   const btVector3 point = hit->point;
@@ -274,9 +278,15 @@ void SingleTrackBody::pre_step(double dt) {
   rider_mount_->setEquilibriumPoint(0, btScalar(controls_.rider_lean * params_.rider.lean_shift_m));
 
   // Wheels: casts, suspension, tyres.
-  update_wheel(rear_, fwd, controls_.brake_rear * params_.rear.max_brake_torque_nm, dt);
+  // Anti-squat: the swingarm and chain carry this share of the rear load transfer under thrust,
+  // F (h - h_t) / L, straight to the frame (the previous step's thrust; it lags by one step).
+  const Vec2 com = params_.com();
+  const double transfer =
+      state_.thrust_n * (com.z - params_.drive.thrust_point.z) / params_.steering.wheelbase_m;
+  update_wheel(rear_, fwd, controls_.brake_rear * params_.rear.max_brake_torque_nm,
+               state_.rear.contact ? params_.drive.anti_squat * std::max(transfer, 0.0) : 0.0, dt);
   update_wheel(front_, front_heading, controls_.brake_front * params_.front.max_brake_torque_nm,
-               dt);
+               0.0, dt);
 
   // Thrust (seed 000 sec. 4.2, seed 001 sec. 2.6.1): F = P CB / v on the frame at the thrust
   // point, capped by what the rear tyre can transmit.
@@ -333,8 +343,13 @@ void SingleTrackBody::pre_step(double dt) {
       std::max(run, 1e-6));
   const double pitch_target =
       ground_pitch - controls_.rider_lean * params_.stabiliser.rider_lean_pitch_deg * kDeg;
-  const double pitch_torque =
-      stabiliser_torque(params_.stabiliser.pitch, pitch_target, pose.pitch_rad, pitch_rate);
+  // With both wheels on the ground the ground sets the pitch, and any torque here would only
+  // shift load between the wheels (and move the wheelie and pitch-over limits): the pitch axis
+  // works once a wheel is off the ground -- in a wheelie, a stoppie, in the air.
+  const bool both_down = state_.front.contact && state_.rear.contact;
+  const double pitch_torque = both_down ? 0.0
+                                        : stabiliser_torque(params_.stabiliser.pitch, pitch_target,
+                                                            pose.pitch_rad, pitch_rate);
   frame_->applyTorque(fwd * btScalar(roll_torque) - left * btScalar(pitch_torque));
   state_.stabiliser_roll_nm = roll_torque;
   state_.stabiliser_pitch_nm = pitch_torque;

@@ -73,7 +73,8 @@ class SingleTrackBody : public Body {
  private:
   struct Wheel;
   void pre_step(double dt);
-  void update_wheel(Wheel& w, const btVector3& heading_on_ground_dir, double brake, double dt);
+  void update_wheel(Wheel& w, const btVector3& heading_on_ground_dir, double brake,
+                    double extra_load_n, double dt);
   btVector3 body_point(double x, double y, double z) const;  // body frame (rest origin) -> world
   btVector3 com_world() const;
 

@@ -8,7 +8,8 @@
 // 2.3.2 and not the stabiliser's (a steady stabiliser torque would let the bike hold any lean at
 // any radius); standing still nothing is forgotten and the spring holds the bike up.
 // Pitch is pulled towards the terrain's pitch plus the rider's lean, with a bounded torque so a
-// real pitch-over under hard braking or a wheelie under thrust can still happen.
+// real pitch-over under hard braking or a wheelie under thrust can still happen; it acts only
+// while a wheel is off the ground (on both wheels the ground sets the pitch).
 #pragma once
 
 #include "vehicle/vehicle_params.hpp"

@@ -35,6 +35,7 @@ WheelParams read_wheel(const io::TableReader& t) {
   w.suspension_length_m = t.number("suspension_length_m", {0.0, 2.0, true});
   w.suspension_travel_m = t.number("suspension_travel_m", {0.0, 1.0, true});
   w.spring_n_per_m = t.number("spring_n_per_m", {0.0, 1e8, true});
+  w.spring_preload_n = t.number("spring_preload_n", io::between(0.0, 1e6));
   w.damping_n_s_per_m = t.number("damping_n_s_per_m", io::between(0.0, 1e7));
   w.max_brake_torque_nm = t.number("max_brake_torque_nm", io::between(0.0, 1e5));
   t.finish();
@@ -115,6 +116,7 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
     p.drive.drivetrain_efficiency = t.number("drivetrain_efficiency", {0.0, 1.0, true});
     p.drive.thrust_point = vec2(t, "thrust_point_m", io::between(-5.0, 5.0));
     p.drive.min_speed_mps = t.number("min_speed_mps", {0.0, 50.0, true});
+    p.drive.anti_squat = t.number("anti_squat", io::between(0.0, 2.0));
     t.finish();
   }
   {
@@ -134,8 +136,13 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
   if (c.x <= 0 || c.x >= L)
     root.fail("frame.com_m", "the combined centre of mass must lie between the wheels");
   const double weight = p.total_mass_kg() * 9.80665;
-  const double sag_rear = weight * (L - c.x) / L / p.rear.spring_n_per_m;
-  const double sag_front = weight * c.x / L / p.front.spring_n_per_m;
+  const double load_rear = weight * (L - c.x) / L, load_front = weight * c.x / L;
+  if (p.rear.spring_preload_n >= load_rear)
+    root.fail("rear_wheel.spring_preload_n", "must be less than the static load on the wheel");
+  if (p.front.spring_preload_n >= load_front)
+    root.fail("front_wheel.spring_preload_n", "must be less than the static load on the wheel");
+  const double sag_rear = (load_rear - p.rear.spring_preload_n) / p.rear.spring_n_per_m;
+  const double sag_front = (load_front - p.front.spring_preload_n) / p.front.spring_n_per_m;
   if (sag_rear >= p.rear.suspension_travel_m)
     root.fail("rear_wheel.spring_n_per_m",
               "too soft: the static load compresses it past its travel");
@@ -168,6 +175,7 @@ void VehicleParams::list(ParamList& out) const {
   out["com_to_rear_contact_m"] = c.x;
   out["com_to_front_contact_m"] = steering.wheelbase_m - c.x;
   out["thrust_point_height_m"] = drive.thrust_point.z;
+  out["anti_squat"] = drive.anti_squat;
   out["max_power_w"] = drive.max_power_w;
   out["drivetrain_efficiency"] = drive.drivetrain_efficiency;
   out["cd"] = aero.cd;

@@ -20,6 +20,7 @@ struct WheelParams {
   double suspension_length_m = 0;  // spring length at full extension, m
   double suspension_travel_m = 0;  // how far it can compress from full extension, m
   double spring_n_per_m = 0;
+  double spring_preload_n = 0;  // spring force already at full extension, N
   double damping_n_s_per_m = 0;
   double max_brake_torque_nm = 0;  // at brake input 1
 };
@@ -78,6 +79,9 @@ struct DriveParams {
   double drivetrain_efficiency = 0;  // CB, seed 001 sec. 2.5.1
   Vec2 thrust_point;                 // where the propulsion force acts, body frame at rest
   double min_speed_mps = 0;          // floor of v in F = P CB / v
+  // Fraction of the rear load transfer under thrust that the swingarm and chain carry instead
+  // of the rear spring (100 % = no squat).
+  double anti_squat = 0;
 };
 
 struct AeroParams {

@@ -244,6 +244,41 @@ TEST(PitchOver, FrontBrakeBeyondTheLimitGoesOverTheBars) {
   EXPECT_LT(final_speed(gentle), 0.5);
 }
 
+// --- Wheelie -------------------------------------------------------------------------------------
+
+class Wheelie : public ::testing::TestWithParam<double> {};
+
+// With thrust F at height h_t the front lifts when F (h - h_t) = m g l_r: at an acceleration
+// a = F / m = g l_r / (h - h_t), from the geometry at rest (seed 000 sec. 4.2 moves the thrust
+// point to make the front rise). Power ramps up slowly; the front must stay down below that
+// acceleration and lift within 5 % of it.
+TEST_P(Wheelie, FrontLiftsAtGLrOverHMinusHt) {
+  const double thrust_height = GetParam();
+  std::string inputs =
+      "[params]\n\"drive.thrust_point_m\" = [0.0, " + std::to_string(thrust_height) + "]\n";
+  for (int i = 0; i < 160; ++i)
+    inputs += "[[input]]\nt = " + std::to_string(0.05 * i) +
+              "\npower_w = " + std::to_string(500.0 * i) + "\n";
+  std::string text = scenario("motocross", kLongFlat, 8.0, 4.0, inputs, 0.0, kLongStartX);
+  text.replace(text.find("output_hz = 20"), 14, "output_hz = 240");
+  const test::Run run = test::run_text(text);
+  const auto& p = run.summary.params;
+  const double m = p.at("mass_total_kg");
+  const double expected =
+      p.at("g") * p.at("com_to_rear_contact_m") / (p.at("com_height_m") - thrust_height);
+  const auto thrust = run.telemetry.column("thrust_n");
+  const auto front = run.telemetry.column("front_contact");
+  std::size_t lift = 1;
+  while (lift < front.size() && front[lift] == 1.0) ++lift;
+  ASSERT_LT(lift, front.size()) << "the front never lifted";
+  for (std::size_t i = 1; i < lift; ++i)
+    ASSERT_LT(thrust[i] / m, expected * 1.05) << "front still down";
+  EXPECT_NEAR(thrust[lift] / m, expected, 0.05 * expected);
+  EXPECT_GT(thrust[lift] / m, expected * 0.95) << "lifted below the limit";
+}
+
+INSTANTIATE_TEST_SUITE_P(ThrustHeights, Wheelie, ::testing::Values(0.0, 0.1));
+
 // --- Parameters
 // -----------------------------------------------------------------------------------
 
