@@ -279,6 +279,42 @@ TEST_P(Wheelie, FrontLiftsAtGLrOverHMinusHt) {
 
 INSTANTIATE_TEST_SUITE_P(ThrustHeights, Wheelie, ::testing::Values(0.0, 0.1));
 
+// --- Why the stabiliser exists (seed 000 sec. 3.3) -------------------------------------------------
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+class StabiliserOff : public ::testing::TestWithParam<std::string> {};
+
+// "It keeps on falling onto its sides": at a standstill no steering can balance a bike; a nudge
+// of the lean input and, without the roll axis, it lies down. With it, it stays up.
+TEST_P(StabiliserOff, WithoutRollItFallsOntoItsSide) {
+  const std::string nudge = "[[input]]\nt = 0.5\nlean_deg = 3.0\n[[input]]\nt = 1.0\nlean_deg = 0.0\n";
+  const test::Run on = test::run_text(scenario(GetParam(), "flat", 20.0, 0.0, nudge));
+  const test::Run off = test::run_text(
+      scenario(GetParam(), "flat", 20.0, 0.0, nudge + "[params]\n\"stabiliser.roll.enabled\" = false\n"));
+  EXPECT_LT(max_abs(on.telemetry.column("roll_deg")), 2.0);
+  EXPECT_GT(max_abs(off.telemetry.column("roll_deg")), 60.0);
+}
+
+// "It keeps on flipping while accelerating": full throttle from walking pace lifts the front;
+// without the pitch axis nothing stops the wheelie and the bike goes over backwards.
+// (The motocross: the bicycle's 400 W cannot lift its front.)
+TEST(StabiliserPitchOff, FullThrottleFlipsTheMotocross) {
+  const std::string full = "[[input]]\nt = 0.2\nthrottle = 1.0\n";
+  const std::string vehicle = "motocross";
+  const test::Run on = test::run_text(scenario(vehicle, kLongFlat, 3.0, 3.0, full, 0.0, kLongStartX));
+  const test::Run off = test::run_text(scenario(
+      vehicle, kLongFlat, 3.0, 3.0, full + "[params]\n\"stabiliser.pitch.enabled\" = false\n", 0.0, kLongStartX));
+  EXPECT_LT(max_abs(on.telemetry.column("pitch_deg")), 15.0);
+  EXPECT_GT(max_abs(off.telemetry.column("pitch_deg")), 60.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, StabiliserOff, ::testing::Values("bicycle", "motocross"));
+
 // --- Parameters
 // -----------------------------------------------------------------------------------
 
