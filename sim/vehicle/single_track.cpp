@@ -419,7 +419,13 @@ void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
                         "front_compression_m",
                         "rear_compression_m",
                         "stabiliser_roll_nm",
-                        "stabiliser_pitch_nm"})
+                        "stabiliser_pitch_nm",
+                        "com_x",
+                        "com_y",
+                        "com_z",
+                        "com_vx",
+                        "com_vy",
+                        "com_vz"})
     numeric.emplace_back(c);
   text.emplace_back("surface");
 }
@@ -453,6 +459,12 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
                      s.rear.compression_m,
                      s.stabiliser_roll_nm,
                      s.stabiliser_pitch_nm});
+  // The whole vehicle's centre of mass (frame and rider) and its velocity.
+  const btScalar mf = btScalar(params_.frame.mass_kg), mr = btScalar(params_.rider.body.mass_kg);
+  const btVector3 c = com_world();
+  const btVector3 cv =
+      (frame_->getLinearVelocity() * mf + rider_->getLinearVelocity() * mr) / (mf + mr);
+  v.insert(v.end(), {c.x(), c.y(), c.z(), cv.x(), cv.y(), cv.z()});
   text.push_back(
       SurfaceTable::standard().by_id(s.rear.contact ? s.rear.surface : s.front.surface).name);
 }

@@ -279,7 +279,74 @@ TEST_P(Wheelie, FrontLiftsAtGLrOverHMinusHt) {
 
 INSTANTIATE_TEST_SUITE_P(ThrustHeights, Wheelie, ::testing::Values(0.0, 0.1));
 
-// --- Why the stabiliser exists (seed 000 sec. 3.3) -------------------------------------------------
+// --- Jumps
+// ------------------------------------------------------------------------------------------
+
+const Event* first_event(const RunSummary& s, const std::string& type, double after = -1.0) {
+  for (const Event& e : s.events)
+    if (e.type == type && e.t > after) return &e;
+  return nullptr;
+}
+
+std::size_t row_at(const std::vector<double>& t, double time) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (std::fabs(t[i] - time) < std::fabs(t[best] - time)) best = i;
+  return best;
+}
+
+const std::string kJump = "ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=400";
+
+// In the air only gravity and drag act on the centre of mass (the stabiliser and the wheels'
+// gyroscopes only turn the bike), so it lands where a point mass with the same drag,
+// 1/2 rho Cd S v^2, launched with the same position and velocity, would.
+TEST(Jump, LandsWhereAPointMassWithTheSameDragWould) {
+  std::string text = scenario("motocross", kJump, 5.0, 15.0);
+  text.replace(text.find("output_hz = 20"), 14, "output_hz = 240");
+  const test::Run run = test::run_text(text);
+  const auto& p = run.summary.params;
+  const Event* takeoff = first_event(run.summary, "takeoff");
+  ASSERT_NE(takeoff, nullptr);
+  const Event* landing = first_event(run.summary, "landing", takeoff->t);
+  ASSERT_NE(landing, nullptr);
+  const auto t = run.telemetry.column("t");
+  const auto cx = run.telemetry.column("com_x"), cz = run.telemetry.column("com_z");
+  const auto cvx = run.telemetry.column("com_vx"), cvy = run.telemetry.column("com_vy"),
+             cvz = run.telemetry.column("com_vz");
+  const std::size_t a = row_at(t, takeoff->t), b = row_at(t, landing->t);
+  double x = cx[a], z = cz[a], vx = cvx[a], vy = cvy[a], vz = cvz[a];
+  const double k =
+      0.5 * p.at("air_density") * p.at("cd") * p.at("frontal_area_m2") / p.at("mass_total_kg");
+  const double g = p.at("g"), dt = 1e-4;
+  while (!(z + vz * dt < cz[b] && vz < 0)) {
+    const double v = std::sqrt(vx * vx + vy * vy + vz * vz);
+    x += vx * dt;
+    z += vz * dt;
+    vx -= k * v * vx * dt;
+    vy -= k * v * vy * dt;
+    vz -= (g + k * v * vz) * dt;
+  }
+  const double range = x - cx[a];
+  EXPECT_GT(range, 8.0);  // a real jump
+  EXPECT_NEAR(cx[b] - cx[a], range, 0.03 * range);
+}
+
+// Seed 000 sec. 4.3: leaning forward or back is the rider's one control of pitch in the air.
+TEST(Jump, RiderLeanPitchesTheBikeInTheAir) {
+  auto pitch_mid_flight = [](double lean) {
+    const test::Run run = test::run_text(
+        scenario("motocross", kJump, 3.2, 15.0,
+                 "[[input]]\nt = 2.45\nrider_lean = " + std::to_string(lean) + "\n"));
+    return run.telemetry.column("pitch_deg").back();
+  };
+  const double back = pitch_mid_flight(-1.0), forward = pitch_mid_flight(1.0);
+  EXPECT_GT(back - forward, 15.0) << "back " << back << " forward " << forward;
+  EXPECT_GT(back, 5.0);      // nose up leaning back
+  EXPECT_LT(forward, -5.0);  // nose down leaning forward
+}
+
+// --- Why the stabiliser exists (seed 000 sec. 3.3)
+// -------------------------------------------------
 
 double max_abs(const std::vector<double>& v) {
   double m = 0;
@@ -292,10 +359,11 @@ class StabiliserOff : public ::testing::TestWithParam<std::string> {};
 // "It keeps on falling onto its sides": at a standstill no steering can balance a bike; a nudge
 // of the lean input and, without the roll axis, it lies down. With it, it stays up.
 TEST_P(StabiliserOff, WithoutRollItFallsOntoItsSide) {
-  const std::string nudge = "[[input]]\nt = 0.5\nlean_deg = 3.0\n[[input]]\nt = 1.0\nlean_deg = 0.0\n";
+  const std::string nudge =
+      "[[input]]\nt = 0.5\nlean_deg = 3.0\n[[input]]\nt = 1.0\nlean_deg = 0.0\n";
   const test::Run on = test::run_text(scenario(GetParam(), "flat", 20.0, 0.0, nudge));
-  const test::Run off = test::run_text(
-      scenario(GetParam(), "flat", 20.0, 0.0, nudge + "[params]\n\"stabiliser.roll.enabled\" = false\n"));
+  const test::Run off = test::run_text(scenario(
+      GetParam(), "flat", 20.0, 0.0, nudge + "[params]\n\"stabiliser.roll.enabled\" = false\n"));
   EXPECT_LT(max_abs(on.telemetry.column("roll_deg")), 2.0);
   EXPECT_GT(max_abs(off.telemetry.column("roll_deg")), 60.0);
 }
@@ -306,9 +374,11 @@ TEST_P(StabiliserOff, WithoutRollItFallsOntoItsSide) {
 TEST(StabiliserPitchOff, FullThrottleFlipsTheMotocross) {
   const std::string full = "[[input]]\nt = 0.2\nthrottle = 1.0\n";
   const std::string vehicle = "motocross";
-  const test::Run on = test::run_text(scenario(vehicle, kLongFlat, 3.0, 3.0, full, 0.0, kLongStartX));
-  const test::Run off = test::run_text(scenario(
-      vehicle, kLongFlat, 3.0, 3.0, full + "[params]\n\"stabiliser.pitch.enabled\" = false\n", 0.0, kLongStartX));
+  const test::Run on =
+      test::run_text(scenario(vehicle, kLongFlat, 3.0, 3.0, full, 0.0, kLongStartX));
+  const test::Run off = test::run_text(
+      scenario(vehicle, kLongFlat, 3.0, 3.0,
+               full + "[params]\n\"stabiliser.pitch.enabled\" = false\n", 0.0, kLongStartX));
   EXPECT_LT(max_abs(on.telemetry.column("pitch_deg")), 15.0);
   EXPECT_GT(max_abs(off.telemetry.column("pitch_deg")), 60.0);
 }
