@@ -244,6 +244,92 @@ TEST(PitchOver, FrontBrakeBeyondTheLimitGoesOverTheBars) {
   EXPECT_LT(final_speed(gentle), 0.5);
 }
 
+const Event* first_event(const RunSummary& s, const std::string& type, double after = -1.0) {
+  for (const Event& e : s.events)
+    if (e.type == type && e.t > after) return &e;
+  return nullptr;
+}
+
+std::size_t row_at(const std::vector<double>& t, double time) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (std::fabs(t[i] - time) < std::fabs(t[best] - time)) best = i;
+  return best;
+}
+
+// --- Braking -----------------------------------------------------------------------------------
+
+// Stopping distance from v0 when the brakes give a_brake(v) on top of rolling resistance and drag,
+// by integration.
+template <class BrakeLaw>
+double stopping_distance(const ParamList& p, double v0, BrakeLaw a_brake) {
+  const double k =
+      0.5 * p.at("air_density") * p.at("cd") * p.at("frontal_area_m2") / p.at("mass_total_kg");
+  const double a_rolling = p.at("crr") * p.at("g");
+  double v = v0, d = 0, dt = 1e-4;
+  while (v > 0) {
+    const double a_drag = k * v * v;
+    d += v * dt;
+    v -= (a_brake(a_drag + a_rolling) + a_drag + a_rolling) * dt;
+  }
+  return d;
+}
+
+struct Stop {
+  double distance_m;
+  bool over_the_bars;
+};
+
+Stop brake_from(const std::string& vehicle, double v0, double front, double rear,
+                ParamList* params = nullptr) {
+  std::string text = scenario(vehicle, "flat", 8.0, v0,
+                              "[[input]]\nt = 0.5\nbrake_front = " + std::to_string(front) +
+                                  "\nbrake_rear = " + std::to_string(rear) + "\n");
+  text.replace(text.find("output_hz = 20"), 14, "output_hz = 240");
+  const test::Run run = test::run_text(text);
+  if (params) *params = run.summary.params;
+  const auto t = run.telemetry.column("t"), x = run.telemetry.column("x"),
+             v = run.telemetry.column("speed_mps");
+  const std::size_t start = row_at(t, 0.5);
+  std::size_t stop = start + 1;
+  while (stop < v.size() && v[stop] > 0.05) ++stop;
+  return {x[stop] - x[start], first_event(run.summary, "over_the_bars") != nullptr};
+}
+
+// Both wheels locked: the tyres give mu m g in all (while mu < l_f / h the rear stays down).
+TEST(Braking, FullFrontAndRearStopAtTheTyreLimitWhenItIsBelowThePitchOverLimit) {
+  ParamList p;
+  const Stop s = brake_from("motocross", 10.0, 1.0, 1.0, &p);
+  const double mu = p.at("mu"), g = p.at("g");
+  ASSERT_LT(mu, p.at("com_to_front_contact_m") / p.at("com_height_m"));
+  const double expected = stopping_distance(p, 10.0, [&](double) { return mu * g; });
+  EXPECT_FALSE(s.over_the_bars);
+  EXPECT_NEAR(s.distance_m, expected, 0.05 * expected);
+}
+
+// Where the pitch-over limit g l_f / h is below the tyres' mu g (a bicycle), full brakes exceed it.
+TEST(Braking, FullFrontAndRearBeyondThePitchOverLimitGoOverTheBars) {
+  ParamList p;
+  const Stop s = brake_from("bicycle", 10.0, 1.0, 1.0, &p);
+  ASSERT_GT(p.at("mu"), p.at("com_to_front_contact_m") / p.at("com_height_m"));
+  EXPECT_TRUE(s.over_the_bars);
+}
+
+// The rear alone, locked, is limited by its load, which braking takes away:
+// m a = mu N_r, N_r = m (g l_f - a h) / L, so a = mu g l_f / (L + mu h) (load transfer).
+TEST(Braking, RearOnlyDeceleratesAtTheLoadTransferLimit) {
+  for (const char* vehicle : {"bicycle", "motocross"}) {
+    ParamList p;
+    const Stop s = brake_from(vehicle, 10.0, 0.0, 1.0, &p);
+    const double mu = p.at("mu"), g = p.at("g"), L = p.at("wheelbase_m"),
+                 lf = p.at("com_to_front_contact_m"), h = p.at("com_height_m");
+    const double expected = stopping_distance(
+        p, 10.0, [&](double a_other) { return mu * (g * lf - a_other * h) / (L + mu * h); });
+    EXPECT_FALSE(s.over_the_bars) << vehicle;
+    EXPECT_NEAR(s.distance_m, expected, 0.05 * expected) << vehicle;
+  }
+}
+
 // --- Wheelie -------------------------------------------------------------------------------------
 
 class Wheelie : public ::testing::TestWithParam<double> {};
@@ -281,19 +367,6 @@ INSTANTIATE_TEST_SUITE_P(ThrustHeights, Wheelie, ::testing::Values(0.0, 0.1));
 
 // --- Jumps
 // ------------------------------------------------------------------------------------------
-
-const Event* first_event(const RunSummary& s, const std::string& type, double after = -1.0) {
-  for (const Event& e : s.events)
-    if (e.type == type && e.t > after) return &e;
-  return nullptr;
-}
-
-std::size_t row_at(const std::vector<double>& t, double time) {
-  std::size_t best = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (std::fabs(t[i] - time) < std::fabs(t[best] - time)) best = i;
-  return best;
-}
 
 const std::string kJump = "ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=400";
 
