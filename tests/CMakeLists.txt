@@ -25,6 +25,7 @@ singletrack_test(unit_tests
   unit/sphere_physics_test.cpp
   unit/surfaces_environment_test.cpp
   unit/track_io_test.cpp
+  unit/vehicle_parts_test.cpp
   unit/vehicle_test.cpp)
 
 singletrack_test(cli_tests

@@ -1,0 +1,163 @@
+// The small laws the vehicle is built from, one at a time: gradual leaning (seed 001 sec. 3.4),
+// the steering law (seed 000 eq. 3), the tyre's friction circle, the stabiliser's bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "vehicle/lean_filter.hpp"
+#include "vehicle/stabiliser.hpp"
+#include "vehicle/steering_law.hpp"
+#include "vehicle/tyre.hpp"
+
+namespace singletrack {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+LeanFilterParams seed_filter() {
+  return {150.0, 50.0, 5.0};
+}
+
+TEST(LeanFilter, RateAndAccelerationStayWithinTheSeedLimitsAndItNeverOvershoots) {
+  LeanFilter f(seed_filter());
+  const double dt = 1.0 / 240;
+  double last = 0, last_rate = 0, peak_rate = 0;
+  for (int i = 0; i < 240 * 3; ++i) {
+    const double v = f.update(30 * kDeg, dt);
+    const double rate = (v - last) / dt;
+    EXPECT_LE(rate, 50 * kDeg + 1e-9);  // 50 deg/s
+    if (rate > last_rate) {
+      EXPECT_LE((rate - last_rate) / dt, 150 * kDeg + 1e-6);  // 150 deg/s^2
+    }
+    EXPECT_LE(v, 30 * kDeg + 1e-12);  // no overshoot
+    peak_rate = std::max(peak_rate, rate);
+    last = v;
+    last_rate = rate;
+  }
+  EXPECT_NEAR(f.value_rad(), 30 * kDeg, 1e-9);
+  EXPECT_NEAR(peak_rate, 50 * kDeg, 1e-6);  // reaches the rate limit on a 30 deg change
+}
+
+TEST(LeanFilter, ReachingTheRateLimitTakesAThirdOfASecond) {
+  // 50 deg/s at 150 deg/s^2: 1/3 s, covering 50 * (1/3) / 2 = 8.3 deg.
+  LeanFilter f(seed_filter());
+  const double dt = 1.0 / 1000;
+  for (int i = 0; i < 333; ++i) f.update(40 * kDeg, dt);
+  EXPECT_NEAR(f.value_rad(), 8.33 * kDeg, 0.1 * kDeg);
+  EXPECT_NEAR(f.rate_rad_s(), 50 * kDeg, 0.5 * kDeg);
+}
+
+TEST(LeanFilter, StopsOnTheWindowWithOmegaSquaredOverTwoDeltaPhi) {
+  // Entering the 5 deg window at 50 deg/s, the stop takes 2 * 5 / 50 = 0.2 s.
+  LeanFilter f(seed_filter());
+  const double dt = 1.0 / 1000;
+  int i = 0;
+  while (f.value_rad() < 25 * kDeg) f.update(30 * kDeg, dt), ++i;
+  const int entered = i;
+  while (f.value_rad() < 30 * kDeg - 1e-9) f.update(30 * kDeg, dt), ++i;
+  EXPECT_NEAR((i - entered) * dt, 0.2, 0.03);
+}
+
+SteeringParams steering() {
+  SteeringParams p;
+  p.cs = 40;
+  p.cn = 2;
+  p.cy = 3;
+  p.min_speed_mps = 2;
+  p.steer_lock_deg = 45;
+  return p;
+}
+
+TEST(SteeringLaw, IsEquationThreeOverSpeed) {
+  const double rh = handlebar_angle(steering(), 0.1, 0.12, 0.02, 8.0);
+  EXPECT_NEAR(rh, (40 * (0.1 - 0.12) + 2 * 0.1 + 3 * 0.02) / 8.0, 1e-12);
+  // Wanting more right lean than there is steers left first (countersteering).
+  EXPECT_LT(handlebar_angle(steering(), 0.0, 0.2, 0.0, 8.0), 0.0);
+  // Leaning right with nothing asked steers right, under the lean.
+  EXPECT_GT(handlebar_angle(steering(), 0.1, 0.1, 0.0, 8.0), 0.0);
+}
+
+TEST(SteeringLaw, FloorsTheSpeedAndClampsToTheLock) {
+  EXPECT_DOUBLE_EQ(handlebar_angle(steering(), 0.01, 0.0, 0.0, 0.0),
+                   handlebar_angle(steering(), 0.01, 0.0, 0.0, 2.0));
+  EXPECT_DOUBLE_EQ(handlebar_angle(steering(), 1.0, 0.0, 0.0, 3.0), 45 * kDeg);
+  EXPECT_DOUBLE_EQ(handlebar_angle(steering(), -1.0, 0.0, 0.0, 3.0), -45 * kDeg);
+  // zeta = delta cos(lambda), seed 001 sec. 2.3.
+  EXPECT_NEAR(ground_steer_angle(0.1, 16 * kDeg), 0.1 * std::cos(16 * kDeg), 1e-15);
+}
+
+TyreParams tyre() {
+  return {12.0, 20.0, 1.0};
+}
+
+TyreInput rolling(double v, double v_lat) {
+  TyreInput in;
+  in.load_n = 500;
+  in.mu = 0.8;
+  in.v_long_mps = v;
+  in.v_lat_mps = v_lat;
+  in.spin_rad_s = v / 0.3;
+  in.radius_m = 0.3;
+  in.spin_inertia = 0.1;
+  in.dt = 1.0 / 240;
+  return in;
+}
+
+TEST(Tyre, FreeRollingStraightMakesNoForce) {
+  const TyreOutput out = tyre_forces(tyre(), rolling(10, 0));
+  EXPECT_NEAR(out.f_long_n, 0, 1e-9);
+  EXPECT_NEAR(out.f_lat_n, 0, 1e-9);
+  EXPECT_NEAR(out.spin_rad_s, 10 / 0.3, 1e-9);
+}
+
+TEST(Tyre, SmallSlipAngleGivesCorneringStiffnessTimesLoad) {
+  const TyreOutput out = tyre_forces(tyre(), rolling(10, -0.1));  // sliding right
+  EXPECT_NEAR(out.slip_angle_rad, std::atan2(-0.1, 10), 1e-12);
+  EXPECT_NEAR(out.f_lat_n, 12.0 * 500 * std::atan2(0.1, 10), 1e-9);  // pushes left
+}
+
+TEST(Tyre, ForcesStayInsideTheFrictionCircle) {
+  for (double v_lat : {-5.0, -1.0, 0.5, 3.0}) {
+    TyreInput in = rolling(8, v_lat);
+    in.brake_torque_nm = 1000;
+    const TyreOutput out = tyre_forces(tyre(), in);
+    EXPECT_LE(std::hypot(out.f_long_n, out.f_lat_n), 0.8 * 500 * (1 + 1e-9));
+  }
+}
+
+TEST(Tyre, AHardBrakeLocksTheWheelAndSlidesAtMuN) {
+  TyreInput in = rolling(8, 0);
+  TyreOutput out;
+  for (int i = 0; i < 50; ++i) {
+    in.brake_torque_nm = 1000;
+    out = tyre_forces(tyre(), in);
+    in.spin_rad_s = out.spin_rad_s;
+  }
+  EXPECT_EQ(out.spin_rad_s, 0.0);
+  EXPECT_NEAR(out.slip_ratio, -1.0, 1e-9);
+  EXPECT_NEAR(out.f_long_n, -0.8 * 500, 1e-6);
+}
+
+TEST(Stabiliser, SpringDamperClampedAndSwitchable) {
+  StabiliserAxis a{true, 1000, 100, 50};
+  EXPECT_DOUBLE_EQ(stabiliser_torque(a, 0.02, 0.0, 0.1), 1000 * 0.02 - 100 * 0.1);
+  EXPECT_DOUBLE_EQ(stabiliser_torque(a, 1.0, 0.0, 0.0), 50);
+  EXPECT_DOUBLE_EQ(stabiliser_torque(a, -1.0, 0.0, 0.0), -50);
+  a.enabled = false;
+  EXPECT_DOUBLE_EQ(stabiliser_torque(a, 1.0, 0.0, 0.0), 0.0);
+}
+
+TEST(Stabiliser, RollWashoutForgetsAStandingErrorOverItsLengthOfTravel) {
+  RollWashout w(20.0);
+  const double dt = 1.0 / 240;
+  double e = 0;
+  for (int i = 0; i < 240 * 10; ++i) e = w.update(0.1, 10.0, dt);  // 100 m at 10 m/s
+  EXPECT_LT(std::fabs(e), 0.1 * 0.01);
+  RollWashout standing(20.0);
+  for (int i = 0; i < 240 * 10; ++i) e = standing.update(0.1, 0.0, dt);  // standing still
+  EXPECT_DOUBLE_EQ(e, 0.1);
+}
+
+}  // namespace
+}  // namespace singletrack
