@@ -153,6 +153,11 @@ btVector3 SingleTrackBody::body_point(double x, double y, double z) const {
          (btVector3(btScalar(x), btScalar(y), btScalar(z)) - frame_com_body);
 }
 
+btVector3 SingleTrackBody::com_velocity() const {
+  const btScalar mf = btScalar(params_.frame.mass_kg), mr = btScalar(params_.rider.body.mass_kg);
+  return (frame_->getLinearVelocity() * mf + rider_->getLinearVelocity() * mr) / (mf + mr);
+}
+
 btVector3 SingleTrackBody::com_world() const {
   const btScalar mf = btScalar(params_.frame.mass_kg), mr = btScalar(params_.rider.body.mass_kg);
   return (frame_->getCenterOfMassPosition() * mf + rider_->getCenterOfMassPosition() * mr) /
@@ -367,7 +372,9 @@ BodyState SingleTrackBody::state() const {
   const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
   const btVector3 fwd = basis.getColumn(0), up = basis.getColumn(2);
   const btVector3 origin = body_point(0, 0, 0);
-  const btVector3 v = frame_->getLinearVelocity();
+  // Position: the frame origin; velocity: the whole vehicle's centre of mass, the velocity the
+  // laws speak of (drag, the lean law, a jump's flight).
+  const btVector3 v = com_velocity();
   s.position = {origin.x(), origin.y(), origin.z()};
   s.velocity = {v.x(), v.y(), v.z()};
   s.heading_rad = std::atan2(double(fwd.y()), double(fwd.x()));
@@ -432,7 +439,9 @@ void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
 
 void SingleTrackBody::telemetry_values(std::vector<double>& v,
                                        std::vector<std::string>& text) const {
-  const double speed = double(frame_->getLinearVelocity().length());
+  // Turn radius of the centre of mass's path: its horizontal speed over the yaw rate.
+  const btVector3 cv = com_velocity();
+  const double speed = std::hypot(double(cv.x()), double(cv.y()));
   const double yaw = state_.yaw_rate_rad_s;
   const double radius =
       std::fabs(yaw) > 1e-9 ? speed / std::fabs(yaw) : std::numeric_limits<double>::infinity();
@@ -460,10 +469,7 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
                      s.stabiliser_roll_nm,
                      s.stabiliser_pitch_nm});
   // The whole vehicle's centre of mass (frame and rider) and its velocity.
-  const btScalar mf = btScalar(params_.frame.mass_kg), mr = btScalar(params_.rider.body.mass_kg);
   const btVector3 c = com_world();
-  const btVector3 cv =
-      (frame_->getLinearVelocity() * mf + rider_->getLinearVelocity() * mr) / (mf + mr);
   v.insert(v.end(), {c.x(), c.y(), c.z(), cv.x(), cv.y(), cv.z()});
   text.push_back(
       SurfaceTable::standard().by_id(s.rear.contact ? s.rear.surface : s.front.surface).name);

@@ -77,6 +77,7 @@ class SingleTrackBody : public Body {
                     double extra_load_n, double dt);
   btVector3 body_point(double x, double y, double z) const;  // body frame (rest origin) -> world
   btVector3 com_world() const;
+  btVector3 com_velocity() const;
 
   VehicleParams params_;
   World& world_;

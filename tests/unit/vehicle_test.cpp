@@ -83,7 +83,8 @@ TEST_P(SteadyTurn, RadiusFollowsTheLeanLaw) {
       scenario(vehicle, "flat", 14.0, speed,
                "[[input]]\nt = 0.0\npower_w = " + std::to_string(holding_power(vehicle, speed)) +
                    "\n[[input]]\nt = 1.0\nlean_deg = " + std::to_string(lean) + "\n"));
-  const double g = run.summary.params.at("g");
+  const auto& p = run.summary.params;
+  const double g = p.at("g");
   const auto t = run.telemetry.column("t");
   const auto v = run.telemetry.column("speed_mps");
   const auto roll = run.telemetry.column("roll_deg");
@@ -102,6 +103,16 @@ TEST_P(SteadyTurn, RadiusFollowsTheLeanLaw) {
     ++checked;
   }
   EXPECT_GT(checked, 50);
+  // The stabiliser's roll torque has faded: the lean is the force balance, not held up by it
+  // (mean over the last 4 s below 3 % of the gravity moment m g h sin(phi)).
+  const auto torque = run.telemetry.column("stabiliser_roll_nm");
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 10.0) sum += std::fabs(torque[i]), ++n;
+  const double gravity_moment =
+      p.at("mass_total_kg") * g * p.at("com_height_m") * std::sin(std::fabs(lean) * kDeg);
+  EXPECT_LT(sum / n, 0.03 * gravity_moment);
 }
 
 INSTANTIATE_TEST_SUITE_P(Pairs, SteadyTurn,
