@@ -27,6 +27,9 @@ constexpr double kBumpStopStiffnessFactor = 20.0;
 constexpr double kRollingFadeMps = 0.1;
 // Under this horizontal speed the velocity has no meaningful direction for eq. 3's Ay, m/s.
 constexpr double kYawSlipMinSpeedMps = 0.5;
+// Solver iterations for the rider's mount (Bullet's default is 10 for everything): a soft spring
+// converges in fewer, and the mount was half the cost of a step (docs/PERFORMANCE.md).
+constexpr int kRiderMountSolverIterations = 5;
 // Compression over which a spring's preload builds up from zero, m.
 constexpr double kPreloadRampM = 0.001;
 
@@ -133,6 +136,7 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
   rider_mount_->setEquilibriumPoint(0, 0);
   rider_mount_->setEquilibriumPoint(1, 0);
   rider_mount_->setEquilibriumPoint(2, btScalar(params_.rider.body.mass_kg * g / k[2]));
+  rider_mount_->setOverrideNumSolverIterations(kRiderMountSolverIterations);
   world.dynamics().addConstraint(rider_mount_.get(), true);
 
   state_.rear.spin_rad_s = start.speed_mps / params_.rear.radius_m;

@@ -35,7 +35,9 @@ BENCHMARK(BM_BicycleStep);
 
 void BM_BareBulletBoxResting(benchmark::State& state) {
   auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
-  World world(track, WorldSettings{});
+  WorldSettings settings;
+  settings.internal_edge_fix = state.range(0) != 0;
+  World world(track, settings);
   btBoxShape shape(btVector3(0.5f, 0.25f, 0.25f));
   btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.25f)));
   btVector3 inertia;
@@ -48,7 +50,8 @@ void BM_BareBulletBoxResting(benchmark::State& state) {
   world.dynamics().removeRigidBody(&body);
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_BareBulletBoxResting);
+// Argument: 1 = with our internal-edge handling in the contact callback, 0 = without.
+BENCHMARK(BM_BareBulletBoxResting)->Arg(1)->Arg(0);
 
 // What a raycast-wheeled body can approach: two ray casts and two spring forces per step, no
 // terrain contact for Bullet to solve.
