@@ -13,7 +13,11 @@ add_library(singletrack_sim STATIC
   world/contacts.cpp
   world/internal_edges.cpp
   world/world.cpp
+  vehicle/drivetrain_params.cpp
+  vehicle/engine.cpp
+  vehicle/indicators.cpp
   vehicle/lean_filter.cpp
+  vehicle/pedalling.cpp
   vehicle/single_track.cpp
   vehicle/sphere.cpp
   vehicle/stabiliser.cpp

@@ -19,6 +19,7 @@ const std::vector<ControlSpec>& control_specs() {
       {"brake_rear", 0.0, 1.0},   // likewise, rear
       {"lean_deg", -80.0, 80.0},  // target roll, + = lean right
       {"rider_lean", -1.0, 1.0},  // rider's weight back (-1) .. forward (+1)
+      {"gear", 0.0, 30.0},        // 1..n selects a gear, 0 = automatic (whole numbers)
   };
   return specs;
 }
@@ -37,6 +38,8 @@ void apply_input(const InputEntry& entry, Controls& c) {
       c.lean_deg = v;
     else if (name == "rider_lean")
       c.rider_lean = v;
+    else if (name == "gear")
+      c.gear = v;
   }
 }
 
@@ -127,6 +130,8 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
     for (const ControlSpec& c : control_specs())
       if (in.has(c.name))
         e.values.emplace_back(c.name, in.number(c.name, io::between(c.min, c.max)));
+    for (const auto& [name, value] : e.values)
+      if (name == "gear" && value != std::floor(value)) in.fail("gear", "must be a whole number");
     in.finish();  // any other key is not a control
     s.inputs.push_back(std::move(e));
   }

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "singletrack/surfaces.hpp"
+#include "vehicle/indicators.hpp"
 #include "vehicle/stabiliser.hpp"
 #include "vehicle/steering_law.hpp"
 #include "vehicle/tyre.hpp"
@@ -141,6 +142,8 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
 
   state_.rear.spin_rad_s = start.speed_mps / params_.rear.radius_m;
   state_.front.spin_rad_s = start.speed_mps / params_.front.radius_m;
+  if (params_.pedalling) pedalling_.emplace(*params_.pedalling);
+  if (params_.engine) engine_.emplace(*params_.engine);
   pre_step_id_ = world.add_pre_step([this](double dt) { pre_step(dt); });
 }
 
@@ -297,16 +300,34 @@ void SingleTrackBody::pre_step(double dt) {
   update_wheel(front_, front_heading, controls_.brake_front * params_.front.max_brake_torque_nm,
                0.0, dt);
 
-  // Thrust (seed 000 sec. 4.2, seed 001 sec. 2.6.1): F = P CB / v on the frame at the thrust
-  // point, capped by what the rear tyre can transmit.
-  const double power =
-      controls_.power_override ? controls_.power_w : controls_.throttle * params_.drive.max_power_w;
+  // Propulsion (seed 000 sec. 4.2, seed 001 sec. 2.6.1): F = P CB / v on the frame at the
+  // thrust point, capped by what the rear tyre can transmit. P comes from the rider (seed 001
+  // sec. 2.7) or the engine; power_w overrides both (physics tests).
+  const double cb = params_.drive.drivetrain_efficiency;
+  const double v_floor = std::max(speed, params_.drive.min_speed_mps);
+  const int gear_request = int(std::lround(controls_.gear));
+  double power = 0.0, force = 0.0;
+  if (pedalling_) {
+    const Pedalling::Step step = pedalling_->update(state_.rear.spin_rad_s, controls_.throttle, controls_.power_override,
+                                                    controls_.power_w, gear_request, dt);
+    power = step.power_w;
+    force = power * cb / v_floor;
+    state_.max_available_power_w = step.max_available_power_w;
+    state_.available_power_w = step.available_power_w;
+  } else {
+    const Engine::Step step = engine_->update(state_.rear.spin_rad_s, controls_.throttle, gear_request, dt);
+    // Torque through the gearbox to the rear wheel: F = T ratio CB / R, which is P CB / v at the
+    // wheel's speed (and stays finite pulling away on the slipping clutch).
+    power = controls_.power_override ? controls_.power_w : step.power_w;
+    force = controls_.power_override ? power * cb / v_floor
+                                     : step.torque_nm * step.wheel_torque_factor * cb / params_.rear.radius_m;
+    state_.max_available_power_w = params_.engine->peak_power_w();
+    state_.available_power_w = step.available_power_w;
+  }
   double thrust = 0.0;
-  if (state_.rear.contact && power > 0) {
-    const double v_floor = std::max(speed, params_.drive.min_speed_mps);
+  if (state_.rear.contact && force != 0.0) {
     const double mu = SurfaceTable::standard().by_id(state_.rear.surface).mu;
-    thrust =
-        std::min(power * params_.drive.drivetrain_efficiency / v_floor, mu * state_.rear.load_n);
+    thrust = std::clamp(force, -mu * state_.rear.load_n, mu * state_.rear.load_n);
     btVector3 dir = fwd - state_.rear.contact_normal * fwd.dot(state_.rear.contact_normal);
     dir.safeNormalize();
     const btVector3 at = body_point(params_.drive.thrust_point.x, 0, params_.drive.thrust_point.z);
@@ -363,6 +384,19 @@ void SingleTrackBody::pre_step(double dt) {
   state_.stabiliser_roll_nm = roll_torque;
   state_.stabiliser_pitch_nm = pitch_torque;
 
+  // Lean danger (seed 001 sec. 2.4, 3.3): friction needed for the present turn over the
+  // surface's, on the ground under the wheels.
+  if (state_.rear.contact || state_.front.contact) {
+    const WheelState& w = state_.rear.contact ? state_.rear : state_.front;
+    const btVector3 cv = com_velocity();
+    const btVector3 horizontal(cv.x(), cv.y(), 0);
+    const btVector3 centripetal = btVector3(0, 0, 1).cross(horizontal) * btScalar(state_.yaw_rate_rad_s);
+    state_.lean_danger = lean_danger(centripetal, w.contact_normal, environment_.gravity_mps2,
+                                     SurfaceTable::standard().by_id(w.surface).mu);
+  } else {
+    state_.lean_danger = 0.0;
+  }
+
   // Pitch-over: the rear wheel off the ground and the nose down past the threshold.
   if (!state_.over_the_bars && !state_.rear.contact &&
       pose.pitch_rad < -params_.crash.pitch_over_deg * kDeg) {
@@ -402,6 +436,7 @@ std::vector<std::string> SingleTrackBody::take_events() {
 
 void SingleTrackBody::effective_params(ParamList& out) const {
   params_.list(out);
+  out["max_fatigue"] = pedalling_ ? pedalling_->max_fatigue() : 0.0;
   const Surface& s = SurfaceTable::standard().by_id(state_.rear.surface);
   out["mu"] = s.mu;
   out["crr"] = s.crr;
@@ -436,7 +471,16 @@ void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
                         "com_z",
                         "com_vx",
                         "com_vy",
-                        "com_vz"})
+                        "com_vz",
+                        "throttle",
+                        "max_available_power_w",
+                        "available_power_w",
+                        "fatigue",
+                        "cadence_rpm",
+                        "gear",
+                        "crank_deg",
+                        "engine_rpm",
+                        "lean_danger"})
     numeric.emplace_back(c);
   text.emplace_back("surface");
 }
@@ -475,6 +519,12 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
   // The whole vehicle's centre of mass (frame and rider) and its velocity.
   const btVector3 c = com_world();
   v.insert(v.end(), {c.x(), c.y(), c.z(), cv.x(), cv.y(), cv.z()});
+  v.insert(v.end(), {controls_.power_override ? 0.0 : controls_.throttle, s.max_available_power_w,
+                     s.available_power_w, pedalling_ ? pedalling_->fatigue() : 0.0,
+                     pedalling_ ? pedalling_->cadence_rpm() : 0.0,
+                     double(pedalling_ ? pedalling_->gear() : engine_->gear()),
+                     pedalling_ ? pedalling_->crank_angle_rad() / kDeg : 0.0, engine_ ? engine_->rpm() : 0.0,
+                     s.lean_danger});
   text.push_back(
       SurfaceTable::standard().by_id(s.rear.contact ? s.rear.surface : s.front.surface).name);
 }

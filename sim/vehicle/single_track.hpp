@@ -6,13 +6,16 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "singletrack/body.hpp"
 #include "singletrack/environment.hpp"
 #include "singletrack/world.hpp"
+#include "vehicle/engine.hpp"
 #include "vehicle/lean_filter.hpp"
+#include "vehicle/pedalling.hpp"
 #include "vehicle/stabiliser.hpp"
 #include "vehicle/vehicle_params.hpp"
 
@@ -44,6 +47,9 @@ struct VehicleState {
   double power_w = 0, thrust_n = 0, drag_n = 0;
   double stabiliser_roll_nm = 0, stabiliser_pitch_nm = 0;
   double yaw_rate_rad_s = 0;
+  double max_available_power_w = 0;  // the rider's Pm(f), or the engine's peak power
+  double available_power_w = 0;      // what can be delivered at this instant (cadence, rpm)
+  double lean_danger = 0;            // friction needed over friction available (1 = limit)
   WheelState front, rear;
   bool over_the_bars = false;
 };
@@ -67,6 +73,8 @@ class SingleTrackBody : public Body {
 
   const VehicleParams& params() const { return params_; }
   const VehicleState& vehicle_state() const { return state_; }
+  const Pedalling* pedalling() const { return pedalling_ ? &*pedalling_ : nullptr; }
+  const Engine* engine() const { return engine_ ? &*engine_ : nullptr; }
   const btRigidBody& frame() const { return *frame_; }
   const btRigidBody& rider() const { return *rider_; }
 
@@ -84,6 +92,8 @@ class SingleTrackBody : public Body {
   Environment environment_;
   Controls controls_;
   LeanFilter lean_filter_;
+  std::optional<Pedalling> pedalling_;  // the rider's legs, or
+  std::optional<Engine> engine_;        // the engine
   RollWashout roll_washout_;
   VehicleState state_;
   std::vector<std::string> pending_events_;

@@ -112,7 +112,6 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
   }
   {
     const auto t = root.required_table("drive");
-    p.drive.max_power_w = t.number("max_power_w", io::between(0.0, 1e6));
     p.drive.drivetrain_efficiency = t.number("drivetrain_efficiency", {0.0, 1.0, true});
     p.drive.thrust_point = vec2(t, "thrust_point_m", io::between(-5.0, 5.0));
     p.drive.min_speed_mps = t.number("min_speed_mps", {0.0, 50.0, true});
@@ -130,6 +129,10 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
     p.crash.pitch_over_deg = t.number("pitch_over_deg", {0.0, 180.0, true});
     t.finish();
   }
+  if (auto t = root.table("pedalling")) p.pedalling = PedallingParams::read(*t);
+  if (auto t = root.table("engine")) p.engine = EngineParams::read(*t);
+  if (bool(p.pedalling) == bool(p.engine))
+    root.fail("pedalling", "a vehicle needs exactly one of [pedalling] (a rider) or [engine]");
   // The springs must carry the static load within their travel.
   const Vec2 c = p.com();
   const double L = p.steering.wheelbase_m;
@@ -176,7 +179,11 @@ void VehicleParams::list(ParamList& out) const {
   out["com_to_front_contact_m"] = steering.wheelbase_m - c.x;
   out["thrust_point_height_m"] = drive.thrust_point.z;
   out["anti_squat"] = drive.anti_squat;
-  out["max_power_w"] = drive.max_power_w;
+  if (pedalling) pedalling->list(out);
+  if (engine) {
+    engine->list(out);
+    out["max_power_w"] = engine->peak_power_w() * drive.drivetrain_efficiency;  // at the rear wheel
+  }
   out["drivetrain_efficiency"] = drive.drivetrain_efficiency;
   out["cd"] = aero.cd;
   out["frontal_area_m2"] = aero.frontal_area_m2;

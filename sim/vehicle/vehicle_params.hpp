@@ -3,10 +3,12 @@
 // y left, z up, origin at the rear tyre's ground contact with the bike upright at rest.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "io/toml_reader.hpp"
 #include "singletrack/body.hpp"
+#include "vehicle/drivetrain_params.hpp"
 
 namespace singletrack {
 
@@ -75,7 +77,6 @@ struct RiderParams {
 };
 
 struct DriveParams {
-  double max_power_w = 0;            // throttle 1 (until the rider/engine model)
   double drivetrain_efficiency = 0;  // CB, seed 001 sec. 2.5.1
   Vec2 thrust_point;                 // where the propulsion force acts, body frame at rest
   double min_speed_mps = 0;          // floor of v in F = P CB / v
@@ -105,6 +106,9 @@ struct VehicleParams {
   DriveParams drive;
   AeroParams aero;
   CrashParams crash;
+  // Exactly one source of propulsion.
+  std::optional<PedallingParams> pedalling;
+  std::optional<EngineParams> engine;
 
   static VehicleParams read(const io::TableReader& root);
 

@@ -294,7 +294,9 @@ struct Stop {
 Stop brake_from(const std::string& vehicle, double v0, double front, double rear,
                 ParamList* params = nullptr) {
   std::string text = scenario(vehicle, "flat", 8.0, v0,
-                              "[[input]]\nt = 0.5\nbrake_front = " + std::to_string(front) +
+                              // power_w = 0: no drive and no engine braking, the brakes alone.
+                              "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 0.5\nbrake_front = " +
+                                  std::to_string(front) +
                                   "\nbrake_rear = " + std::to_string(rear) + "\n");
   text.replace(text.find("output_hz = 20"), 14, "output_hz = 240");
   const test::Run run = test::run_text(text);
@@ -385,7 +387,8 @@ const std::string kJump = "ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=4
 // gyroscopes only turn the bike), so it lands where a point mass with the same drag,
 // 1/2 rho Cd S v^2, launched with the same position and velocity, would.
 TEST(Jump, LandsWhereAPointMassWithTheSameDragWould) {
-  std::string text = scenario("motocross", kJump, 5.0, 15.0);
+  // Coasting (power_w = 0: no engine braking) onto the ramp.
+  std::string text = scenario("motocross", kJump, 5.0, 15.0, "[[input]]\nt = 0.0\npower_w = 0.0\n");
   text.replace(text.find("output_hz = 20"), 14, "output_hz = 240");
   const test::Run run = test::run_text(text);
   const auto& p = run.summary.params;
@@ -420,7 +423,8 @@ TEST(Jump, RiderLeanPitchesTheBikeInTheAir) {
   auto pitch_mid_flight = [](double lean) {
     const test::Run run = test::run_text(
         scenario("motocross", kJump, 3.2, 15.0,
-                 "[[input]]\nt = 2.45\nrider_lean = " + std::to_string(lean) + "\n"));
+                 "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 2.45\nrider_lean = " +
+                     std::to_string(lean) + "\n"));
     return run.telemetry.column("pitch_deg").back();
   };
   const double back = pitch_mid_flight(-1.0), forward = pitch_mid_flight(1.0);

@@ -21,6 +21,7 @@ struct Controls {
   double brake_rear = 0.0;   // 0..1
   double lean_deg = 0.0;     // target roll, + = lean right
   double rider_lean = 0.0;   // -1..+1, back..forward
+  double gear = 0.0;         // 1..n selects a gear; 0 = automatic shifting
 };
 
 // Where a run starts: z comes from the terrain.

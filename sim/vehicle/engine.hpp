@@ -1,0 +1,35 @@
+// The motocross engine and gearbox: a full-throttle torque curve over rpm, five gears and a
+// final drive, a rev limiter, engine braking on a closed throttle, and a slipping clutch for
+// pulling away (a documented simplification: below clutch_rpm the engine is held at clutch_rpm
+// and passes its torque there to the wheel, as a rider slipping the clutch does).
+#pragma once
+
+#include "vehicle/drivetrain_params.hpp"
+
+namespace singletrack {
+
+class Engine {
+ public:
+  explicit Engine(const EngineParams& params);
+
+  struct Step {
+    double torque_nm;              // at the crank (negative: engine braking)
+    double wheel_torque_factor;    // crank torque -> rear-wheel torque (overall ratio)
+    double power_w;                // at the crank, torque x engine speed
+    double available_power_w;      // full throttle at this rpm
+  };
+
+  // rear_spin_rad_s: the rear wheel's spin; requested_gear 1..n, or 0 for automatic.
+  Step update(double rear_spin_rad_s, double throttle, int requested_gear, double dt);
+
+  double rpm() const { return rpm_; }
+  int gear() const { return gear_; }
+
+ private:
+  EngineParams p_;
+  double rpm_;
+  int gear_ = 1;
+  double since_shift_s_ = 1e9;
+};
+
+}  // namespace singletrack
