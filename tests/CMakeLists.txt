@@ -19,6 +19,7 @@ function(singletrack_test name)
 endfunction()
 
 singletrack_test(unit_tests
+  unit/drivetrain_test.cpp
   unit/heightmap_test.cpp
   unit/procedural_test.cpp
   unit/scenario_test.cpp

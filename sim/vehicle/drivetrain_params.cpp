@@ -15,11 +15,13 @@ std::vector<double> number_list(const io::TableReader& t, const std::string& key
   if (!node) t.fail(key, "missing");
   const auto* arr = node->as_array();
   if (!arr || arr->size() < min_size || arr->size() > max_size)
-    t.fail(key, "expected an array of " + std::to_string(min_size) + " to " + std::to_string(max_size) + " numbers");
+    t.fail(key, "expected an array of " + std::to_string(min_size) + " to " +
+                    std::to_string(max_size) + " numbers");
   std::vector<double> out;
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const auto v = io::as_number(*arr->get(i));
-    if (!v || !std::isfinite(*v) || *v < range.min || *v > range.max || (range.min_exclusive && *v <= range.min))
+    if (!v || !std::isfinite(*v) || *v < range.min || *v > range.max ||
+        (range.min_exclusive && *v <= range.min))
       t.fail(key, "entry " + std::to_string(i) + " is not a number in range");
     out.push_back(*v);
   }
@@ -33,7 +35,8 @@ PedallingParams PedallingParams::read(const io::TableReader& t) {
   p.p_max_w = t.number("p_max_w", {0.0, 5000.0, true});
   p.p_med_w = t.number("p_med_w", {0.0, 5000.0, true});
   p.p_min_w = t.number("p_min_w", {0.0, 5000.0, true});
-  if (!(p.p_min_w <= p.p_med_w && p.p_med_w <= p.p_max_w)) t.fail("p_med_w", "need p_min_w <= p_med_w <= p_max_w");
+  if (!(p.p_min_w <= p.p_med_w && p.p_med_w <= p.p_max_w))
+    t.fail("p_med_w", "need p_min_w <= p_med_w <= p_max_w");
   p.easy_fraction = t.number("easy_fraction", {0.0, 1.0, true});
   p.fatigue_rise_per_s = t.number("fatigue_rise_per_s", {0.0, 100.0, true});
   p.fatigue_recovery_per_s = t.number("fatigue_recovery_per_s", {0.0, 100.0, true});
@@ -42,7 +45,8 @@ PedallingParams PedallingParams::read(const io::TableReader& t) {
   p.sprocket_teeth = t.number("sprocket_teeth", {0.0, 200.0, true});
   p.hub_ratios = number_list(t, "hub_ratios", {0.0, 10.0, true}, 1, 30);
   for (std::size_t i = 1; i < p.hub_ratios.size(); ++i)
-    if (!(p.hub_ratios[i] > p.hub_ratios[i - 1])) t.fail("hub_ratios", "gears must go from lowest to highest");
+    if (!(p.hub_ratios[i] > p.hub_ratios[i - 1]))
+      t.fail("hub_ratios", "gears must go from lowest to highest");
   p.auto_shift_band_rpm = t.number("auto_shift_band_rpm", io::between(0.0, 200.0));
   p.min_shift_interval_s = t.number("min_shift_interval_s", io::between(0.0, 60.0));
   t.finish();
@@ -87,7 +91,8 @@ EngineParams EngineParams::read(const io::TableReader& t) {
   p.primary_ratio = t.number("primary_ratio", {0.0, 20.0, true});
   p.gear_ratios = number_list(t, "gear_ratios", {0.0, 20.0, true}, 1, 10);
   for (std::size_t i = 1; i < p.gear_ratios.size(); ++i)
-    if (!(p.gear_ratios[i] < p.gear_ratios[i - 1])) t.fail("gear_ratios", "gear 1 must be the lowest (largest ratio)");
+    if (!(p.gear_ratios[i] < p.gear_ratios[i - 1]))
+      t.fail("gear_ratios", "gear 1 must be the lowest (largest ratio)");
   p.final_drive_ratio = t.number("final_drive_ratio", {0.0, 20.0, true});
   p.shift_up_rpm = t.number("shift_up_rpm", {0.0, 30000.0, true});
   p.shift_down_rpm = t.number("shift_down_rpm", {0.0, 30000.0, true});
@@ -105,7 +110,8 @@ double EngineParams::overall_ratio(int gear) const {
 double EngineParams::full_torque_nm(double rpm) const {
   if (rpm <= curve_rpm.front()) return curve_nm.front();
   if (rpm >= curve_rpm.back()) return curve_nm.back();
-  const auto hi = std::size_t(std::upper_bound(curve_rpm.begin(), curve_rpm.end(), rpm) - curve_rpm.begin());
+  const auto hi =
+      std::size_t(std::upper_bound(curve_rpm.begin(), curve_rpm.end(), rpm) - curve_rpm.begin());
   const std::size_t lo = hi - 1;
   const double u = (rpm - curve_rpm[lo]) / (curve_rpm[hi] - curve_rpm[lo]);
   return curve_nm[lo] + u * (curve_nm[hi] - curve_nm[lo]);
@@ -113,7 +119,8 @@ double EngineParams::full_torque_nm(double rpm) const {
 
 double EngineParams::peak_power_w() const {
   double best = 0;
-  for (double rpm = curve_rpm.front(); rpm <= std::min(curve_rpm.back(), rev_limit_rpm); rpm += 10.0)
+  for (double rpm = curve_rpm.front(); rpm <= std::min(curve_rpm.back(), rev_limit_rpm);
+       rpm += 10.0)
     best = std::max(best, full_torque_nm(rpm) * rpm * 2 * std::numbers::pi / 60);
   return best;
 }

@@ -16,14 +16,18 @@ Engine::Step Engine::update(double rear_spin, double throttle, int requested_gea
   const int gears = int(p_.gear_ratios.size());
   throttle = std::clamp(throttle, 0.0, 1.0);
   since_shift_s_ += dt;
-  auto wheel_rpm_in = [&](int g) { return std::fabs(rear_spin) * kRadPerSToRpm * p_.overall_ratio(g); };
+  auto wheel_rpm_in = [&](int g) {
+    return std::fabs(rear_spin) * kRadPerSToRpm * p_.overall_ratio(g);
+  };
   if (requested_gear >= 1) {
     gear_ = std::min(requested_gear, gears);
   } else if (since_shift_s_ >= p_.min_shift_interval_s) {
     // Automatic: up past shift_up_rpm, down under shift_down_rpm.
     const double now = wheel_rpm_in(gear_);
-    if (now > p_.shift_up_rpm && gear_ < gears) ++gear_, since_shift_s_ = 0.0;
-    else if (now < p_.shift_down_rpm && gear_ > 1) --gear_, since_shift_s_ = 0.0;
+    if (now > p_.shift_up_rpm && gear_ < gears)
+      ++gear_, since_shift_s_ = 0.0;
+    else if (now < p_.shift_down_rpm && gear_ > 1)
+      --gear_, since_shift_s_ = 0.0;
   }
   const double coupled_rpm = wheel_rpm_in(gear_);
   const bool slipping = coupled_rpm < p_.clutch_rpm;
@@ -33,14 +37,16 @@ Engine::Step Engine::update(double rear_spin, double throttle, int requested_gea
   double torque = 0.0;
   const double drive = coupled_rpm >= p_.rev_limit_rpm ? 0.0 : throttle * p_.full_torque_nm(rpm_);
   // Engine braking: the closed part of the throttle drags the wheel through the engaged clutch.
-  const double drag = slipping ? 0.0 : (1.0 - throttle) * p_.engine_brake_nm_per_krpm * rpm_ / 1000.0;
+  const double drag =
+      slipping ? 0.0 : (1.0 - throttle) * p_.engine_brake_nm_per_krpm * rpm_ / 1000.0;
   torque = drive - drag;
 
   Step s;
   s.torque_nm = torque;
   s.wheel_torque_factor = p_.overall_ratio(gear_);
   s.power_w = torque * rpm_ / kRadPerSToRpm;
-  s.available_power_w = (coupled_rpm >= p_.rev_limit_rpm ? 0.0 : p_.full_torque_nm(rpm_)) * rpm_ / kRadPerSToRpm;
+  s.available_power_w =
+      (coupled_rpm >= p_.rev_limit_rpm ? 0.0 : p_.full_torque_nm(rpm_)) * rpm_ / kRadPerSToRpm;
   return s;
 }
 

@@ -13,10 +13,10 @@ class Engine {
   explicit Engine(const EngineParams& params);
 
   struct Step {
-    double torque_nm;              // at the crank (negative: engine braking)
-    double wheel_torque_factor;    // crank torque -> rear-wheel torque (overall ratio)
-    double power_w;                // at the crank, torque x engine speed
-    double available_power_w;      // full throttle at this rpm
+    double torque_nm;            // at the crank (negative: engine braking)
+    double wheel_torque_factor;  // crank torque -> rear-wheel torque (overall ratio)
+    double power_w;              // at the crank, torque x engine speed
+    double available_power_w;    // full throttle at this rpm
   };
 
   // rear_spin_rad_s: the rear wheel's spin; requested_gear 1..n, or 0 for automatic.

@@ -18,6 +18,7 @@ IndicatorColour indicator_colour(double value);
 // its normal is the friction coefficient needed. 1 = at the limit; banking that leans with the
 // turn lowers it (seed 001 sec. 2.4.1: it is below 1 exactly between v_min and v_max).
 // lateral_accel: the horizontal centripetal acceleration vector, m/s^2.
-double lean_danger(const btVector3& lateral_accel, const btVector3& ground_normal, double g, double mu);
+double lean_danger(const btVector3& lateral_accel, const btVector3& ground_normal, double g,
+                   double mu);
 
 }  // namespace singletrack

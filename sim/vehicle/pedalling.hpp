@@ -34,8 +34,8 @@ class Pedalling {
   // wheel, also backwards); throttle is the share of the available power used (or power_w
   // when overridden); fatigue rises above easy_fraction of it and recovers below.
   // requested_gear: 1..n, or 0 for automatic (the gear nearest the best cadence).
-  Step update(double rear_spin_rad_s, double throttle, bool power_override, double power_w, int requested_gear,
-              double dt);
+  Step update(double rear_spin_rad_s, double throttle, bool power_override, double power_w,
+              int requested_gear, double dt);
 
   double fatigue() const { return fatigue_; }
   double max_fatigue() const { return max_fatigue_; }

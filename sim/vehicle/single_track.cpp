@@ -308,19 +308,22 @@ void SingleTrackBody::pre_step(double dt) {
   const int gear_request = int(std::lround(controls_.gear));
   double power = 0.0, force = 0.0;
   if (pedalling_) {
-    const Pedalling::Step step = pedalling_->update(state_.rear.spin_rad_s, controls_.throttle, controls_.power_override,
-                                                    controls_.power_w, gear_request, dt);
+    const Pedalling::Step step =
+        pedalling_->update(state_.rear.spin_rad_s, controls_.throttle, controls_.power_override,
+                           controls_.power_w, gear_request, dt);
     power = step.power_w;
     force = power * cb / v_floor;
     state_.max_available_power_w = step.max_available_power_w;
     state_.available_power_w = step.available_power_w;
   } else {
-    const Engine::Step step = engine_->update(state_.rear.spin_rad_s, controls_.throttle, gear_request, dt);
+    const Engine::Step step =
+        engine_->update(state_.rear.spin_rad_s, controls_.throttle, gear_request, dt);
     // Torque through the gearbox to the rear wheel: F = T ratio CB / R, which is P CB / v at the
     // wheel's speed (and stays finite pulling away on the slipping clutch).
     power = controls_.power_override ? controls_.power_w : step.power_w;
-    force = controls_.power_override ? power * cb / v_floor
-                                     : step.torque_nm * step.wheel_torque_factor * cb / params_.rear.radius_m;
+    force = controls_.power_override
+                ? power * cb / v_floor
+                : step.torque_nm * step.wheel_torque_factor * cb / params_.rear.radius_m;
     state_.max_available_power_w = params_.engine->peak_power_w();
     state_.available_power_w = step.available_power_w;
   }
@@ -390,7 +393,8 @@ void SingleTrackBody::pre_step(double dt) {
     const WheelState& w = state_.rear.contact ? state_.rear : state_.front;
     const btVector3 cv = com_velocity();
     const btVector3 horizontal(cv.x(), cv.y(), 0);
-    const btVector3 centripetal = btVector3(0, 0, 1).cross(horizontal) * btScalar(state_.yaw_rate_rad_s);
+    const btVector3 centripetal =
+        btVector3(0, 0, 1).cross(horizontal) * btScalar(state_.yaw_rate_rad_s);
     state_.lean_danger = lean_danger(centripetal, w.contact_normal, environment_.gravity_mps2,
                                      SurfaceTable::standard().by_id(w.surface).mu);
   } else {
@@ -523,8 +527,8 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
                      s.available_power_w, pedalling_ ? pedalling_->fatigue() : 0.0,
                      pedalling_ ? pedalling_->cadence_rpm() : 0.0,
                      double(pedalling_ ? pedalling_->gear() : engine_->gear()),
-                     pedalling_ ? pedalling_->crank_angle_rad() / kDeg : 0.0, engine_ ? engine_->rpm() : 0.0,
-                     s.lean_danger});
+                     pedalling_ ? pedalling_->crank_angle_rad() / kDeg : 0.0,
+                     engine_ ? engine_->rpm() : 0.0, s.lean_danger});
   text.push_back(
       SurfaceTable::standard().by_id(s.rear.contact ? s.rear.surface : s.front.surface).name);
 }

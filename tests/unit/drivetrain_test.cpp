@@ -1,0 +1,257 @@
+// The rider and the engine (seed 001 sec. 2.7; the motocross engine): the power laws at their
+// breakpoints, fatigue and recovery, pacing on a climb, gears, the rev limiter, the indicators.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "io/toml_reader.hpp"
+#include "singletrack/content_paths.hpp"
+#include "test_support.hpp"
+#include "vehicle/indicators.hpp"
+#include "vehicle/pedalling.hpp"
+
+namespace singletrack {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+PedallingParams bicycle_pedalling() {
+  const toml::table doc = io::parse_toml_file(*find_content("vehicles/bicycle.toml"));
+  return PedallingParams::read(io::TableReader(doc, "bicycle.toml").required_table("pedalling"));
+}
+
+// --- The formulas
+// ---------------------------------------------------------------------------------
+
+TEST(RiderPower, MaxAvailablePowerFollowsTheFatigueFormula) {
+  const PedallingParams p = bicycle_pedalling();
+  EXPECT_DOUBLE_EQ(p.p_max_w, 800.0);
+  EXPECT_DOUBLE_EQ(p.p_med_w, 400.0);
+  EXPECT_DOUBLE_EQ(p.p_min_w, 200.0);
+  EXPECT_DOUBLE_EQ(max_available_power_w(p, 0.0), 800.0);
+  EXPECT_DOUBLE_EQ(max_available_power_w(p, 0.25), 2 * 0.25 * (400.0 - 800.0) + 800.0);  // 600
+  EXPECT_DOUBLE_EQ(max_available_power_w(p, 0.5), 400.0);
+  EXPECT_DOUBLE_EQ(max_available_power_w(p, 0.75),
+                   2 * (0.75 - 0.5) * (200.0 - 400.0) + 400.0);  // 300
+  EXPECT_DOUBLE_EQ(max_available_power_w(p, 1.0), 200.0);
+  // Continuous at f = 0.5 (the two branches meet at Pmed).
+  EXPECT_NEAR(max_available_power_w(p, 0.5 - 1e-12), max_available_power_w(p, 0.5), 1e-6);
+}
+
+TEST(RiderPower, CadenceFactorFollowsTheSeedApproximation) {
+  const PedallingParams p = bicycle_pedalling();
+  EXPECT_DOUBLE_EQ(cadence_factor(p, 0.0), 0.5);
+  EXPECT_NEAR(cadence_factor(p, 42.5), 0.5 + 0.25 * (1 - std::cos(kPi * 42.5 / 85)),
+              1e-12);  // 0.75
+  EXPECT_DOUBLE_EQ(cadence_factor(p, 85.0), 1.0);
+  EXPECT_NEAR(cadence_factor(p, 127.5), 0.5 * (1 - std::cos(2 * kPi * 127.5 / 170)), 1e-12);  // 0.5
+  EXPECT_NEAR(cadence_factor(p, 170.0), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(cadence_factor(p, 200.0), 0.0);
+  EXPECT_DOUBLE_EQ(cadence_factor(p, -85.0), 1.0);  // a fixed gear pedalled backwards
+  EXPECT_NEAR(cadence_factor(p, 85.0 - 1e-9), cadence_factor(p, 85.0), 1e-9);  // continuous at 85
+}
+
+TEST(RiderPower, S3XGearsAreTheHubsRatios) {
+  const PedallingParams p = bicycle_pedalling();
+  ASSERT_EQ(p.hub_ratios.size(), 3u);
+  EXPECT_DOUBLE_EQ(p.hub_ratios[0], 0.625);  // -37.5 %
+  EXPECT_DOUBLE_EQ(p.hub_ratios[1], 0.75);   // -25 %
+  EXPECT_DOUBLE_EQ(p.hub_ratios[2], 1.0);    // direct drive
+}
+
+std::size_t row(const std::vector<double>& t, double time) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (std::fabs(t[i] - time) < std::fabs(t[best] - time)) best = i;
+  return best;
+}
+
+// --- Fatigue
+// ----------------------------------------------------------------------------------------
+
+std::string long_flat(const std::string& vehicle, double duration, double speed,
+                      const std::string& inputs) {
+  return "track = \"flat:size_m=8000,cell_m=4\"\nvehicle = \"" + vehicle +
+         "\"\nduration_s = " + std::to_string(duration) +
+         "\noutput_hz = 10\n[start]\nx = -3900.0\nspeed_mps = " + std::to_string(speed) + "\n" +
+         inputs;
+}
+
+TEST(Fatigue, FullEffortDrainsPmFromPmaxToPminAndEasyRidingRecoversWithin60s) {
+  const test::Run run = test::run_text(
+      long_flat("bicycle", 240.0, 8.0,
+                "[[input]]\nt = 0.0\nthrottle = 1.0\n[[input]]\nt = 150.0\nthrottle = 0.3\n"));
+  const auto t = run.telemetry.column("t");
+  const auto pm = run.telemetry.column("max_available_power_w");
+  const auto f = run.telemetry.column("fatigue");
+  EXPECT_NEAR(pm[1], 800.0, 5.0);  // fresh
+  double last = 1e9, eased_at_zero = -1;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t[i] < 150.0) {
+      EXPECT_LE(pm[i], last + 1e-9) << "Pm only decays at full effort, t=" << t[i];
+      last = pm[i];
+    } else if (f[i] == 0.0 && eased_at_zero < 0) {
+      eased_at_zero = t[i];
+    }
+  }
+  EXPECT_NEAR(pm[row(t, 149.0)], 200.0, 1.0);  // exhausted: Pmin
+  EXPECT_DOUBLE_EQ(f[row(t, 149.0)], 1.0);
+  ASSERT_GT(eased_at_zero, 0.0);
+  EXPECT_LE(eased_at_zero - 150.0, 60.0 + 0.2);
+  EXPECT_DOUBLE_EQ(run.summary.params.at("max_fatigue"), 1.0);
+}
+
+// Seed 001 sec. 4.3.2: a climb paced under half the available power leaves the rider fresh;
+// climbing flat out exhausts him.
+TEST(Fatigue, PacingAnEightPercentClimb) {
+  auto climb = [](double throttle) {
+    return test::run_text(
+        "track = \"incline:grade_pct=8\"\nvehicle = \"bicycle\"\nduration_s = 150.0\n"
+        "output_hz = 10\n[start]\nx = -900.0\nspeed_mps = 3.0\n[[input]]\nt = 0.0\nthrottle = " +
+        std::to_string(throttle) + "\n");
+  };
+  const test::Run paced = climb(0.45), flat_out = climb(1.0);
+  for (double f : paced.telemetry.column("fatigue")) EXPECT_EQ(f, 0.0);
+  EXPECT_GT(paced.telemetry.column("speed_mps").back(), 1.0);  // it does climb
+  EXPECT_DOUBLE_EQ(flat_out.telemetry.column("fatigue").back(), 1.0);
+}
+
+// --- Gears
+// ------------------------------------------------------------------------------------------
+
+TEST(Gears, AtTheSamePowerAHigherGearTurnsTheCranksSlowerByTheGearRatio) {
+  auto cruise = [](int gear) {
+    return test::run_text(
+        long_flat("bicycle", 60.0, 9.0,
+                  "[[input]]\nt = 0.0\npower_w = 200.0\ngear = " + std::to_string(gear) + "\n"));
+  };
+  const test::Run g2 = cruise(2), g3 = cruise(3);
+  const double v2 = g2.telemetry.column("speed_mps").back(),
+               v3 = g3.telemetry.column("speed_mps").back();
+  EXPECT_NEAR(v2, v3, 1e-3 * v3);  // the power, not the gear, sets the speed
+  const double c2 = g2.telemetry.column("cadence_rpm").back(),
+               c3 = g3.telemetry.column("cadence_rpm").back();
+  const auto& p = g2.summary.params;
+  EXPECT_NEAR(c3 / c2, p.at("gear_2_ratio") / p.at("gear_3_ratio"), 1e-3);
+  // Cadence from wheel speed, circumference and gear: c = v / (2 pi R) * 60 / ratio.
+  EXPECT_NEAR(c3, v3 / (2 * kPi * p.at("rear_radius_m")) * 60 / p.at("gear_3_ratio"), 0.01 * c3);
+  EXPECT_EQ(g2.telemetry.column("gear").back(), 2.0);
+}
+
+TEST(Gears, OnAClimbTheGearNearestTheBestCadenceIsFaster) {
+  struct Result {
+    double speed, cadence_gap;
+  };
+  auto climb = [](int gear) {
+    const test::Run run = test::run_text(
+        "track = \"incline:grade_pct=8\"\nvehicle = \"bicycle\"\nduration_s = 30.0\noutput_hz = "
+        "10\n"
+        "[start]\nx = -900.0\nspeed_mps = 4.0\n[[input]]\nt = 0.0\nthrottle = 1.0\ngear = " +
+        std::to_string(gear) + "\n");
+    const auto c = run.telemetry.column("cadence_rpm");
+    double gap = 0;
+    for (std::size_t i = c.size() / 2; i < c.size(); ++i) gap += std::fabs(c[i] - 85.0);
+    return Result{run.telemetry.column("speed_mps").back(), gap / double(c.size() - c.size() / 2)};
+  };
+  std::vector<Result> r;
+  for (int g = 1; g <= 3; ++g) r.push_back(climb(g));
+  std::size_t best = 0, worst = 0, nearest = 0;
+  for (std::size_t i = 1; i < r.size(); ++i) {
+    if (r[i].speed > r[best].speed) best = i;
+    if (r[i].speed < r[worst].speed) worst = i;
+    if (r[i].cadence_gap < r[nearest].cadence_gap) nearest = i;
+  }
+  EXPECT_EQ(best, nearest) << "the fastest gear is the one pedalled nearest 85 rpm";
+  EXPECT_GT(r[best].speed, r[worst].speed * 1.03);
+}
+
+// --- Motocross engine
+// ---------------------------------------------------------------------------------
+
+// Full throttle through the gears, shifting at the limiter: in each gear the bike tops out where
+// the engine hits the limiter, v = rev_limit (2 pi / 60) R / (primary x gear x final).
+TEST(Engine, EachGearTopsOutAtTheLimiterSpeedItsRatioGives) {
+  std::string inputs = "[[input]]\nt = 0.0\nthrottle = 1.0\ngear = 1\n";
+  const double shift_at[] = {6.0, 10.0, 15.0, 22.0};
+  for (int g = 2; g <= 5; ++g)
+    inputs += "[[input]]\nt = " + std::to_string(shift_at[g - 2]) +
+              "\ngear = " + std::to_string(g) + "\n";
+  const test::Run run = test::run_text(long_flat("motocross", 40.0, 0.0, inputs));
+  const auto& p = run.summary.params;
+  const auto t = run.telemetry.column("t");
+  const auto v = run.telemetry.column("speed_mps");
+  const auto rpm = run.telemetry.column("engine_rpm");
+  const double ends[] = {6.0, 10.0, 15.0, 22.0, 40.0};
+  for (int g = 1; g <= 5; ++g) {
+    const double expected = p.at("rev_limit_rpm") * 2 * kPi / 60 * p.at("rear_radius_m") /
+                            p.at("gear_" + std::to_string(g) + "_ratio");
+    const std::size_t i = row(t, ends[g - 1] - 0.1);
+    EXPECT_NEAR(v[i], expected, 0.02 * expected) << "gear " << g;
+    EXPECT_NEAR(rpm[i], p.at("rev_limit_rpm"), 0.02 * p.at("rev_limit_rpm")) << "gear " << g;
+  }
+}
+
+TEST(Engine, ClosedThrottleBrakesWithTheEngine) {
+  const test::Run run =
+      test::run_text(long_flat("motocross", 4.0, 15.0, "[[input]]\nt = 0.0\ngear = 2\n"));
+  const auto thrust = run.telemetry.column("thrust_n");
+  EXPECT_LT(thrust.back(), -50.0);  // a retarding force through the rear wheel
+  const test::Run coast =
+      test::run_text(long_flat("motocross", 4.0, 15.0, "[[input]]\nt = 0.0\npower_w = 0.0\n"));
+  EXPECT_LT(run.telemetry.column("speed_mps").back(),
+            coast.telemetry.column("speed_mps").back() - 1.0);
+}
+
+TEST(Engine, PullsAwayFromAStandstillOnTheSlippingClutch) {
+  const test::Run run =
+      test::run_text(long_flat("motocross", 2.0, 0.0, "[[input]]\nt = 0.0\nthrottle = 0.3\n"));
+  EXPECT_GT(run.telemetry.column("speed_mps").back(), 2.0);
+  EXPECT_EQ(run.telemetry.column("gear").back(), 1.0);  // automatic shifting starts in first
+}
+
+// --- Indicators
+// -------------------------------------------------------------------------------------
+
+TEST(Indicators, ColourGoesFromGreenThroughYellowToRed) {
+  const auto fresh = indicator_colour(0.0), mid = indicator_colour(0.5),
+             spent = indicator_colour(1.0);
+  EXPECT_DOUBLE_EQ(fresh.g, 1.0);
+  EXPECT_DOUBLE_EQ(fresh.r, 0.0);
+  EXPECT_DOUBLE_EQ(mid.r, 1.0);
+  EXPECT_DOUBLE_EQ(mid.g, 1.0);
+  EXPECT_DOUBLE_EQ(spent.r, 1.0);
+  EXPECT_DOUBLE_EQ(spent.g, 0.0);
+  EXPECT_DOUBLE_EQ(indicator_colour(3.0).g, 0.0);
+}
+
+TEST(Indicators, LeanDangerIsFrictionNeededOverFrictionAvailable) {
+  const double g = 9.80665, mu = 0.85;
+  // Flat ground, a turn that needs tan(phi) = a / g: danger tan(phi) / mu (seed 001 sec. 2.4).
+  EXPECT_NEAR(lean_danger(btVector3(0, 5.0f, 0), btVector3(0, 0, 1), g, mu), 5.0 / g / mu, 1e-6);
+  // At v_max = sqrt(mu r g) it is exactly 1.
+  EXPECT_NEAR(lean_danger(btVector3(btScalar(mu * g), 0, 0), btVector3(0, 0, 1), g, mu), 1.0, 1e-6);
+  // On a banking, at the speed where the lean is square to the track, no friction is needed.
+  const double beta = 33 * kPi / 180;
+  // The ground rises towards +y (the turn's outside is +y, its centre towards -y).
+  const btVector3 normal(0, btScalar(-std::sin(beta)), btScalar(std::cos(beta)));
+  const btVector3 towards_centre(0, btScalar(-g * std::tan(beta)), 0);
+  EXPECT_NEAR(lean_danger(towards_centre, normal, g, mu), 0.0, 1e-5);
+  // Too slow on the same banking: at v_min (seed 001 sec. 2.4.1) it reaches 1 again.
+  const double r = 15.0;
+  const double vmin2 = r * g * (std::tan(beta) - mu * 0.5) / (1 + mu * 0.5 * std::tan(beta));
+  EXPECT_NEAR(lean_danger(btVector3(0, btScalar(-vmin2 / r), 0), normal, g, mu * 0.5), 1.0, 1e-4);
+}
+
+TEST(Indicators, TelemetryCarriesTheDrivetrainAndIndicatorColumns) {
+  const test::Run run =
+      test::run_text(long_flat("bicycle", 1.0, 5.0, "[[input]]\nt = 0.0\nthrottle = 0.5\n"));
+  for (const char* c : {"throttle", "max_available_power_w", "available_power_w", "fatigue",
+                        "cadence_rpm", "gear", "crank_deg", "engine_rpm", "lean_danger"})
+    EXPECT_NO_THROW(run.telemetry.index(c)) << c;
+  EXPECT_TRUE(run.summary.params.count("max_fatigue"));
+  EXPECT_TRUE(run.summary.params.count("p_max_w"));
+}
+
+}  // namespace
+}  // namespace singletrack
