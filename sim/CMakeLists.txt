@@ -10,6 +10,7 @@ add_library(singletrack_sim STATIC
   terrain/surfaces.cpp
   terrain/track_io.cpp
   terrain/track_resolve.cpp
+  probe/probe_scene.cpp
   world/contacts.cpp
   world/internal_edges.cpp
   world/world.cpp
@@ -34,7 +35,7 @@ add_library(singletrack::sim ALIAS singletrack_sim)
 target_include_directories(singletrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singletrack_sim PUBLIC PkgConfig::BULLET PkgConfig::TOMLPP
-                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json)
+                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json embree)
 target_compile_definitions(singletrack_sim PRIVATE
   SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
   SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}"

@@ -21,6 +21,7 @@ endfunction()
 singletrack_test(unit_tests
   unit/drivetrain_test.cpp
   unit/heightmap_test.cpp
+  unit/probe_test.cpp
   unit/procedural_test.cpp
   unit/scenario_test.cpp
   unit/sphere_physics_test.cpp

@@ -1,0 +1,230 @@
+#include "singletrack/probe_scene.hpp"
+
+#include <embree3/rtcore.h>
+#include <xmmintrin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+
+namespace singletrack {
+
+namespace {
+
+// One Embree device for the process (Embree's thread count is process-wide anyway). One build
+// thread: scenes here are small, and runs in parallel processes should not fight over cores.
+RTCDevice device() {
+  static RTCDevice d = [] {
+    RTCDevice dev = rtcNewDevice("threads=1");
+    if (!dev) throw std::runtime_error("Embree: cannot create a device");
+    return dev;
+  }();
+  return d;
+}
+
+// Flush-to-zero and denormals-are-zero while Embree traces (its documented requirement for
+// speed), restored afterwards so Bullet's arithmetic is untouched.
+class FastFloats {
+ public:
+  FastFloats() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }
+  ~FastFloats() { _mm_setcsr(saved_); }
+
+ private:
+  unsigned saved_;
+};
+
+// Cells of margin: when a query comes within this of the window's edge the window moves.
+constexpr int kWindowMargin = 32;
+// Height-at queries start this far above the highest surface, m.
+constexpr double kAboveEverything = 10.0;
+
+}  // namespace
+
+struct ProbeScene::Impl {
+  const Track& track;
+  RTCScene scene = nullptr;
+  RTCGeometry terrain = nullptr;
+  unsigned terrain_id = RTC_INVALID_GEOMETRY_ID;
+  std::vector<unsigned> obstacle_ids;
+  std::vector<std::uint8_t> obstacle_surfaces;
+  int c0 = -1, r0 = -1, c1 = -1, r1 = -1;  // window cells [c0, c1) x [r0, r1)
+  double top = 0;                           // highest point of terrain and obstacles
+
+  explicit Impl(const Track& t) : track(t) {}
+};
+
+ProbeScene::ProbeScene(const Track& track) : impl_(std::make_unique<Impl>(track)) {
+  Impl& m = *impl_;
+  m.scene = rtcNewScene(device());
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_LOW);
+  m.top = track.heightmap.max_height();
+  for (const BoxObstacle& o : track.obstacles) {
+    RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 8));
+    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+    for (int i = 0; i < 8; ++i) {
+      const double lx = (i & 1 ? 1 : -1) * o.half_extents.x, ly = (i & 2 ? 1 : -1) * o.half_extents.y,
+                   lz = (i & 4 ? 1 : -1) * o.half_extents.z;
+      v[3 * i + 0] = float(o.center.x + c * lx - s * ly);
+      v[3 * i + 1] = float(o.center.y + s * lx + c * ly);
+      v[3 * i + 2] = float(o.center.z + lz);
+    }
+    m.top = std::max(m.top, o.center.z + o.half_extents.z);
+    static const unsigned faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                          {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 12));
+    for (int f = 0; f < 12; ++f)
+      for (int k = 0; k < 3; ++k) idx[3 * f + k] = faces[f][k];
+    rtcCommitGeometry(g);
+    m.obstacle_ids.push_back(rtcAttachGeometry(m.scene, g));
+    m.obstacle_surfaces.push_back(o.surface);
+    rtcReleaseGeometry(g);
+  }
+  const Heightmap& hm = track.heightmap;
+  cover(hm.origin_x(), hm.origin_y(), hm.origin_x(), hm.origin_y());
+}
+
+ProbeScene::~ProbeScene() {
+  if (impl_->scene) rtcReleaseScene(impl_->scene);
+}
+
+void ProbeScene::cover(double x0, double y0, double x1, double y1) {
+  Impl& m = *impl_;
+  const Heightmap& hm = m.track.heightmap;
+  auto col = [&](double x) { return int(std::floor((x - hm.origin_x()) / hm.cell_m())); };
+  auto row = [&](double y) { return int(std::floor((y - hm.origin_y()) / hm.cell_m())); };
+  const int cells_x = hm.width() - 1, cells_y = hm.height() - 1;
+  const int ca = std::clamp(std::min(col(x0), col(x1)), 0, cells_x - 1),
+            cb = std::clamp(std::max(col(x0), col(x1)), 0, cells_x - 1);
+  const int ra = std::clamp(std::min(row(y0), row(y1)), 0, cells_y - 1),
+            rb = std::clamp(std::max(row(y0), row(y1)), 0, cells_y - 1);
+  auto inside = [&](int c, int r) {
+    return (c >= m.c0 + kWindowMargin || m.c0 == 0) && (c < m.c1 - kWindowMargin || m.c1 == cells_x) &&
+           (r >= m.r0 + kWindowMargin || m.r0 == 0) && (r < m.r1 - kWindowMargin || m.r1 == cells_y);
+  };
+  if (m.terrain && inside(ca, ra) && inside(cb, rb)) return;
+
+  // A new window centred on the queries, clamped to the grid.
+  const int w = std::min(kWindowCells, cells_x), h = std::min(kWindowCells, cells_y);
+  const int cc = (ca + cb) / 2, rc = (ra + rb) / 2;
+  m.c0 = std::clamp(cc - w / 2, 0, cells_x - w);
+  m.r0 = std::clamp(rc - h / 2, 0, cells_y - h);
+  m.c1 = m.c0 + w;
+  m.r1 = m.r0 + h;
+  if (m.terrain) rtcDetachGeometry(m.scene, m.terrain_id);
+
+  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  const int vw = w + 1, vh = h + 1;
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), std::size_t(vw) * vh));
+  for (int r = 0; r < vh; ++r)
+    for (int c = 0; c < vw; ++c) {
+      float* p = v + 3 * (std::size_t(r) * vw + c);
+      p[0] = float(hm.origin_x() + (m.c0 + c) * hm.cell_m());
+      p[1] = float(hm.origin_y() + (m.r0 + r) * hm.cell_m());
+      p[2] = hm.sample(m.c0 + c, m.r0 + r);
+    }
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), std::size_t(w) * h * 2));
+  // Bullet's split: along the (c+1, r)-(c, r+1) diagonal, triangles (00, 10, 01) and (10, 11, 01).
+  std::size_t k = 0;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const unsigned i00 = unsigned(r * vw + c), i10 = i00 + 1, i01 = i00 + unsigned(vw), i11 = i01 + 1;
+      idx[k++] = i00, idx[k++] = i10, idx[k++] = i01;
+      idx[k++] = i10, idx[k++] = i11, idx[k++] = i01;
+    }
+  rtcCommitGeometry(g);
+  m.terrain_id = rtcAttachGeometry(m.scene, g);
+  m.terrain = g;
+  rtcReleaseGeometry(g);
+  rtcCommitScene(m.scene);
+  ++window_builds_;
+}
+
+namespace {
+
+void to_embree(const ProbeRay& r, RTCRayHit& rh) {
+  rh.ray.org_x = float(r.origin.x);
+  rh.ray.org_y = float(r.origin.y);
+  rh.ray.org_z = float(r.origin.z);
+  rh.ray.dir_x = float(r.direction.x);
+  rh.ray.dir_y = float(r.direction.y);
+  rh.ray.dir_z = float(r.direction.z);
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = float(r.max_distance);
+  rh.ray.mask = 0xffffffffu;
+  rh.ray.flags = 0;
+  rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+}  // namespace
+
+std::optional<ProbeHit> ProbeScene::cast(const ProbeRay& ray) {
+  std::vector<std::optional<ProbeHit>> hits;
+  cast_many({ray}, hits);
+  return hits[0];
+}
+
+void ProbeScene::cast_many(const std::vector<ProbeRay>& rays, std::vector<std::optional<ProbeHit>>& hits) {
+  Impl& m = *impl_;
+  hits.assign(rays.size(), std::nullopt);
+  if (rays.empty()) return;
+  // The terrain window must hold every ray's start and end.
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const ProbeRay& r : rays) {
+    for (double t : {0.0, r.max_distance}) {
+      x0 = std::min(x0, r.origin.x + r.direction.x * t);
+      x1 = std::max(x1, r.origin.x + r.direction.x * t);
+      y0 = std::min(y0, r.origin.y + r.direction.y * t);
+      y1 = std::max(y1, r.origin.y + r.direction.y * t);
+    }
+  }
+  cover(x0, y0, x1, y1);
+
+  std::vector<RTCRayHit> rh(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) to_embree(rays[i], rh[i]);
+  {
+    FastFloats ftz;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect1M(m.scene, &ctx, rh.data(), unsigned(rh.size()), sizeof(RTCRayHit));
+  }
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RTCRayHit& h = rh[i];
+    if (h.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    ProbeHit p;
+    p.distance = h.ray.tfar;
+    p.point = {rays[i].origin.x + rays[i].direction.x * p.distance, rays[i].origin.y + rays[i].direction.y * p.distance,
+               rays[i].origin.z + rays[i].direction.z * p.distance};
+    Vec3d n{h.hit.Ng_x, h.hit.Ng_y, h.hit.Ng_z};
+    const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+    n = {n.x / len, n.y / len, n.z / len};
+    if (n.x * rays[i].direction.x + n.y * rays[i].direction.y + n.z * rays[i].direction.z > 0) n = {-n.x, -n.y, -n.z};
+    p.normal = n;
+    if (h.hit.geomID == m.terrain_id) {
+      p.kind = ProbeKind::terrain;
+      p.surface = m.track.heightmap.surface_at(p.point.x, p.point.y);
+    } else {
+      p.kind = ProbeKind::obstacle;
+      const auto it = std::find(m.obstacle_ids.begin(), m.obstacle_ids.end(), h.hit.geomID);
+      p.surface = it == m.obstacle_ids.end() ? 0 : m.obstacle_surfaces[std::size_t(it - m.obstacle_ids.begin())];
+    }
+    hits[i] = p;
+  }
+}
+
+std::optional<ProbeHit> ProbeScene::height_at(double x, double y) {
+  const double from = impl_->top + kAboveEverything;
+  const double depth = from - impl_->track.heightmap.min_height() + kAboveEverything;
+  return cast({{x, y, from}, {0, 0, -1}, depth});
+}
+
+}  // namespace singletrack
