@@ -10,6 +10,7 @@ add_library(singletrack_sim STATIC
   terrain/surfaces.cpp
   terrain/track_io.cpp
   terrain/track_resolve.cpp
+  probe/crash_rules.cpp
   probe/probe_scene.cpp
   world/contacts.cpp
   world/internal_edges.cpp

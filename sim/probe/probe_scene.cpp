@@ -50,7 +50,8 @@ struct ProbeScene::Impl {
   std::vector<unsigned> obstacle_ids;
   std::vector<std::uint8_t> obstacle_surfaces;
   int c0 = -1, r0 = -1, c1 = -1, r1 = -1;  // window cells [c0, c1) x [r0, r1)
-  double top = 0;                           // highest point of terrain and obstacles
+  double top = 0;                          // highest point of terrain and obstacles
+  double bottom = 0;                       // lowest
 
   explicit Impl(const Track& t) : track(t) {}
 };
@@ -60,23 +61,26 @@ ProbeScene::ProbeScene(const Track& track) : impl_(std::make_unique<Impl>(track)
   m.scene = rtcNewScene(device());
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_LOW);
   m.top = track.heightmap.max_height();
+  m.bottom = track.heightmap.min_height();
   for (const BoxObstacle& o : track.obstacles) {
     RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 8));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float), 8));
     const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
     for (int i = 0; i < 8; ++i) {
-      const double lx = (i & 1 ? 1 : -1) * o.half_extents.x, ly = (i & 2 ? 1 : -1) * o.half_extents.y,
+      const double lx = (i & 1 ? 1 : -1) * o.half_extents.x,
+                   ly = (i & 2 ? 1 : -1) * o.half_extents.y,
                    lz = (i & 4 ? 1 : -1) * o.half_extents.z;
       v[3 * i + 0] = float(o.center.x + c * lx - s * ly);
       v[3 * i + 1] = float(o.center.y + s * lx + c * ly);
       v[3 * i + 2] = float(o.center.z + lz);
     }
     m.top = std::max(m.top, o.center.z + o.half_extents.z);
-    static const unsigned faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                          {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-    auto* idx = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 12));
+    static const unsigned faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                                          {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                                          {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 12));
     for (int f = 0; f < 12; ++f)
       for (int k = 0; k < 3; ++k) idx[3 * f + k] = faces[f][k];
     rtcCommitGeometry(g);
@@ -103,8 +107,10 @@ void ProbeScene::cover(double x0, double y0, double x1, double y1) {
   const int ra = std::clamp(std::min(row(y0), row(y1)), 0, cells_y - 1),
             rb = std::clamp(std::max(row(y0), row(y1)), 0, cells_y - 1);
   auto inside = [&](int c, int r) {
-    return (c >= m.c0 + kWindowMargin || m.c0 == 0) && (c < m.c1 - kWindowMargin || m.c1 == cells_x) &&
-           (r >= m.r0 + kWindowMargin || m.r0 == 0) && (r < m.r1 - kWindowMargin || m.r1 == cells_y);
+    return (c >= m.c0 + kWindowMargin || m.c0 == 0) &&
+           (c < m.c1 - kWindowMargin || m.c1 == cells_x) &&
+           (r >= m.r0 + kWindowMargin || m.r0 == 0) &&
+           (r < m.r1 - kWindowMargin || m.r1 == cells_y);
   };
   if (m.terrain && inside(ca, ra) && inside(cb, rb)) return;
 
@@ -119,8 +125,8 @@ void ProbeScene::cover(double x0, double y0, double x1, double y1) {
 
   RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
   const int vw = w + 1, vh = h + 1;
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), std::size_t(vw) * vh));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), std::size_t(vw) * vh));
   for (int r = 0; r < vh; ++r)
     for (int c = 0; c < vw; ++c) {
       float* p = v + 3 * (std::size_t(r) * vw + c);
@@ -128,13 +134,14 @@ void ProbeScene::cover(double x0, double y0, double x1, double y1) {
       p[1] = float(hm.origin_y() + (m.r0 + r) * hm.cell_m());
       p[2] = hm.sample(m.c0 + c, m.r0 + r);
     }
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), std::size_t(w) * h * 2));
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), std::size_t(w) * h * 2));
   // Bullet's split: along the (c+1, r)-(c, r+1) diagonal, triangles (00, 10, 01) and (10, 11, 01).
   std::size_t k = 0;
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) {
-      const unsigned i00 = unsigned(r * vw + c), i10 = i00 + 1, i01 = i00 + unsigned(vw), i11 = i01 + 1;
+      const unsigned i00 = unsigned(r * vw + c), i10 = i00 + 1, i01 = i00 + unsigned(vw),
+                     i11 = i01 + 1;
       idx[k++] = i00, idx[k++] = i10, idx[k++] = i01;
       idx[k++] = i10, idx[k++] = i11, idx[k++] = i01;
     }
@@ -172,7 +179,8 @@ std::optional<ProbeHit> ProbeScene::cast(const ProbeRay& ray) {
   return hits[0];
 }
 
-void ProbeScene::cast_many(const std::vector<ProbeRay>& rays, std::vector<std::optional<ProbeHit>>& hits) {
+void ProbeScene::cast_many(const std::vector<ProbeRay>& rays,
+                           std::vector<std::optional<ProbeHit>>& hits) {
   Impl& m = *impl_;
   hits.assign(rays.size(), std::nullopt);
   if (rays.empty()) return;
@@ -202,12 +210,14 @@ void ProbeScene::cast_many(const std::vector<ProbeRay>& rays, std::vector<std::o
     if (h.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
     ProbeHit p;
     p.distance = h.ray.tfar;
-    p.point = {rays[i].origin.x + rays[i].direction.x * p.distance, rays[i].origin.y + rays[i].direction.y * p.distance,
+    p.point = {rays[i].origin.x + rays[i].direction.x * p.distance,
+               rays[i].origin.y + rays[i].direction.y * p.distance,
                rays[i].origin.z + rays[i].direction.z * p.distance};
     Vec3d n{h.hit.Ng_x, h.hit.Ng_y, h.hit.Ng_z};
     const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
     n = {n.x / len, n.y / len, n.z / len};
-    if (n.x * rays[i].direction.x + n.y * rays[i].direction.y + n.z * rays[i].direction.z > 0) n = {-n.x, -n.y, -n.z};
+    if (n.x * rays[i].direction.x + n.y * rays[i].direction.y + n.z * rays[i].direction.z > 0)
+      n = {-n.x, -n.y, -n.z};
     p.normal = n;
     if (h.hit.geomID == m.terrain_id) {
       p.kind = ProbeKind::terrain;
@@ -215,16 +225,28 @@ void ProbeScene::cast_many(const std::vector<ProbeRay>& rays, std::vector<std::o
     } else {
       p.kind = ProbeKind::obstacle;
       const auto it = std::find(m.obstacle_ids.begin(), m.obstacle_ids.end(), h.hit.geomID);
-      p.surface = it == m.obstacle_ids.end() ? 0 : m.obstacle_surfaces[std::size_t(it - m.obstacle_ids.begin())];
+      p.surface = it == m.obstacle_ids.end()
+                      ? 0
+                      : m.obstacle_surfaces[std::size_t(it - m.obstacle_ids.begin())];
     }
     hits[i] = p;
   }
 }
 
 std::optional<ProbeHit> ProbeScene::height_at(double x, double y) {
+  std::vector<std::optional<ProbeHit>> hits;
+  heights_at({{x, y}}, hits);
+  return hits[0];
+}
+
+void ProbeScene::heights_at(const std::vector<std::pair<double, double>>& points,
+                            std::vector<std::optional<ProbeHit>>& hits) {
   const double from = impl_->top + kAboveEverything;
-  const double depth = from - impl_->track.heightmap.min_height() + kAboveEverything;
-  return cast({{x, y, from}, {0, 0, -1}, depth});
+  const double depth = from - impl_->bottom + kAboveEverything;
+  std::vector<ProbeRay> rays;
+  rays.reserve(points.size());
+  for (const auto& [x, y] : points) rays.push_back({{x, y, from}, {0, 0, -1}, depth});
+  cast_many(rays, hits);
 }
 
 }  // namespace singletrack

@@ -65,7 +65,7 @@ void apply_assignment(toml::table& doc, const std::string& assignment) {
   const std::string head = key.substr(0, dot);
   static const std::vector<std::string> scalars = {"track", "vehicle", "duration_s", "step_hz",
                                                    "output_hz"};
-  static const std::vector<std::string> tables = {"start", "environment", "params"};
+  static const std::vector<std::string> tables = {"start", "environment", "params", "falls"};
   if (dot == std::string::npos) {
     if (std::find(scalars.begin(), scalars.end(), head) == scalars.end())
       throw InputError("--set", key, "unknown scenario key");
@@ -109,6 +109,13 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
       s.start_heading_deg = start->number("heading_deg", io::between(-360.0, 360.0));
     s.start_speed_mps = start->number_or("speed_mps", 0.0, io::between(0.0, 200.0));
     start->finish();
+  }
+  if (auto falls = r.table("falls")) {
+    const std::string reset = falls->string_or("reset", "start");
+    if (reset != "start" && reset != "checkpoint")
+      falls->fail("reset", "must be \"start\" or \"checkpoint\"");
+    s.reset_to_checkpoint = reset == "checkpoint";
+    falls->finish();
   }
   if (auto env = r.table("environment")) {
     s.environment = env->raw();

@@ -32,6 +32,7 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   start.heading_rad = scenario_.start_heading_deg ? *scenario_.start_heading_deg / kRadToDeg
                                                   : track_->start.heading_rad;
   start.speed_mps = scenario_.start_speed_mps;
+  start.reset_to_checkpoint = scenario_.reset_to_checkpoint;
   if (!track_->heightmap.contains(start.x, start.y))
     throw InputError(scenario_.file, "start", "start point lies outside the track's terrain");
 

@@ -221,6 +221,9 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
     << "x = " << io::toml_float(track.start.x) << "\n"
     << "y = " << io::toml_float(track.start.y) << "\n"
     << "heading_deg = " << io::toml_float(track.start.heading_rad / kDegToRad) << "\n";
+  for (const auto& c : track.checkpoints)
+    t << "\n[[checkpoint]]\nx = " << io::toml_float(c.x) << "\ny = " << io::toml_float(c.y)
+      << "\nheading_deg = " << io::toml_float(c.heading_rad / kDegToRad) << "\n";
   for (const auto& o : track.obstacles) {
     t << "\n[[obstacle]]\nname = \"" << o.name << "\"\nshape = \"box\"\n"
       << "center = [" << io::toml_float(o.center.x) << ", " << io::toml_float(o.center.y) << ", "

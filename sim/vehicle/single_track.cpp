@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "probe/crash_rules.hpp"
 #include "singletrack/surfaces.hpp"
 #include "vehicle/indicators.hpp"
 #include "vehicle/stabiliser.hpp"
@@ -31,6 +32,12 @@ constexpr double kYawSlipMinSpeedMps = 0.5;
 // Solver iterations for the rider's mount (Bullet's default is 10 for everything): a soft spring
 // converges in fewer, and the mount was half the cost of a step (docs/PERFORMANCE.md).
 constexpr int kRiderMountSolverIterations = 5;
+// The turn's lateral acceleration is smoothed over this time, s: Bullet's contacts jitter it.
+constexpr double kTurnFilterS = 0.1;
+// Under this lateral acceleration the path counts as straight, m/s^2.
+constexpr double kStraightAccelMps2 = 0.05;
+// Under this speed the path's direction (and so its curvature) is undefined, m/s.
+constexpr double kTurnMinSpeedMps = 0.5;
 // Compression over which a spring's preload builds up from zero, m.
 constexpr double kPreloadRampM = 0.001;
 
@@ -140,11 +147,49 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
   rider_mount_->setOverrideNumSolverIterations(kRiderMountSolverIterations);
   world.dynamics().addConstraint(rider_mount_.get(), true);
 
+  start_ = start;
   state_.rear.spin_rad_s = start.speed_mps / params_.rear.radius_m;
   state_.front.spin_rad_s = start.speed_mps / params_.front.radius_m;
   if (params_.pedalling) pedalling_.emplace(*params_.pedalling);
   if (params_.engine) engine_.emplace(*params_.engine);
   pre_step_id_ = world.add_pre_step([this](double dt) { pre_step(dt); });
+}
+
+void SingleTrackBody::place(const StartState& start) {
+  // As the constructor lays the bike down: rear contact at the point, pitched with the ground.
+  const Heightmap& hm = world_.track().heightmap;
+  const double L = params_.steering.wheelbase_m;
+  const double c = std::cos(start.heading_rad), s = std::sin(start.heading_rad);
+  const double h_rear = hm.height(start.x, start.y);
+  const double pitch = std::atan2(hm.height(start.x + L * c, start.y + L * s) - h_rear, L);
+  const btQuaternion q = orientation(start.heading_rad, pitch);
+  const btVector3 origin(btScalar(start.x), btScalar(start.y), btScalar(h_rear));
+  const btVector3 velocity = quatRotate(q, btVector3(1, 0, 0)) * btScalar(start.speed_mps);
+  const btVector3 frame_com_body(btScalar(params_.frame.com.x), 0, btScalar(params_.frame.com.z));
+  const btVector3 rider_com_body(btScalar(params_.rider.body.com.x), 0,
+                                 btScalar(params_.rider.body.com.z));
+  for (auto [body, com] :
+       {std::pair{frame_.get(), frame_com_body}, std::pair{rider_.get(), rider_com_body}}) {
+    const btTransform xf(q, origin + quatRotate(q, com));
+    body->setWorldTransform(xf);
+    body->setInterpolationWorldTransform(xf);
+    body->getMotionState()->setWorldTransform(xf);
+    body->setLinearVelocity(velocity);
+    body->setAngularVelocity(btVector3(0, 0, 0));
+    body->setInterpolationLinearVelocity(velocity);
+    body->setInterpolationAngularVelocity(btVector3(0, 0, 0));
+    body->clearForces();
+  }
+  state_.front = WheelState{};
+  state_.rear = WheelState{};
+  state_.rear.spin_rad_s = start.speed_mps / params_.rear.radius_m;
+  state_.front.spin_rad_s = start.speed_mps / params_.front.radius_m;
+  lean_filter_ = LeanFilter(params_.lean_filter);
+  roll_washout_ = RollWashout(params_.stabiliser.roll_washout_m);
+  has_last_angles_ = false;
+  has_last_com_velocity_ = false;
+  lateral_accel_ = 0.0;
+  state_.over_the_bars = false;
 }
 
 SingleTrackBody::~SingleTrackBody() {
@@ -265,6 +310,13 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
 }
 
 void SingleTrackBody::pre_step(double dt) {
+  // A fall (seed 001 sec. 6.2.2): the rider is off and both bodies tumble on their own for
+  // fall_duration_s; then the run goes on from the start or the last checkpoint.
+  if (crash_.falling) {
+    crash_.fall_time_s += dt;
+    if (crash_.fall_time_s >= params_.crash.fall_duration_s - 1e-9) reset_after_fall();
+    return;
+  }
   const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
   const btVector3 fwd = basis.getColumn(0), left = basis.getColumn(1);
   const btVector3 v = frame_->getLinearVelocity();
@@ -387,26 +439,193 @@ void SingleTrackBody::pre_step(double dt) {
   state_.stabiliser_roll_nm = roll_torque;
   state_.stabiliser_pitch_nm = pitch_torque;
 
-  // Lean danger (seed 001 sec. 2.4, 3.3): friction needed for the present turn over the
-  // surface's, on the ground under the wheels.
-  if (state_.rear.contact || state_.front.contact) {
-    const WheelState& w = state_.rear.contact ? state_.rear : state_.front;
-    const btVector3 cv = com_velocity();
-    const btVector3 horizontal(cv.x(), cv.y(), 0);
-    const btVector3 centripetal =
-        btVector3(0, 0, 1).cross(horizontal) * btScalar(state_.yaw_rate_rad_s);
-    state_.lean_danger = lean_danger(centripetal, w.contact_normal, environment_.gravity_mps2,
-                                     SurfaceTable::standard().by_id(w.surface).mu);
-  } else {
-    state_.lean_danger = 0.0;
-  }
+  // Probes and the seed 001 sec. 6.2.2 / 6.2.3 rules: obstacles, drops, banking, sideslip.
+  probe_and_classify(dt, fwd);
 
   // Pitch-over: the rear wheel off the ground and the nose down past the threshold.
-  if (!state_.over_the_bars && !state_.rear.contact &&
+  if (!crash_.falling && !state_.over_the_bars && !state_.rear.contact &&
       pose.pitch_rad < -params_.crash.pitch_over_deg * kDeg) {
     state_.over_the_bars = true;
     pending_events_.push_back("over_the_bars");
+    start_fall();
   }
+  // Checkpoints passed, for resets.
+  const auto& checkpoints = world_.track().checkpoints;
+  const std::size_t next = std::size_t(crash_.last_checkpoint + 1);
+  if (next < checkpoints.size()) {
+    const btVector3 at = body_point(0, 0, 0);
+    if (std::hypot(double(at.x()) - checkpoints[next].x, double(at.y()) - checkpoints[next].y) <
+        params_.crash.checkpoint_radius_m)
+      crash_.last_checkpoint = int(next);
+  }
+}
+
+void SingleTrackBody::apply_com_velocity_change(const btVector3& dv) {
+  frame_->applyCentralImpulse(dv * btScalar(params_.frame.mass_kg));
+  rider_->applyCentralImpulse(dv * btScalar(params_.rider.body.mass_kg));
+}
+
+void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd) {
+  const CrashParams& c = params_.crash;
+  const double g = environment_.gravity_mps2;
+  ProbeScene& probes = world_.probes();
+  btVector3 ahead(fwd.x(), fwd.y(), 0);
+  if (ahead.length2() < 1e-12) return;
+  ahead.normalize();
+  const btVector3 left(-ahead.y(), ahead.x(), 0);
+  const btVector3 up = frame_->getWorldTransform().getBasis().getColumn(2);
+
+  // The points the seed probes (sec. 6.2.1-6.2.3): rear contact, front contact, the front
+  // wheel's furthest tip, two points probe_ahead beyond it at +- the side angle, and the ground
+  // either side of the rear wheel.
+  const btVector3 front_hub =
+      body_point(front_.mount.x(), 0, front_.mount.z()) - up * btScalar(state_.front.suspension_m);
+  const btVector3 rear_hub =
+      body_point(rear_.mount.x(), 0, rear_.mount.z()) - up * btScalar(state_.rear.suspension_m);
+  const btVector3 front_ground = front_hub - btVector3(0, 0, btScalar(params_.front.radius_m));
+  const btVector3 rear_ground = rear_hub - btVector3(0, 0, btScalar(params_.rear.radius_m));
+  const btVector3 tip = front_hub + ahead * btScalar(params_.front.radius_m);
+  const double side = c.probe_side_angle_deg * kDeg;
+  const btVector3 ahead_left = ahead * btScalar(std::cos(side)) + left * btScalar(std::sin(side));
+  const btVector3 ahead_right = ahead * btScalar(std::cos(side)) - left * btScalar(std::sin(side));
+  const btVector3 probe_l = tip + ahead_left * btScalar(c.probe_ahead_m);
+  const btVector3 probe_r = tip + ahead_right * btScalar(c.probe_ahead_m);
+  const btVector3 bank_l = rear_ground + left * btScalar(c.bank_probe_offset_m);
+  const btVector3 bank_r = rear_ground - left * btScalar(c.bank_probe_offset_m);
+  std::vector<std::pair<double, double>> points;
+  for (const btVector3& p : {rear_ground, front_ground, tip, probe_l, probe_r, bank_l, bank_r})
+    points.emplace_back(double(p.x()), double(p.y()));
+  std::vector<std::optional<ProbeHit>> h;
+  probes.heights_at(points, h);
+  auto z = [&](std::size_t i, const btVector3& fallback) {
+    return h[i] ? h[i]->point.z : double(fallback.z());
+  };
+  const double z_front = z(1, front_ground), z_tip = z(2, tip);
+
+  // Banking and the safe speeds of the present turn (seed 001 sec. 2.4.1, 6.2.3). The turn is
+  // the centre of mass's path: its lateral acceleration (smoothed over kTurnFilterS), not the
+  // frame's yaw rate, which runs ahead of the path while a turn is entered.
+  const btVector3 cv = com_velocity();
+  const double speed = std::hypot(double(cv.x()), double(cv.y()));
+  if (has_last_com_velocity_ && speed > kTurnMinSpeedMps) {
+    const double ax = (double(cv.x()) - last_com_velocity_.x) / dt,
+                 ay = (double(cv.y()) - last_com_velocity_.y) / dt;
+    const double lateral =
+        (double(cv.x()) * ay - double(cv.y()) * ax) / speed;  // + = towards the left
+    lateral_accel_ += (lateral - lateral_accel_) * std::min(1.0, dt / kTurnFilterS);
+  }
+  last_com_velocity_ = {cv.x(), cv.y(), cv.z()};
+  has_last_com_velocity_ = true;
+  const double radius = std::fabs(lateral_accel_) > kStraightAccelMps2
+                            ? speed * speed / std::fabs(lateral_accel_)
+                            : std::numeric_limits<double>::infinity();
+  state_.bank_rad = std::atan2(z(5, bank_l) - z(6, bank_r), 2.0 * c.bank_probe_offset_m);
+  // Banking that rises towards the outside of the turn: to the right in a left turn.
+  const double bank_for_turn = std::isinf(radius)
+                                   ? std::fabs(state_.bank_rad)
+                                   : (lateral_accel_ > 0 ? -state_.bank_rad : state_.bank_rad);
+  state_.mu = SurfaceTable::standard().by_id(state_.rear.surface).mu;
+  const SafeSpeeds safe = safe_speeds(bank_for_turn, radius, state_.mu, g);
+  state_.v_min_mps = safe.v_min_mps;
+  state_.v_max_mps = safe.v_max_mps;
+  state_.lean_danger =
+      (state_.front.contact || state_.rear.contact)
+          ? std::min(10.0, lean_danger_from_bank(speed, radius, bank_for_turn, state_.mu, g))
+          : 0.0;
+
+  // Obstacles and drops met by the front wheel's tip.
+  const double rise = z_tip - z_front;
+  const double towards = double(cv.dot(ahead));
+  if (crash_.encounter_latched) {
+    if (rise < 0.5 * c.step_height_m && -rise < c.drop_height_m) crash_.encounter_latched = false;
+  } else if (state_.front.contact && towards > 0.0) {
+    CrashRules rules{c.step_height_m, c.drop_rule, c.drop_height_m, c.glancing_angle_deg,
+                     c.bounce_max_speed_mps};
+    // The angle to the obstacle: from the face a level ray meets, low on the obstacle; failing
+    // a face (a terrain step), from which of the side probes also stand high.
+    double angle_deg = 90.0;
+    btVector3 face_normal = -ahead;
+    if (rise > c.step_height_m) {
+      const btVector3 from(front_ground.x(), front_ground.y(),
+                           btScalar(z_front + 0.5 * c.step_height_m));
+      const auto face = probes.cast({{from.x(), from.y(), from.z()},
+                                     {ahead.x(), ahead.y(), 0.0},
+                                     params_.front.radius_m + 2.0 * c.probe_ahead_m});
+      const bool high_l = z(3, probe_l) - z_front > c.step_height_m,
+                 high_r = z(4, probe_r) - z_front > c.step_height_m;
+      btVector3 n(face ? btScalar(face->normal.x) : 0, face ? btScalar(face->normal.y) : 0, 0);
+      if (n.length2() > 1e-6) {
+        n.normalize();
+        face_normal = n;
+        angle_deg = std::asin(std::min(1.0, std::fabs(double(n.dot(ahead))))) / kDeg;
+      } else if (high_l != high_r) {
+        angle_deg = 0.0;  // only one side meets it: a glancing encounter
+        face_normal = high_l ? -left : left;
+      }
+    }
+    const Encounter e = classify_encounter(rules, rise, angle_deg, towards);
+    if (e != Encounter::none) crash_.encounter_latched = true;
+    const btVector3 v = cv;
+    const btScalar into = v.dot(face_normal);  // < 0: moving into the obstacle
+    if (e == Encounter::slowdown) {
+      // Slowed and shifted away from the obstacle (seed 001 sec. 6.2.2, case 1).
+      const btVector3 along = v - face_normal * into;
+      const btVector3 wanted =
+          along * btScalar(c.slowdown_speed_factor) + face_normal * btScalar(c.slowdown_shift_mps);
+      apply_com_velocity_change(wanted - v);
+      pending_events_.push_back("slowdown");
+    } else if (e == Encounter::bounce) {
+      // Bounced back (case 2): the speed into the obstacle reversed, the material's give.
+      if (into < 0)
+        apply_com_velocity_change(-face_normal * (btScalar(1.0 + c.bounce_restitution) * into));
+      pending_events_.push_back("bounce");
+      if (towards >= c.fall_bounce_min_speed_mps) start_fall();
+    } else if (e == Encounter::over_the_bars) {
+      pending_events_.push_back("over_the_bars");
+      state_.over_the_bars = true;
+      start_fall();
+    }
+  }
+
+  // Sideslip (seed 001 sec. 6.2.3): on both wheels outside the safe speeds for the grace time.
+  if (!crash_.falling && state_.front.contact && state_.rear.contact &&
+      (speed < safe.v_min_mps || speed > safe.v_max_mps)) {
+    crash_.outside_safe_s += dt;
+    if (crash_.outside_safe_s >= c.sideslip_grace_s) {
+      pending_events_.push_back("sideslip");
+      start_fall();
+    }
+  } else {
+    crash_.outside_safe_s = 0.0;
+  }
+}
+
+void SingleTrackBody::start_fall() {
+  if (crash_.falling) return;
+  crash_.falling = true;
+  crash_.fall_time_s = 0.0;
+  state_.falling = true;
+  // The rider lets go of the bike: the mount's constraint no longer acts.
+  rider_mount_->setEnabled(false);
+  pending_events_.push_back("fall_start");
+}
+
+void SingleTrackBody::reset_after_fall() {
+  StartState at = start_;
+  const auto& checkpoints = world_.track().checkpoints;
+  if (start_.reset_to_checkpoint && crash_.last_checkpoint >= 0) {
+    const StartPose& p = checkpoints[std::size_t(crash_.last_checkpoint)];
+    at.x = p.x;
+    at.y = p.y;
+    at.heading_rad = p.heading_rad;
+  }
+  place(at);
+  rider_mount_->setEnabled(true);
+  const int checkpoint = crash_.last_checkpoint;
+  crash_ = CrashState{};
+  crash_.last_checkpoint = checkpoint;
+  state_.falling = false;
+  pending_events_.push_back("reset");
 }
 
 BodyState SingleTrackBody::state() const {
@@ -484,7 +703,12 @@ void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
                         "gear",
                         "crank_deg",
                         "engine_rpm",
-                        "lean_danger"})
+                        "lean_danger",
+                        "bank_deg",
+                        "mu",
+                        "vmin_mps",
+                        "vmax_mps",
+                        "falling"})
     numeric.emplace_back(c);
   text.emplace_back("surface");
 }
@@ -528,7 +752,8 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
                      pedalling_ ? pedalling_->cadence_rpm() : 0.0,
                      double(pedalling_ ? pedalling_->gear() : engine_->gear()),
                      pedalling_ ? pedalling_->crank_angle_rad() / kDeg : 0.0,
-                     engine_ ? engine_->rpm() : 0.0, s.lean_danger});
+                     engine_ ? engine_->rpm() : 0.0, s.lean_danger, s.bank_rad / kDeg, s.mu,
+                     s.v_min_mps, s.v_max_mps, s.falling ? 1.0 : 0.0});
   text.push_back(
       SurfaceTable::standard().by_id(s.rear.contact ? s.rear.surface : s.front.surface).name);
 }

@@ -47,9 +47,13 @@ struct VehicleState {
   double power_w = 0, thrust_n = 0, drag_n = 0;
   double stabiliser_roll_nm = 0, stabiliser_pitch_nm = 0;
   double yaw_rate_rad_s = 0;
-  double max_available_power_w = 0;  // the rider's Pm(f), or the engine's peak power
-  double available_power_w = 0;      // what can be delivered at this instant (cadence, rpm)
-  double lean_danger = 0;            // friction needed over friction available (1 = limit)
+  double max_available_power_w = 0;     // the rider's Pm(f), or the engine's peak power
+  double available_power_w = 0;         // what can be delivered at this instant (cadence, rpm)
+  double lean_danger = 0;               // friction needed over friction available (1 = limit)
+  double bank_rad = 0;                  // the ground's rise to the bike's left at the rear wheel
+  double mu = 0;                        // under the rear wheel
+  double v_min_mps = 0, v_max_mps = 0;  // the safe speed range of the present turn
+  bool falling = false;
   WheelState front, rear;
   bool over_the_bars = false;
 };
@@ -81,6 +85,11 @@ class SingleTrackBody : public Body {
  private:
   struct Wheel;
   void pre_step(double dt);
+  void place(const StartState& start);
+  void probe_and_classify(double dt, const btVector3& fwd);
+  void start_fall();
+  void reset_after_fall();
+  void apply_com_velocity_change(const btVector3& dv);
   void update_wheel(Wheel& w, const btVector3& heading_on_ground_dir, double brake,
                     double extra_load_n, double dt);
   btVector3 body_point(double x, double y, double z) const;  // body frame (rest origin) -> world
@@ -98,8 +107,19 @@ class SingleTrackBody : public Body {
   VehicleState state_;
   std::vector<std::string> pending_events_;
   int pre_step_id_ = -1;
+  StartState start_;
+  struct CrashState {
+    bool falling = false;
+    double fall_time_s = 0;
+    bool encounter_latched = false;  // an obstacle met is handled once, until the tip clears it
+    double outside_safe_s = 0;       // time outside the safe speed range
+    int last_checkpoint = -1;
+  } crash_;
   double last_roll_rad_ = 0, last_pitch_rad_ = 0;  // for the stabiliser's rates
   bool has_last_angles_ = false;
+  Vec3d last_com_velocity_;  // for the path's lateral acceleration
+  bool has_last_com_velocity_ = false;
+  double lateral_accel_ = 0.0;  // smoothed, + = towards the left
 
   std::unique_ptr<btBoxShape> frame_shape_, rider_shape_;
   std::unique_ptr<btDefaultMotionState> frame_motion_, rider_motion_;

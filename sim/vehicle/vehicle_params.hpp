@@ -92,6 +92,23 @@ struct AeroParams {
 
 struct CrashParams {
   double pitch_over_deg = 0;  // nose-down pitch with the rear wheel airborne: over the bars
+  // Seed 001 sec. 6.2.2 encounter rules (probe/crash_rules.hpp).
+  double step_height_m = 0;
+  bool drop_rule = true;
+  double drop_height_m = 0;
+  double glancing_angle_deg = 0;
+  double bounce_max_speed_mps = 0;
+  double probe_ahead_m = 0;         // the two side probes: this far ahead of the tip ...
+  double probe_side_angle_deg = 0;  // ... at +- this angle
+  double bank_probe_offset_m = 0;   // banking from heights this far either side of the rear wheel
+  // What the encounters do (impulses on the bodies, never a teleport).
+  double slowdown_speed_factor = 0;      // keeps this share of its speed along the obstacle
+  double slowdown_shift_mps = 0;         // and is pushed away from it at this speed
+  double bounce_restitution = 0;         // gives back this share of its speed into it
+  double fall_bounce_min_speed_mps = 0;  // a bounce at least this fast starts a fall
+  double sideslip_grace_s = 0;           // outside the safe speeds this long: sideslip
+  double fall_duration_s = 0;            // tumbling before the reset (seed 001 sec. 6.2.2: 3 s)
+  double checkpoint_radius_m = 0;        // a checkpoint counts as passed within this distance
 };
 
 struct VehicleParams {

@@ -127,6 +127,11 @@ void World::step(double dt) {
   dynamics_->stepSimulation(btScalar(dt), 0, btScalar(dt));
 }
 
+ProbeScene& World::probes() {
+  if (!probes_) probes_ = std::make_unique<ProbeScene>(*track_);
+  return *probes_;
+}
+
 int World::add_pre_step(std::function<void(double)> fn) {
   pre_steps_.emplace_back(next_pre_step_id_, std::move(fn));
   return next_pre_step_id_++;

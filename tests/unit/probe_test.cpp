@@ -32,7 +32,8 @@ TEST(ProbeScene, TerrainHeightsAgreeWithTheHeightmapAndBullet) {
     ASSERT_TRUE(hit);
     EXPECT_EQ(hit->kind, ProbeKind::terrain);
     worst_heightmap = std::max(worst_heightmap, std::fabs(hit->point.z - hm.height(x, y)));
-    const auto b = world.ray_cast(btVector3(btScalar(x), btScalar(y), 100), btVector3(btScalar(x), btScalar(y), -100));
+    const auto b = world.ray_cast(btVector3(btScalar(x), btScalar(y), 100),
+                                  btVector3(btScalar(x), btScalar(y), -100));
     ASSERT_TRUE(b);
     worst_bullet = std::max(worst_bullet, std::fabs(hit->point.z - double(b->point.z())));
   }

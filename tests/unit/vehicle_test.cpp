@@ -293,11 +293,11 @@ struct Stop {
 
 Stop brake_from(const std::string& vehicle, double v0, double front, double rear,
                 ParamList* params = nullptr) {
-  std::string text = scenario(vehicle, "flat", 8.0, v0,
-                              // power_w = 0: no drive and no engine braking, the brakes alone.
-                              "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 0.5\nbrake_front = " +
-                                  std::to_string(front) +
-                                  "\nbrake_rear = " + std::to_string(rear) + "\n");
+  std::string text =
+      scenario(vehicle, "flat", 8.0, v0,
+               // power_w = 0: no drive and no engine braking, the brakes alone.
+               "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 0.5\nbrake_front = " +
+                   std::to_string(front) + "\nbrake_rear = " + std::to_string(rear) + "\n");
   text.replace(text.find("output_hz = 20"), 14, "output_hz = 240");
   const test::Run run = test::run_text(text);
   if (params) *params = run.summary.params;

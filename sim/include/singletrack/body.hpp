@@ -30,6 +30,8 @@ struct StartState {
   double y = 0.0;
   double heading_rad = 0.0;  // counter-clockwise from +x
   double speed_mps = 0.0;    // along the heading, on the ground
+  // After a fall: back to this start (false) or to the last checkpoint passed (true).
+  bool reset_to_checkpoint = false;
 };
 
 struct BodyState {

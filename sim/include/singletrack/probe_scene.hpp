@@ -20,15 +20,15 @@ enum class ProbeKind : std::uint8_t { terrain, obstacle };
 
 struct ProbeHit {
   Vec3d point;
-  Vec3d normal;          // unit geometric normal, facing the ray's origin
-  double distance = 0;   // along the ray, m
+  Vec3d normal;         // unit geometric normal, facing the ray's origin
+  double distance = 0;  // along the ray, m
   ProbeKind kind = ProbeKind::terrain;
   std::uint8_t surface = 0;
 };
 
 struct ProbeRay {
   Vec3d origin;
-  Vec3d direction;       // unit
+  Vec3d direction;  // unit
   double max_distance = 0;
 };
 
@@ -45,6 +45,9 @@ class ProbeScene {
   void cast_many(const std::vector<ProbeRay>& rays, std::vector<std::optional<ProbeHit>>& hits);
   // The highest surface (terrain or obstacle) at (x, y).
   std::optional<ProbeHit> height_at(double x, double y);
+  // The same for many points, traced as one batch.
+  void heights_at(const std::vector<std::pair<double, double>>& points,
+                  std::vector<std::optional<ProbeHit>>& hits);
 
   // Grid cells along a side of the terrain window.
   static constexpr int kWindowCells = 256;

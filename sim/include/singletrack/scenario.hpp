@@ -30,8 +30,9 @@ struct Scenario {
   int output_hz = 100;
   std::optional<double> start_x, start_y, start_heading_deg;  // absent: the track's start pose
   double start_speed_mps = 0.0;
-  toml::table environment;  // overrides of content/environment.toml
-  toml::table params;       // overrides of the vehicle file, by dotted key
+  bool reset_to_checkpoint = false;  // [falls] reset = "checkpoint" (default "start")
+  toml::table environment;           // overrides of content/environment.toml
+  toml::table params;                // overrides of the vehicle file, by dotted key
   std::vector<InputEntry> inputs;
 };
 

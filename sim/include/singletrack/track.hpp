@@ -40,6 +40,7 @@ struct Track {
   HeightQuantisation quantisation;  // as stored (folder tracks) or chosen on save
   StartPose start;
   std::vector<BoxObstacle> obstacles;
+  std::vector<StartPose> checkpoints;  // in riding order; a fall can reset to the last passed
 };
 
 // Loads <folder>/track.toml and the files it names. Throws InputError naming file, key, reason.

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "singletrack/probe_scene.hpp"
 #include "singletrack/track.hpp"
 
 class btHeightfieldTerrainShape;
@@ -60,6 +61,9 @@ class World {
   // First hit of the static ground (terrain and obstacles) along from -> to.
   std::optional<RayHit> ray_cast(const btVector3& from, const btVector3& to) const;
 
+  // The Embree probe scene of this track, built on first use.
+  ProbeScene& probes();
+
   // World position of the heightfield's local origin: Bullet centres the shape on its grid and
   // at (min + max) / 2 of its height range.
   btVector3 terrain_origin() const { return terrain_origin_; }
@@ -80,6 +84,7 @@ class World {
   std::vector<std::unique_ptr<GroundTag>> obstacle_tags_;
   btVector3 terrain_origin_;
   std::vector<std::pair<int, std::function<void(double)>>> pre_steps_;
+  std::unique_ptr<ProbeScene> probes_;
   int next_pre_step_id_ = 0;
   friend void world_pre_tick(btDynamicsWorld* world, btScalar dt);
 };
