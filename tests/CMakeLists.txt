@@ -19,6 +19,7 @@ function(singletrack_test name)
 endfunction()
 
 singletrack_test(unit_tests
+  unit/crash_test.cpp
   unit/drivetrain_test.cpp
   unit/heightmap_test.cpp
   unit/probe_test.cpp

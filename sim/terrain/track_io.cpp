@@ -154,6 +154,16 @@ Track load_track_folder(const fs::path& folder) {
 
   for (const auto& o : root.array_of_tables("obstacle"))
     track.obstacles.push_back(read_obstacle(o, surfaces));
+  for (const auto& c : root.array_of_tables("checkpoint")) {
+    StartPose pose;
+    pose.x = c.number("x", io::between(-1e7, 1e7));
+    pose.y = c.number("y", io::between(-1e7, 1e7));
+    pose.heading_rad = c.number("heading_deg", io::between(-360.0, 360.0)) * kDegToRad;
+    c.finish();
+    if (!track.heightmap.contains(pose.x, pose.y))
+      c.fail("x", "checkpoint lies outside the heightmap");
+    track.checkpoints.push_back(pose);
+  }
   root.finish();
   return track;
 }

@@ -13,6 +13,7 @@
 #include "vehicle/stabiliser.hpp"
 #include "vehicle/steering_law.hpp"
 #include "vehicle/tyre.hpp"
+#include "world/contacts.hpp"
 
 namespace singletrack {
 
@@ -32,12 +33,10 @@ constexpr double kYawSlipMinSpeedMps = 0.5;
 // Solver iterations for the rider's mount (Bullet's default is 10 for everything): a soft spring
 // converges in fewer, and the mount was half the cost of a step (docs/PERFORMANCE.md).
 constexpr int kRiderMountSolverIterations = 5;
-// The turn's lateral acceleration is smoothed over this time, s: Bullet's contacts jitter it.
-constexpr double kTurnFilterS = 0.1;
-// Under this lateral acceleration the path counts as straight, m/s^2.
-constexpr double kStraightAccelMps2 = 0.05;
-// Under this speed the path's direction (and so its curvature) is undefined, m/s.
-constexpr double kTurnMinSpeedMps = 0.5;
+// Under this |tan(lean)| the bike counts as riding straight (r = infinity).
+constexpr double kStraightTanLean = 1e-3;
+// The frame or rider within this of an obstacle counts as touching it, m.
+constexpr double kTouchGapM = 0.005;
 // Compression over which a spring's preload builds up from zero, m.
 constexpr double kPreloadRampM = 0.001;
 
@@ -187,8 +186,6 @@ void SingleTrackBody::place(const StartState& start) {
   lean_filter_ = LeanFilter(params_.lean_filter);
   roll_washout_ = RollWashout(params_.stabiliser.roll_washout_m);
   has_last_angles_ = false;
-  has_last_com_velocity_ = false;
-  lateral_accel_ = 0.0;
   state_.over_the_bars = false;
 }
 
@@ -440,7 +437,7 @@ void SingleTrackBody::pre_step(double dt) {
   state_.stabiliser_pitch_nm = pitch_torque;
 
   // Probes and the seed 001 sec. 6.2.2 / 6.2.3 rules: obstacles, drops, banking, sideslip.
-  probe_and_classify(dt, fwd);
+  probe_and_classify(dt, fwd, pose.roll_rad);
 
   // Pitch-over: the rear wheel off the ground and the nose down past the threshold.
   if (!crash_.falling && !state_.over_the_bars && !state_.rear.contact &&
@@ -465,7 +462,7 @@ void SingleTrackBody::apply_com_velocity_change(const btVector3& dv) {
   rider_->applyCentralImpulse(dv * btScalar(params_.rider.body.mass_kg));
 }
 
-void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd) {
+void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd, double roll_rad) {
   const CrashParams& c = params_.crash;
   const double g = environment_.gravity_mps2;
   ProbeScene& probes = world_.probes();
@@ -503,41 +500,39 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd) {
   const double z_front = z(1, front_ground), z_tip = z(2, tip);
 
   // Banking and the safe speeds of the present turn (seed 001 sec. 2.4.1, 6.2.3). The turn is
-  // the centre of mass's path: its lateral acceleration (smoothed over kTurnFilterS), not the
-  // frame's yaw rate, which runs ahead of the path while a turn is entered.
+  // the one the bike's lean asks for, tan(phi) = v^2 / (g r): in a balanced turn that is the
+  // path's; once the tyres saturate the path can no longer follow it, which is the slide.
   const btVector3 cv = com_velocity();
   const double speed = std::hypot(double(cv.x()), double(cv.y()));
-  if (has_last_com_velocity_ && speed > kTurnMinSpeedMps) {
-    const double ax = (double(cv.x()) - last_com_velocity_.x) / dt,
-                 ay = (double(cv.y()) - last_com_velocity_.y) / dt;
-    const double lateral =
-        (double(cv.x()) * ay - double(cv.y()) * ax) / speed;  // + = towards the left
-    lateral_accel_ += (lateral - lateral_accel_) * std::min(1.0, dt / kTurnFilterS);
-  }
-  last_com_velocity_ = {cv.x(), cv.y(), cv.z()};
-  has_last_com_velocity_ = true;
-  const double radius = std::fabs(lateral_accel_) > kStraightAccelMps2
-                            ? speed * speed / std::fabs(lateral_accel_)
-                            : std::numeric_limits<double>::infinity();
+  const double lean = roll_rad;
+  const double tan_lean = std::fabs(std::tan(lean));
+  const double radius = tan_lean > kStraightTanLean ? speed * speed / (g * tan_lean)
+                                                    : std::numeric_limits<double>::infinity();
   state_.bank_rad = std::atan2(z(5, bank_l) - z(6, bank_r), 2.0 * c.bank_probe_offset_m);
-  // Banking that rises towards the outside of the turn: to the right in a left turn.
-  const double bank_for_turn = std::isinf(radius)
-                                   ? std::fabs(state_.bank_rad)
-                                   : (lateral_accel_ > 0 ? -state_.bank_rad : state_.bank_rad);
+  // Banking that rises towards the outside of the turn: to the left in a right-hand turn.
+  const double bank_for_turn = std::isinf(radius) ? std::fabs(state_.bank_rad)
+                                                  : (lean > 0 ? state_.bank_rad : -state_.bank_rad);
   state_.mu = SurfaceTable::standard().by_id(state_.rear.surface).mu;
   const SafeSpeeds safe = safe_speeds(bank_for_turn, radius, state_.mu, g);
   state_.v_min_mps = safe.v_min_mps;
   state_.v_max_mps = safe.v_max_mps;
-  state_.lean_danger =
-      (state_.front.contact || state_.rear.contact)
-          ? std::min(10.0, lean_danger_from_bank(speed, radius, bank_for_turn, state_.mu, g))
-          : 0.0;
+  // The lean from the ground's normal over what the surface holds: the friction the turn needs.
+  state_.lean_danger = (state_.front.contact || state_.rear.contact)
+                           ? std::min(10.0, std::fabs(std::tan(lean - state_.bank_rad)) / state_.mu)
+                           : 0.0;
 
-  // Obstacles and drops met by the front wheel's tip.
+  // A step up is the ground at the tip above the front contact; a drop is judged at the tip and
+  // the probes just beyond it (a heightfield turns a vertical face into a one-cell slope, so
+  // the full depth of a ledge shows a few centimetres past the tip).
   const double rise = z_tip - z_front;
+  const double drop = z_front - std::min({z_tip, z(3, probe_l), z(4, probe_r)});
   const double towards = double(cv.dot(ahead));
+  std::optional<btVector3> touch =
+      obstacle_contact_normal(world_.dynamics(), frame_.get(), kTouchGapM);
+  if (!touch) touch = obstacle_contact_normal(world_.dynamics(), rider_.get(), kTouchGapM);
   if (crash_.encounter_latched) {
-    if (rise < 0.5 * c.step_height_m && -rise < c.drop_height_m) crash_.encounter_latched = false;
+    if (!touch && rise < 0.5 * c.step_height_m && drop < c.drop_height_m)
+      crash_.encounter_latched = false;
   } else if (state_.front.contact && towards > 0.0) {
     CrashRules rules{c.step_height_m, c.drop_rule, c.drop_height_m, c.glancing_angle_deg,
                      c.bounce_max_speed_mps};
@@ -563,7 +558,22 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd) {
         face_normal = high_l ? -left : left;
       }
     }
-    const Encounter e = classify_encounter(rules, rise, angle_deg, towards);
+    // The frame or the rider touching an obstacle the tip has not met (a glancing wall meets
+    // the shoulders before the tyre): the same rules, the angle from the contact's normal.
+    double effective_rise = rise;
+    if (rise <= c.step_height_m) {
+      if (touch) {
+        btVector3 n(touch->x(), touch->y(), 0);
+        if (n.length2() > 1e-6) {
+          n.normalize();
+          face_normal = n;
+          angle_deg = std::asin(std::min(1.0, std::fabs(double(n.dot(ahead))))) / kDeg;
+          effective_rise = std::numeric_limits<double>::infinity();  // an obstacle, however low
+        }
+      }
+    }
+    if (effective_rise <= c.step_height_m && drop > c.drop_height_m) effective_rise = -drop;
+    const Encounter e = classify_encounter(rules, effective_rise, angle_deg, towards);
     if (e != Encounter::none) crash_.encounter_latched = true;
     const btVector3 v = cv;
     const btScalar into = v.dot(face_normal);  // < 0: moving into the obstacle
@@ -588,8 +598,7 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd) {
   }
 
   // Sideslip (seed 001 sec. 6.2.3): on both wheels outside the safe speeds for the grace time.
-  if (!crash_.falling && state_.front.contact && state_.rear.contact &&
-      (speed < safe.v_min_mps || speed > safe.v_max_mps)) {
+  if (!crash_.falling && state_.front.contact && state_.rear.contact && state_.lean_danger > 1.0) {
     crash_.outside_safe_s += dt;
     if (crash_.outside_safe_s >= c.sideslip_grace_s) {
       pending_events_.push_back("sideslip");

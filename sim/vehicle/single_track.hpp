@@ -86,7 +86,7 @@ class SingleTrackBody : public Body {
   struct Wheel;
   void pre_step(double dt);
   void place(const StartState& start);
-  void probe_and_classify(double dt, const btVector3& fwd);
+  void probe_and_classify(double dt, const btVector3& fwd, double roll_rad);
   void start_fall();
   void reset_after_fall();
   void apply_com_velocity_change(const btVector3& dv);
@@ -117,9 +117,6 @@ class SingleTrackBody : public Body {
   } crash_;
   double last_roll_rad_ = 0, last_pitch_rad_ = 0;  // for the stabiliser's rates
   bool has_last_angles_ = false;
-  Vec3d last_com_velocity_;  // for the path's lateral acceleration
-  bool has_last_com_velocity_ = false;
-  double lateral_accel_ = 0.0;  // smoothed, + = towards the left
 
   std::unique_ptr<btBoxShape> frame_shape_, rider_shape_;
   std::unique_ptr<btDefaultMotionState> frame_motion_, rider_motion_;

@@ -95,8 +95,19 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
 
   for (const BoxObstacle& o : track_->obstacles) {
-    auto shape = std::make_unique<btBoxShape>(btVector3(
-        btScalar(o.half_extents.x), btScalar(o.half_extents.y), btScalar(o.half_extents.z)));
+    // A triangle mesh, not a btBoxShape: Bullet's convex ray cast (GJK) is off by tens of
+    // centimetres on a long thin box (a 200 m wall), and the wheel rays must see it exactly.
+    auto mesh = std::make_unique<btTriangleMesh>();
+    btVector3 corner[8];
+    for (int i = 0; i < 8; ++i)
+      corner[i].setValue(btScalar((i & 1 ? 1 : -1) * o.half_extents.x),
+                         btScalar((i & 2 ? 1 : -1) * o.half_extents.y),
+                         btScalar((i & 4 ? 1 : -1) * o.half_extents.z));
+    static const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                                     {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                                     {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& f : faces) mesh->addTriangle(corner[f[0]], corner[f[1]], corner[f[2]]);
+    auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
     auto tag = std::make_unique<GroundTag>();
     tag->surface = o.surface;
     auto obj = std::make_unique<btCollisionObject>();
@@ -109,6 +120,7 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
     obj->setUserPointer(tag.get());
     dynamics_->addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
                                   btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    obstacle_meshes_.push_back(std::move(mesh));
     obstacle_shapes_.push_back(std::move(shape));
     obstacle_objects_.push_back(std::move(obj));
     obstacle_tags_.push_back(std::move(tag));

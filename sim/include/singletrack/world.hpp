@@ -79,6 +79,7 @@ class World {
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape_;
   std::unique_ptr<btCollisionObject> terrain_;
   GroundTag terrain_tag_;
+  std::vector<std::unique_ptr<btTriangleMesh>> obstacle_meshes_;
   std::vector<std::unique_ptr<btCollisionShape>> obstacle_shapes_;
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects_;
   std::vector<std::unique_ptr<GroundTag>> obstacle_tags_;
