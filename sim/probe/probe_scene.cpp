@@ -36,7 +36,7 @@ class FastFloats {
 };
 
 // Cells of margin: when a query comes within this of the window's edge the window moves.
-constexpr int kWindowMargin = 32;
+constexpr int kWindowMargin = 64;
 // Height-at queries start this far above the highest surface, m.
 constexpr double kAboveEverything = 10.0;
 
@@ -52,6 +52,8 @@ struct ProbeScene::Impl {
   int c0 = -1, r0 = -1, c1 = -1, r1 = -1;  // window cells [c0, c1) x [r0, r1)
   double top = 0;                          // highest point of terrain and obstacles
   double bottom = 0;                       // lowest
+  std::vector<RTCRayHit> scratch;          // reused between calls: no allocation per step
+  std::vector<ProbeRay> scratch_rays;
 
   explicit Impl(const Track& t) : track(t) {}
 };
@@ -115,7 +117,9 @@ void ProbeScene::cover(double x0, double y0, double x1, double y1) {
   if (m.terrain && inside(ca, ra) && inside(cb, rb)) return;
 
   // A new window centred on the queries, clamped to the grid.
-  const int w = std::min(kWindowCells, cells_x), h = std::min(kWindowCells, cells_y);
+  const bool whole = cells_x <= kWholeGridCells && cells_y <= kWholeGridCells;
+  const int w = whole ? cells_x : std::min(kWindowCells, cells_x),
+            h = whole ? cells_y : std::min(kWindowCells, cells_y);
   const int cc = (ca + cb) / 2, rc = (ra + rb) / 2;
   m.c0 = std::clamp(cc - w / 2, 0, cells_x - w);
   m.r0 = std::clamp(rc - h / 2, 0, cells_y - h);
@@ -182,7 +186,8 @@ std::optional<ProbeHit> ProbeScene::cast(const ProbeRay& ray) {
 void ProbeScene::cast_many(const std::vector<ProbeRay>& rays,
                            std::vector<std::optional<ProbeHit>>& hits) {
   Impl& m = *impl_;
-  hits.assign(rays.size(), std::nullopt);
+  hits.resize(rays.size());
+  for (auto& h : hits) h.reset();
   if (rays.empty()) return;
   // The terrain window must hold every ray's start and end.
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
@@ -196,7 +201,8 @@ void ProbeScene::cast_many(const std::vector<ProbeRay>& rays,
   }
   cover(x0, y0, x1, y1);
 
-  std::vector<RTCRayHit> rh(rays.size());
+  std::vector<RTCRayHit>& rh = m.scratch;
+  rh.resize(rays.size());
   for (std::size_t i = 0; i < rays.size(); ++i) to_embree(rays[i], rh[i]);
   {
     FastFloats ftz;
@@ -243,8 +249,8 @@ void ProbeScene::heights_at(const std::vector<std::pair<double, double>>& points
                             std::vector<std::optional<ProbeHit>>& hits) {
   const double from = impl_->top + kAboveEverything;
   const double depth = from - impl_->bottom + kAboveEverything;
-  std::vector<ProbeRay> rays;
-  rays.reserve(points.size());
+  std::vector<ProbeRay>& rays = impl_->scratch_rays;
+  rays.clear();
   for (const auto& [x, y] : points) rays.push_back({{x, y, from}, {0, 0, -1}, depth});
   cast_many(rays, hits);
 }

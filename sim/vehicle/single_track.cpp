@@ -472,32 +472,34 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd, double
   const btVector3 left(-ahead.y(), ahead.x(), 0);
   const btVector3 up = frame_->getWorldTransform().getBasis().getColumn(2);
 
-  // The points the seed probes (sec. 6.2.1-6.2.3): rear contact, front contact, the front
-  // wheel's furthest tip, two points probe_ahead beyond it at +- the side angle, and the ground
-  // either side of the rear wheel.
+  // The points the seed probes (sec. 6.2.1-6.2.3): the rear and front contacts (the wheel casts
+  // have just found them), the front wheel's furthest tip, the ground just beyond it, and either
+  // side of the rear wheel; the two side probes at +- the side angle only when the tip meets
+  // something. One Embree batch per step.
   const btVector3 front_hub =
       body_point(front_.mount.x(), 0, front_.mount.z()) - up * btScalar(state_.front.suspension_m);
   const btVector3 rear_hub =
       body_point(rear_.mount.x(), 0, rear_.mount.z()) - up * btScalar(state_.rear.suspension_m);
-  const btVector3 front_ground = front_hub - btVector3(0, 0, btScalar(params_.front.radius_m));
-  const btVector3 rear_ground = rear_hub - btVector3(0, 0, btScalar(params_.rear.radius_m));
+  const btVector3 front_ground =
+      state_.front.contact ? state_.front.contact_point
+                           : front_hub - btVector3(0, 0, btScalar(params_.front.radius_m));
+  const btVector3 rear_ground = state_.rear.contact
+                                    ? state_.rear.contact_point
+                                    : rear_hub - btVector3(0, 0, btScalar(params_.rear.radius_m));
   const btVector3 tip = front_hub + ahead * btScalar(params_.front.radius_m);
-  const double side = c.probe_side_angle_deg * kDeg;
-  const btVector3 ahead_left = ahead * btScalar(std::cos(side)) + left * btScalar(std::sin(side));
-  const btVector3 ahead_right = ahead * btScalar(std::cos(side)) - left * btScalar(std::sin(side));
-  const btVector3 probe_l = tip + ahead_left * btScalar(c.probe_ahead_m);
-  const btVector3 probe_r = tip + ahead_right * btScalar(c.probe_ahead_m);
+  const btVector3 beyond = tip + ahead * btScalar(c.probe_ahead_m);
   const btVector3 bank_l = rear_ground + left * btScalar(c.bank_probe_offset_m);
   const btVector3 bank_r = rear_ground - left * btScalar(c.bank_probe_offset_m);
-  std::vector<std::pair<double, double>> points;
-  for (const btVector3& p : {rear_ground, front_ground, tip, probe_l, probe_r, bank_l, bank_r})
+  std::vector<std::pair<double, double>>& points = probe_points_;
+  points.clear();
+  for (const btVector3& p : {tip, beyond, bank_l, bank_r})
     points.emplace_back(double(p.x()), double(p.y()));
-  std::vector<std::optional<ProbeHit>> h;
+  std::vector<std::optional<ProbeHit>>& h = probe_hits_;
   probes.heights_at(points, h);
   auto z = [&](std::size_t i, const btVector3& fallback) {
     return h[i] ? h[i]->point.z : double(fallback.z());
   };
-  const double z_front = z(1, front_ground), z_tip = z(2, tip);
+  const double z_front = double(front_ground.z()), z_tip = z(0, tip), z_beyond = z(1, beyond);
 
   // Banking and the safe speeds of the present turn (seed 001 sec. 2.4.1, 6.2.3). The turn is
   // the one the bike's lean asks for, tan(phi) = v^2 / (g r): in a balanced turn that is the
@@ -508,7 +510,7 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd, double
   const double tan_lean = std::fabs(std::tan(lean));
   const double radius = tan_lean > kStraightTanLean ? speed * speed / (g * tan_lean)
                                                     : std::numeric_limits<double>::infinity();
-  state_.bank_rad = std::atan2(z(5, bank_l) - z(6, bank_r), 2.0 * c.bank_probe_offset_m);
+  state_.bank_rad = std::atan2(z(2, bank_l) - z(3, bank_r), 2.0 * c.bank_probe_offset_m);
   // Banking that rises towards the outside of the turn: to the left in a right-hand turn.
   const double bank_for_turn = std::isinf(radius) ? std::fabs(state_.bank_rad)
                                                   : (lean > 0 ? state_.bank_rad : -state_.bank_rad);
@@ -525,7 +527,7 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd, double
   // the probes just beyond it (a heightfield turns a vertical face into a one-cell slope, so
   // the full depth of a ledge shows a few centimetres past the tip).
   const double rise = z_tip - z_front;
-  const double drop = z_front - std::min({z_tip, z(3, probe_l), z(4, probe_r)});
+  const double drop = z_front - std::min(z_tip, z_beyond);
   const double towards = double(cv.dot(ahead));
   std::optional<btVector3> touch =
       obstacle_contact_normal(world_.dynamics(), frame_.get(), kTouchGapM);
@@ -546,8 +548,19 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd, double
       const auto face = probes.cast({{from.x(), from.y(), from.z()},
                                      {ahead.x(), ahead.y(), 0.0},
                                      params_.front.radius_m + 2.0 * c.probe_ahead_m});
-      const bool high_l = z(3, probe_l) - z_front > c.step_height_m,
-                 high_r = z(4, probe_r) - z_front > c.step_height_m;
+      const double side = c.probe_side_angle_deg * kDeg;
+      const btVector3 probe_l =
+          tip + (ahead * btScalar(std::cos(side)) + left * btScalar(std::sin(side))) *
+                    btScalar(c.probe_ahead_m);
+      const btVector3 probe_r =
+          tip + (ahead * btScalar(std::cos(side)) - left * btScalar(std::sin(side))) *
+                    btScalar(c.probe_ahead_m);
+      std::vector<std::optional<ProbeHit>> sides;
+      probes.heights_at(
+          {{double(probe_l.x()), double(probe_l.y())}, {double(probe_r.x()), double(probe_r.y())}},
+          sides);
+      const bool high_l = sides[0] && sides[0]->point.z - z_front > c.step_height_m;
+      const bool high_r = sides[1] && sides[1]->point.z - z_front > c.step_height_m;
       btVector3 n(face ? btScalar(face->normal.x) : 0, face ? btScalar(face->normal.y) : 0, 0);
       if (n.length2() > 1e-6) {
         n.normalize();

@@ -108,6 +108,9 @@ class SingleTrackBody : public Body {
   std::vector<std::string> pending_events_;
   int pre_step_id_ = -1;
   StartState start_;
+  // Scratch for the per-step probes (kept to avoid allocating every step).
+  std::vector<std::pair<double, double>> probe_points_;
+  std::vector<std::optional<ProbeHit>> probe_hits_;
   struct CrashState {
     bool falling = false;
     double fall_time_s = 0;

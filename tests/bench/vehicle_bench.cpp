@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "singletrack/probe_scene.hpp"
 #include "singletrack/procedural.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
@@ -84,6 +85,74 @@ void BM_BareBulletTwoRayHover(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_BareBulletTwoRayHover);
+
+// --- Probes (issue "Embree probing"): the per-step probe set and long look-ahead rays, through
+// Embree and through Bullet's rayTest, on the same 1025 x 1025 terrain.
+
+// The vertical probes of every step around a bike at (x, 0): the front wheel's tip, the ground
+// just beyond it, and the two banking probes (the contacts come from the wheel casts; the side
+// probes are cast only when the tip meets something).
+std::vector<std::pair<double, double>> probe_set(double x) {
+  return {{x + 1.315, 0.0}, {x + 1.465, 0.0}, {x, 0.05}, {x, -0.05}};
+}
+
+void BM_ProbeSetEmbree(benchmark::State& state) {
+  const Track track = make_procedural_track(kTrack);
+  ProbeScene probes(track);
+  std::vector<std::optional<ProbeHit>> hits;
+  double x = -100;
+  for (auto _ : state) {
+    probes.heights_at(probe_set(x), hits);
+    x = x > 100 ? -100 : x + 0.03;
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 4);
+}
+BENCHMARK(BM_ProbeSetEmbree);
+
+void BM_ProbeSetBullet(benchmark::State& state) {
+  auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
+  World world(track, WorldSettings{});
+  double x = -100;
+  for (auto _ : state) {
+    for (const auto& [px, py] : probe_set(x)) {
+      auto hit = world.ray_cast(btVector3(btScalar(px), btScalar(py), 10),
+                                btVector3(btScalar(px), btScalar(py), -10));
+      benchmark::DoNotOptimize(hit);
+    }
+    x = x > 100 ? -100 : x + 0.03;
+  }
+  state.SetItemsProcessed(state.iterations() * 4);
+}
+BENCHMARK(BM_ProbeSetBullet);
+
+// A 100 m look-ahead ray, slanted down onto the terrain far ahead.
+void BM_LongRayEmbree(benchmark::State& state) {
+  const Track track = make_procedural_track(kTrack);
+  ProbeScene probes(track);
+  double y = -50;
+  for (auto _ : state) {
+    auto hit = probes.cast({{-60.0, y, 1.5}, {0.99989, 0.0, -0.015}, 100.0});
+    benchmark::DoNotOptimize(hit);
+    y = y > 50 ? -50 : y + 0.01;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LongRayEmbree);
+
+void BM_LongRayBullet(benchmark::State& state) {
+  auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
+  World world(track, WorldSettings{});
+  double y = -50;
+  for (auto _ : state) {
+    auto hit =
+        world.ray_cast(btVector3(-60.0f, btScalar(y), 1.5f), btVector3(40.0f, btScalar(y), 0.0f));
+    benchmark::DoNotOptimize(hit);
+    y = y > 50 ? -50 : y + 0.01;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LongRayBullet);
 
 }  // namespace
 }  // namespace singletrack

@@ -2,9 +2,9 @@
 // both agree exactly) and every obstacle, for fast exact geometric queries -- first hit along a
 // ray, the height of the highest surface at (x, y), batches of rays. One scene per track.
 //
-// The terrain goes in as a window of the grid (at most kWindowCells square) around where the
-// queries are, moved when they approach its edge: a 2 km procedural track would otherwise be
-// 8 million triangles to build for every run.
+// A grid of up to kWholeGridCells a side goes in whole; a larger one as a window of kWindowCells
+// around where the queries are, moved when they approach its edge: a 2 km procedural track would
+// otherwise be 8 million triangles to build for every run.
 #pragma once
 
 #include <cstdint>
@@ -49,8 +49,10 @@ class ProbeScene {
   void heights_at(const std::vector<std::pair<double, double>>& points,
                   std::vector<std::optional<ProbeHit>>& hits);
 
-  // Grid cells along a side of the terrain window.
-  static constexpr int kWindowCells = 256;
+  // Grids up to this many cells a side go in whole (a baked 1024 x 1024 track: 2 M triangles);
+  // larger ones as a window this many cells a side.
+  static constexpr int kWholeGridCells = 1024;
+  static constexpr int kWindowCells = 512;
   // How many terrain windows have been built (a window moves when queries near its edge).
   int window_builds() const { return window_builds_; }
 
