@@ -143,22 +143,6 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
     p.crash.sideslip_grace_s = t.number("sideslip_grace_s", io::between(0.0, 10.0));
     p.crash.fall_duration_s = t.number("fall_duration_s", {0.0, 60.0, true});
     p.crash.checkpoint_radius_m = t.number("checkpoint_radius_m", {0.0, 1000.0, true});
-    p.crash.step_height_m = t.number("step_height_m", {0.0, 10.0, true});
-    p.crash.drop_rule = t.boolean("drop_rule");
-    p.crash.drop_height_m = t.number("drop_height_m", {0.0, 100.0, true});
-    p.crash.glancing_angle_deg = t.number("glancing_angle_deg", io::between(0.0, 90.0));
-    p.crash.bounce_max_speed_mps = t.number("bounce_max_speed_mps", io::between(0.0, 100.0));
-    p.crash.probe_ahead_m = t.number("probe_ahead_m", {0.0, 5.0, true});
-    p.crash.probe_side_angle_deg = t.number("probe_side_angle_deg", {0.0, 90.0, true});
-    p.crash.bank_probe_offset_m = t.number("bank_probe_offset_m", {0.0, 1.0, true});
-    p.crash.slowdown_speed_factor = t.number("slowdown_speed_factor", io::between(0.0, 1.0));
-    p.crash.slowdown_shift_mps = t.number("slowdown_shift_mps", io::between(0.0, 20.0));
-    p.crash.bounce_restitution = t.number("bounce_restitution", io::between(0.0, 1.0));
-    p.crash.fall_bounce_min_speed_mps =
-        t.number("fall_bounce_min_speed_mps", io::between(0.0, 100.0));
-    p.crash.sideslip_grace_s = t.number("sideslip_grace_s", io::between(0.0, 10.0));
-    p.crash.fall_duration_s = t.number("fall_duration_s", {0.0, 60.0, true});
-    p.crash.checkpoint_radius_m = t.number("checkpoint_radius_m", {0.0, 1000.0, true});
     t.finish();
   }
   if (auto t = root.table("pedalling")) p.pedalling = PedallingParams::read(*t);
@@ -233,13 +217,6 @@ void VehicleParams::list(ParamList& out) const {
   out["stabiliser_roll_enabled"] = stabiliser.roll.enabled;
   out["stabiliser_pitch_enabled"] = stabiliser.pitch.enabled;
   out["pitch_over_deg"] = crash.pitch_over_deg;
-  out["step_height_m"] = crash.step_height_m;
-  out["drop_rule"] = crash.drop_rule;
-  out["drop_height_m"] = crash.drop_height_m;
-  out["glancing_angle_deg"] = crash.glancing_angle_deg;
-  out["bounce_max_speed_mps"] = crash.bounce_max_speed_mps;
-  out["fall_bounce_min_speed_mps"] = crash.fall_bounce_min_speed_mps;
-  out["fall_duration_s"] = crash.fall_duration_s;
   out["step_height_m"] = crash.step_height_m;
   out["drop_rule"] = crash.drop_rule;
   out["drop_height_m"] = crash.drop_height_m;
