@@ -230,3 +230,27 @@ TEST(Falls, EventsCarryTimeTypeSpeedAndPositionInTheCsvToo) {
 
 }  // namespace
 }  // namespace singletrack
+
+namespace singletrack {
+namespace {
+
+// Determinism: the same scenario, with probes, a crash, a fall and a reset, gives the same bits.
+TEST(Determinism, ACrashingRunRepeatsBitForBit) {
+  const std::string s =
+      "track = \"wall:distance_m=4,height_m=1,angle_deg=60,size_m=200\"\nvehicle = \"bicycle\"\n"
+      "duration_s = 5.0\noutput_hz = 50\n[start]\nspeed_mps = 5.0\n[[input]]\nt = 0.0\nthrottle = "
+      "0.5\n"
+      "[[input]]\nt = 0.2\nlean_deg = 5.0\n";
+  const test::Run a = test::run_text(s), b = test::run_text(s);
+  ASSERT_EQ(a.telemetry.rows().size(), b.telemetry.rows().size());
+  bool crashed = false;
+  for (const Event& e : a.summary.events) crashed = crashed || e.type == "fall_start";
+  EXPECT_TRUE(crashed);
+  for (std::size_t i = 0; i < a.telemetry.rows().size(); ++i) {
+    ASSERT_EQ(a.telemetry.rows()[i].values, b.telemetry.rows()[i].values) << "row " << i;
+    ASSERT_EQ(a.telemetry.rows()[i].events, b.telemetry.rows()[i].events) << "row " << i;
+  }
+}
+
+}  // namespace
+}  // namespace singletrack
