@@ -209,7 +209,40 @@ void ProbeScene::cast_many(const std::vector<ProbeRay>& rays,
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect1M(m.scene, &ctx, rh.data(), unsigned(rh.size()), sizeof(RTCRayHit));
+    if (rh.size() <= 4) {
+      // A per-step probe set: one SIMD packet of four.
+      alignas(16) RTCRayHit4 packet;
+      alignas(16) int valid[4];
+      for (int k = 0; k < 4; ++k) {
+        const bool on = std::size_t(k) < rh.size();
+        valid[k] = on ? -1 : 0;
+        const RTCRayHit& r = rh[on ? std::size_t(k) : 0];
+        packet.ray.org_x[k] = r.ray.org_x;
+        packet.ray.org_y[k] = r.ray.org_y;
+        packet.ray.org_z[k] = r.ray.org_z;
+        packet.ray.dir_x[k] = r.ray.dir_x;
+        packet.ray.dir_y[k] = r.ray.dir_y;
+        packet.ray.dir_z[k] = r.ray.dir_z;
+        packet.ray.tnear[k] = r.ray.tnear;
+        packet.ray.tfar[k] = r.ray.tfar;
+        packet.ray.mask[k] = r.ray.mask;
+        packet.ray.flags[k] = 0;
+        packet.ray.time[k] = 0;
+        packet.ray.id[k] = unsigned(k);
+        packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect4(valid, m.scene, &ctx, &packet);
+      for (std::size_t k = 0; k < rh.size(); ++k) {
+        rh[k].ray.tfar = packet.ray.tfar[k];
+        rh[k].hit.geomID = packet.hit.geomID[k];
+        rh[k].hit.Ng_x = packet.hit.Ng_x[k];
+        rh[k].hit.Ng_y = packet.hit.Ng_y[k];
+        rh[k].hit.Ng_z = packet.hit.Ng_z[k];
+      }
+    } else {
+      rtcIntersect1M(m.scene, &ctx, rh.data(), unsigned(rh.size()), sizeof(RTCRayHit));
+    }
   }
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const RTCRayHit& h = rh[i];
