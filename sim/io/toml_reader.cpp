@@ -140,13 +140,21 @@ bool TableReader::boolean_or(const std::string& key, bool fallback) const {
 
 std::vector<double> TableReader::numbers(const std::string& key, std::size_t count,
                                          Range range) const {
+  return number_list(key, count, count, range);
+}
+
+std::vector<double> TableReader::number_list(const std::string& key, std::size_t min_count,
+                                             std::size_t max_count, Range range) const {
   const auto* node = get(key);
   if (!node) fail(key, "missing");
   const auto* arr = node->as_array();
-  if (!arr || arr->size() != count)
-    fail(key, "expected an array of " + std::to_string(count) + " numbers");
+  if (!arr || arr->size() < min_count || arr->size() > max_count)
+    fail(key, min_count == max_count
+                  ? "expected an array of " + std::to_string(min_count) + " numbers"
+                  : "expected an array of " + std::to_string(min_count) + " to " +
+                        std::to_string(max_count) + " numbers");
   std::vector<double> out;
-  for (std::size_t i = 0; i < count; ++i) out.push_back(checked(key, *arr->get(i), range));
+  for (std::size_t i = 0; i < arr->size(); ++i) out.push_back(checked(key, *arr->get(i), range));
   return out;
 }
 

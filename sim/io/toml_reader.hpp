@@ -49,6 +49,9 @@ class TableReader {
   bool boolean_or(const std::string& key, bool fallback) const;
   // A fixed-length array of numbers, e.g. origin = [x, y].
   std::vector<double> numbers(const std::string& key, std::size_t count, Range range = {}) const;
+  // An array of min_count..max_count numbers, e.g. a gearbox's ratios.
+  std::vector<double> number_list(const std::string& key, std::size_t min_count,
+                                  std::size_t max_count, Range range = {}) const;
   std::optional<TableReader> table(const std::string& key) const;
   TableReader required_table(const std::string& key) const;
   std::vector<TableReader> array_of_tables(const std::string& key) const;

@@ -30,9 +30,12 @@ SafeSpeeds safe_speeds(double bank, double r, double mu, double g) {
   return s;
 }
 
-double lean_danger_from_bank(double v, double r, double bank, double mu, double g) {
-  const double lean = std::isinf(r) ? 0.0 : std::atan(v * v / (g * r));
+double lean_danger_from_lean(double lean, double bank, double mu) {
   return mu > 0 ? std::fabs(std::tan(lean - bank)) / mu : std::numeric_limits<double>::infinity();
+}
+
+double lean_danger_from_bank(double v, double r, double bank, double mu, double g) {
+  return lean_danger_from_lean(std::isinf(r) ? 0.0 : std::atan(v * v / (g * r)), bank, mu);
 }
 
 }  // namespace singletrack

@@ -34,8 +34,12 @@ struct SafeSpeeds {
 // On flat ground v_max = sqrt(mu r g). r may be infinite (riding straight).
 SafeSpeeds safe_speeds(double bank_rad, double radius_m, double mu, double g);
 
-// Friction the turn needs over the friction available: |tan(phi - beta)| / mu with
-// tan(phi) = v^2 / (g r) the lean the turn asks for. 1 exactly at v_min and v_max.
+// Friction a lean needs over the friction available: |tan(phi - beta)| / mu, phi the lean from
+// the vertical and beta the ground's tilt in the same sense (seed 001 sec. 2.4.1: the resultant
+// of weight and centrifugal force lies along the bike). 1 exactly at v_min and v_max.
+double lean_danger_from_lean(double lean_rad, double bank_rad, double mu);
+
+// The same for the lean a turn asks for, tan(phi) = v^2 / (g r).
 double lean_danger_from_bank(double speed_mps, double radius_m, double bank_rad, double mu,
                              double g);
 

@@ -6,30 +6,6 @@
 
 namespace singletrack {
 
-namespace {
-
-std::vector<double> number_list(const io::TableReader& t, const std::string& key, io::Range range,
-                                std::size_t min_size, std::size_t max_size) {
-  const auto* node = t.raw().get(key);
-  t.accept(key);
-  if (!node) t.fail(key, "missing");
-  const auto* arr = node->as_array();
-  if (!arr || arr->size() < min_size || arr->size() > max_size)
-    t.fail(key, "expected an array of " + std::to_string(min_size) + " to " +
-                    std::to_string(max_size) + " numbers");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < arr->size(); ++i) {
-    const auto v = io::as_number(*arr->get(i));
-    if (!v || !std::isfinite(*v) || *v < range.min || *v > range.max ||
-        (range.min_exclusive && *v <= range.min))
-      t.fail(key, "entry " + std::to_string(i) + " is not a number in range");
-    out.push_back(*v);
-  }
-  return out;
-}
-
-}  // namespace
-
 PedallingParams PedallingParams::read(const io::TableReader& t) {
   PedallingParams p;
   p.p_max_w = t.number("p_max_w", {0.0, 5000.0, true});
@@ -43,7 +19,7 @@ PedallingParams PedallingParams::read(const io::TableReader& t) {
   p.cadence_peak_rpm = t.number("cadence_peak_rpm", {0.0, 500.0, true});
   p.chainring_teeth = t.number("chainring_teeth", {0.0, 200.0, true});
   p.sprocket_teeth = t.number("sprocket_teeth", {0.0, 200.0, true});
-  p.hub_ratios = number_list(t, "hub_ratios", {0.0, 10.0, true}, 1, 30);
+  p.hub_ratios = t.number_list("hub_ratios", 1, 30, {0.0, 10.0, true});
   for (std::size_t i = 1; i < p.hub_ratios.size(); ++i)
     if (!(p.hub_ratios[i] > p.hub_ratios[i - 1]))
       t.fail("hub_ratios", "gears must go from lowest to highest");
@@ -76,8 +52,8 @@ void PedallingParams::list(ParamList& out) const {
 
 EngineParams EngineParams::read(const io::TableReader& t) {
   EngineParams p;
-  p.curve_rpm = number_list(t, "torque_curve_rpm", {0.0, 30000.0, false}, 2, 100);
-  p.curve_nm = number_list(t, "torque_curve_nm", {0.0, 5000.0, false}, 2, 100);
+  p.curve_rpm = t.number_list("torque_curve_rpm", 2, 100, {0.0, 30000.0, false});
+  p.curve_nm = t.number_list("torque_curve_nm", 2, 100, {0.0, 5000.0, false});
   if (p.curve_rpm.size() != p.curve_nm.size())
     t.fail("torque_curve_nm", "must have as many points as torque_curve_rpm");
   for (std::size_t i = 1; i < p.curve_rpm.size(); ++i)
@@ -89,7 +65,7 @@ EngineParams EngineParams::read(const io::TableReader& t) {
     t.fail("clutch_rpm", "need idle_rpm <= clutch_rpm < rev_limit_rpm");
   p.engine_brake_nm_per_krpm = t.number("engine_brake_nm_per_krpm", io::between(0.0, 100.0));
   p.primary_ratio = t.number("primary_ratio", {0.0, 20.0, true});
-  p.gear_ratios = number_list(t, "gear_ratios", {0.0, 20.0, true}, 1, 10);
+  p.gear_ratios = t.number_list("gear_ratios", 1, 10, {0.0, 20.0, true});
   for (std::size_t i = 1; i < p.gear_ratios.size(); ++i)
     if (!(p.gear_ratios[i] < p.gear_ratios[i - 1]))
       t.fail("gear_ratios", "gear 1 must be the lowest (largest ratio)");

@@ -520,7 +520,7 @@ void SingleTrackBody::probe_and_classify(double dt, const btVector3& fwd, double
   state_.v_max_mps = safe.v_max_mps;
   // The lean from the ground's normal over what the surface holds: the friction the turn needs.
   state_.lean_danger = (state_.front.contact || state_.rear.contact)
-                           ? std::min(10.0, std::fabs(std::tan(lean - state_.bank_rad)) / state_.mu)
+                           ? std::min(10.0, lean_danger_from_lean(lean, state_.bank_rad, state_.mu))
                            : 0.0;
 
   // A step up is the ground at the tip above the front contact; a drop is judged at the tip and

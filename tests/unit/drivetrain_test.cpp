@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "io/toml_reader.hpp"
+#include "probe/crash_rules.hpp"
 #include "singletrack/content_paths.hpp"
 #include "test_support.hpp"
 #include "vehicle/indicators.hpp"
@@ -228,19 +229,16 @@ TEST(Indicators, ColourGoesFromGreenThroughYellowToRed) {
 TEST(Indicators, LeanDangerIsFrictionNeededOverFrictionAvailable) {
   const double g = 9.80665, mu = 0.85;
   // Flat ground, a turn that needs tan(phi) = a / g: danger tan(phi) / mu (seed 001 sec. 2.4).
-  EXPECT_NEAR(lean_danger(btVector3(0, 5.0f, 0), btVector3(0, 0, 1), g, mu), 5.0 / g / mu, 1e-6);
+  EXPECT_NEAR(lean_danger_from_lean(std::atan(5.0 / g), 0.0, mu), 5.0 / g / mu, 1e-9);
   // At v_max = sqrt(mu r g) it is exactly 1.
-  EXPECT_NEAR(lean_danger(btVector3(btScalar(mu * g), 0, 0), btVector3(0, 0, 1), g, mu), 1.0, 1e-6);
-  // On a banking, at the speed where the lean is square to the track, no friction is needed.
+  EXPECT_NEAR(lean_danger_from_bank(std::sqrt(mu * 20.0 * g), 20.0, 0.0, mu, g), 1.0, 1e-9);
+  // On a banking, leaning square to the track, no friction is needed.
   const double beta = 33 * kPi / 180;
-  // The ground rises towards +y (the turn's outside is +y, its centre towards -y).
-  const btVector3 normal(0, btScalar(-std::sin(beta)), btScalar(std::cos(beta)));
-  const btVector3 towards_centre(0, btScalar(-g * std::tan(beta)), 0);
-  EXPECT_NEAR(lean_danger(towards_centre, normal, g, mu), 0.0, 1e-5);
+  EXPECT_NEAR(lean_danger_from_lean(beta, beta, mu), 0.0, 1e-12);
   // Too slow on the same banking: at v_min (seed 001 sec. 2.4.1) it reaches 1 again.
   const double r = 15.0;
-  const double vmin2 = r * g * (std::tan(beta) - mu * 0.5) / (1 + mu * 0.5 * std::tan(beta));
-  EXPECT_NEAR(lean_danger(btVector3(0, btScalar(-vmin2 / r), 0), normal, g, mu * 0.5), 1.0, 1e-4);
+  const double vmin = safe_speeds(beta, r, mu * 0.5, g).v_min_mps;
+  EXPECT_NEAR(lean_danger_from_bank(vmin, r, beta, mu * 0.5, g), 1.0, 1e-9);
 }
 
 TEST(Indicators, TelemetryCarriesTheDrivetrainAndIndicatorColumns) {
