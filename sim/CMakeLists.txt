@@ -4,7 +4,10 @@ add_library(singletrack_sim STATIC
   io/overrides.cpp
   io/paths.cpp
   io/toml_reader.cpp
+  mesh/mesh_import.cpp
+  mesh/obj_writer.cpp
   terrain/heightmap.cpp
+  terrain/obstacles.cpp
   terrain/png_image.cpp
   terrain/procedural.cpp
   terrain/surfaces.cpp
@@ -36,7 +39,7 @@ add_library(singletrack::sim ALIAS singletrack_sim)
 target_include_directories(singletrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singletrack_sim PUBLIC PkgConfig::BULLET PkgConfig::TOMLPP
-                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json embree)
+                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json embree assimp::assimp)
 target_compile_definitions(singletrack_sim PRIVATE
   SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
   SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}"

@@ -64,27 +64,22 @@ ProbeScene::ProbeScene(const Track& track) : impl_(std::make_unique<Impl>(track)
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_LOW);
   m.top = track.heightmap.max_height();
   m.bottom = track.heightmap.min_height();
-  for (const BoxObstacle& o : track.obstacles) {
+  for (const Obstacle& o : track.obstacles) {
+    const TriangleMesh tris = obstacle_world_triangles(o);
+    if (tris.triangle_count() == 0) continue;
     RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float), 8));
-    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
-    for (int i = 0; i < 8; ++i) {
-      const double lx = (i & 1 ? 1 : -1) * o.half_extents.x,
-                   ly = (i & 2 ? 1 : -1) * o.half_extents.y,
-                   lz = (i & 4 ? 1 : -1) * o.half_extents.z;
-      v[3 * i + 0] = float(o.center.x + c * lx - s * ly);
-      v[3 * i + 1] = float(o.center.y + s * lx + c * ly);
-      v[3 * i + 2] = float(o.center.z + lz);
+    const std::size_t nv = tris.vertices.size() / 3;
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
+    std::copy(tris.vertices.begin(), tris.vertices.end(), v);
+    for (std::size_t i = 0; i < nv; ++i) {
+      m.top = std::max(m.top, double(tris.vertices[3 * i + 2]));
+      m.bottom = std::min(m.bottom, double(tris.vertices[3 * i + 2]));
     }
-    m.top = std::max(m.top, o.center.z + o.half_extents.z);
-    static const unsigned faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
-                                          {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
-                                          {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 12));
-    for (int f = 0; f < 12; ++f)
-      for (int k = 0; k < 3; ++k) idx[3 * f + k] = faces[f][k];
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                tris.triangle_count()));
+    std::copy(tris.indices.begin(), tris.indices.end(), idx);
     rtcCommitGeometry(g);
     m.obstacle_ids.push_back(rtcAttachGeometry(m.scene, g));
     m.obstacle_surfaces.push_back(o.surface);

@@ -140,7 +140,7 @@ Track make_procedural_track(const std::string& spec, const std::string& file,
 
   // The ground height z(x, y) of each kind, metres.
   std::function<double(double, double)> ground = [](double, double) { return 0.0; };
-  std::vector<BoxObstacle> obstacles;
+  std::vector<Obstacle> obstacles;
   if (kind == "incline") {
     const double grade = r.number("grade_pct", -100.0, 100.0) / 100.0;
     ground = [grade](double x, double) { return grade * x; };
@@ -157,10 +157,10 @@ Track make_procedural_track(const std::string& spec, const std::string& file,
     // The face runs along (cos a, sin a) through (d, 0); the box lies behind it, away from a
     // bike coming along +x.
     const double behind_x = std::sin(a), behind_y = -std::cos(a);
-    BoxObstacle wall;
+    Obstacle wall;
     wall.name = "wall";
-    wall.center = {d + behind_x * kWallThicknessM / 2, behind_y * kWallThicknessM / 2,
-                   (h - kWallFootingM) / 2};
+    wall.position = {d + behind_x * kWallThicknessM / 2, behind_y * kWallThicknessM / 2,
+                     (h - kWallFootingM) / 2};
     wall.half_extents = {length / 2, kWallThicknessM / 2, (h + kWallFootingM) / 2};
     wall.yaw_rad = a;
     wall.surface = SurfaceTable::standard().find("concrete")->id;

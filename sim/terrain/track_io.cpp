@@ -2,13 +2,17 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <set>
 
 #include "io/number_format.hpp"
 #include "io/paths.hpp"
 #include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
+#include "singletrack/mesh_export.hpp"
+#include "singletrack/mesh_import.hpp"
 #include "singletrack/png_image.hpp"
 #include "singletrack/surfaces.hpp"
 #include "singletrack/track.hpp"
@@ -20,6 +24,17 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// A distance for a message, to the millimetre.
+std::string metres(double v) {
+  return io::format_double(std::round(v * 1000) / 1000);
+}
+
+std::string vec3(const Vec3d& v) {
+  std::string s = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that
+  s.append(io::toml_float(v.x)).append(", ").append(io::toml_float(v.y)).append(", ");
+  return s.append(io::toml_float(v.z)).append("]");
+}
 
 void load_f32_heights(const fs::path& path, Heightmap& hm, const std::string& file,
                       const std::string& key) {
@@ -46,23 +61,131 @@ void load_f32_heights(const fs::path& path, Heightmap& hm, const std::string& fi
   }
 }
 
-BoxObstacle read_obstacle(const io::TableReader& t, const SurfaceTable& surfaces) {
-  BoxObstacle o;
+// Obstacle meshes already loaded while reading one track.toml: forty trees share one file.
+using MeshCache = std::map<std::string, std::shared_ptr<const TriangleMesh>>;
+
+std::shared_ptr<const TriangleMesh> load_obstacle_mesh(const fs::path& path, MeshCache& cache,
+                                                       const std::string& file,
+                                                       const std::string& key) {
+  const std::string id = path.lexically_normal().string();
+  if (auto it = cache.find(id); it != cache.end()) return it->second;
+  const ImportedScene scene = import_mesh_file(path, UpAxis::file, file, key);
+  // One obstacle is one rigid thing: every node of the file, in the file's own frame.
+  auto mesh = std::make_shared<TriangleMesh>();
+  for (const MeshInstance& inst : scene.instances) {
+    const ImportedMesh& m = scene.meshes[inst.mesh];
+    const auto base = static_cast<std::uint32_t>(mesh->vertices.size() / 3);
+    for (std::size_t v = 0; v < m.vertices.size(); v += 3) {
+      const auto p = apply(inst.to_world, &m.vertices[v]);
+      mesh->vertices.insert(mesh->vertices.end(), {float(p[0]), float(p[1]), float(p[2])});
+    }
+    for (std::uint32_t i : m.indices) mesh->indices.push_back(base + i);
+  }
+  cache.emplace(id, mesh);
+  return mesh;
+}
+
+Obstacle read_obstacle(const io::TableReader& t, const SurfaceTable& surfaces,
+                       const fs::path& folder, MeshCache& cache) {
+  constexpr double kMaxPosition = limits::kMaxAbsHeightM * 10;
+  Obstacle o;
   o.name = t.string_or("name", "");
   const std::string shape = t.string_or("shape", "box");
-  if (shape != "box") t.fail("shape", "unknown obstacle shape '" + shape + "' (known: box)");
-  const auto c = t.numbers("center", 3,
-                           io::between(-limits::kMaxAbsHeightM * 10, limits::kMaxAbsHeightM * 10));
-  const auto s = t.numbers("size", 3, {0.0, 10000.0, true});
-  o.center = {c[0], c[1], c[2]};
-  o.half_extents = {s[0] / 2, s[1] / 2, s[2] / 2};
+  if (shape == "box") {
+    const auto c = t.numbers("center", 3, io::between(-kMaxPosition, kMaxPosition));
+    const auto s = t.numbers("size", 3, {0.0, 10000.0, true});
+    o.position = {c[0], c[1], c[2]};
+    o.half_extents = {s[0] / 2, s[1] / 2, s[2] / 2};
+  } else if (shape == "mesh") {
+    o.shape = ObstacleShape::mesh;
+    o.mesh_file = t.string("mesh");
+    const fs::path path = io::resolve_inside(folder, o.mesh_file, t.file(), t.key_path("mesh"));
+    o.mesh = load_obstacle_mesh(path, cache, t.file(), t.key_path("mesh"));
+    const auto p = t.numbers("position", 3, io::between(-kMaxPosition, kMaxPosition));
+    o.position = {p[0], p[1], p[2]};
+    if (t.has("scale")) {
+      const auto sc = t.numbers("scale", 3, io::between(-1000.0, 1000.0));
+      for (double v : sc)
+        if (std::fabs(v) < 1e-6) t.fail("scale", "a scale of zero flattens the obstacle");
+      o.scale = {sc[0], sc[1], sc[2]};
+    }
+  } else {
+    t.fail("shape", "unknown obstacle shape '" + shape + "' (known: box, mesh)");
+  }
   o.yaw_rad = t.number_or("yaw_deg", 0.0, io::between(-360.0, 360.0)) * kDegToRad;
+  o.pitch_rad = t.number_or("pitch_deg", 0.0, io::between(-360.0, 360.0)) * kDegToRad;
+  o.roll_rad = t.number_or("roll_deg", 0.0, io::between(-360.0, 360.0)) * kDegToRad;
   const std::string surface = t.string_or("surface", "concrete");
   const Surface* sp = surfaces.find(surface);
   if (!sp) t.fail("surface", "unknown surface '" + surface + "'");
   o.surface = sp->id;
   t.finish();
   return o;
+}
+
+// centerline.csv: one `x,y,z` row per point (metres), an optional header line, '#' comments.
+std::vector<Vec3d> load_centerline(const fs::path& path, bool closed, const std::string& file,
+                                   const std::string& key) {
+  const std::string text = io::read_file_bytes(path, limits::kMaxTextFileBytes * 16, file, key);
+  const std::string name = path.filename().string();
+  std::vector<Vec3d> points;
+  std::size_t line_no = 0, pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (points.empty() && line_no == 1 && line.find_first_of("0123456789") == std::string::npos)
+      continue;  // a header such as "x,y,z"
+    const std::string where = name + " line " + std::to_string(line_no);
+    double v[3];
+    std::size_t at = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t comma = k < 2 ? line.find(',', at) : line.size();
+      if (comma == std::string::npos)
+        throw InputError(file, key, where + ": expected three numbers x,y,z");
+      const std::string field = line.substr(at, comma - at);
+      char* stop = nullptr;
+      v[k] = std::strtod(field.c_str(), &stop);
+      if (field.empty() || stop == field.c_str() || *stop != '\0' || !std::isfinite(v[k]) ||
+          std::fabs(v[k]) > 1e7)
+        throw InputError(file, key, where + ": '" + field + "' is not a finite number");
+      at = comma + 1;
+    }
+    if (points.size() >= limits::kMaxCenterlinePoints)
+      throw InputError(
+          file, key,
+          name + ": more than " + std::to_string(limits::kMaxCenterlinePoints) + " points");
+    const Vec3d p{v[0], v[1], v[2]};
+    if (!points.empty()) {
+      const Vec3d& q = points.back();
+      const double gap = std::hypot(p.x - q.x, p.y - q.y, p.z - q.z);
+      if (gap > limits::kMaxCenterlineSpacingM)
+        throw InputError(file, key,
+                         where + ": " + metres(gap) + " m from the previous point (at most " +
+                             metres(limits::kMaxCenterlineSpacingM) + " m)");
+    }
+    points.push_back(p);
+  }
+  if (points.size() < 2) throw InputError(file, key, name + ": fewer than two points");
+  if (closed) {
+    const Vec3d &a = points.front(), &b = points.back();
+    if (std::hypot(a.x - b.x, a.y - b.y, a.z - b.z) > limits::kMaxCenterlineSpacingM)
+      throw InputError(file, key,
+                       name + ": a closed centerline must end within " +
+                           metres(limits::kMaxCenterlineSpacingM) + " m of its start");
+  }
+  return points;
+}
+
+void write_centerline(const fs::path& path, const std::vector<Vec3d>& points) {
+  std::ofstream out(path, std::ios::trunc);
+  out << "x,y,z\n";
+  for (const Vec3d& p : points)
+    out << io::toml_float(p.x) << ',' << io::toml_float(p.y) << ',' << io::toml_float(p.z) << '\n';
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
 }
 
 }  // namespace
@@ -152,8 +275,24 @@ Track load_track_folder(const fs::path& folder) {
   if (!track.heightmap.contains(track.start.x, track.start.y))
     start.fail("x", "start point lies outside the heightmap");
 
-  for (const auto& o : root.array_of_tables("obstacle"))
-    track.obstacles.push_back(read_obstacle(o, surfaces));
+  MeshCache meshes;
+  const auto obstacles = root.array_of_tables("obstacle");
+  if (obstacles.size() > limits::kMaxObstacles)
+    root.fail("obstacle", "more than " + std::to_string(limits::kMaxObstacles) + " obstacles");
+  for (const auto& o : obstacles)
+    track.obstacles.push_back(read_obstacle(o, surfaces, folder, meshes));
+  if (root.has("mesh")) {
+    track.mesh_file = root.string("mesh");
+    const fs::path mesh = io::resolve_inside(folder, track.mesh_file, file, "mesh");
+    if (!fs::is_regular_file(mesh)) root.fail("mesh", "no such file: " + mesh.string());
+  }
+  if (root.has("centerline")) {
+    track.centerline_file = root.string("centerline");
+    track.centerline_closed = root.boolean_or("centerline_closed", false);
+    track.centerline =
+        load_centerline(io::resolve_inside(folder, track.centerline_file, file, "centerline"),
+                        track.centerline_closed, file, "centerline");
+  }
   for (const auto& c : root.array_of_tables("checkpoint")) {
     StartPose pose;
     pose.x = c.number("x", io::between(-1e7, 1e7));
@@ -213,7 +352,17 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
   std::ofstream t(folder / "track.toml", std::ios::trunc);
   t << "# Track written by Singletrack. Heights: z = z_offset + z_scale * png_value (metres);\n"
     << "# the 16-bit quantisation step is z_scale.\n"
-    << "name = \"" << track.name << "\"\n\n"
+    << "name = \"" << track.name << "\"\n";
+  if (!track.mesh_file.empty()) t << "mesh = \"" << track.mesh_file << "\"  # render mesh\n";
+  if (!track.centerline.empty()) {
+    const std::string cl = track.centerline_file.empty() ? "centerline.csv" : track.centerline_file;
+    write_centerline(io::resolve_inside(folder, cl, (folder / "track.toml").string(), "centerline"),
+                     track.centerline);
+    t << "centerline = \"" << cl << "\"  # x,y,z rows along the riding line, m\n"
+      << "centerline_closed = " << (track.centerline_closed ? "true" : "false")
+      << "  # true: a loop (laps)\n";
+  }
+  t << "\n"
     << "[heightmap]\n"
     << "png = \"heightmap.png\"      # 16-bit grayscale; row r holds y = origin[1] + r*cell_m\n";
   if (options.write_f32)
@@ -234,15 +383,32 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
   for (const auto& c : track.checkpoints)
     t << "\n[[checkpoint]]\nx = " << io::toml_float(c.x) << "\ny = " << io::toml_float(c.y)
       << "\nheading_deg = " << io::toml_float(c.heading_rad / kDegToRad) << "\n";
+  std::set<std::string> written_meshes;
   for (const auto& o : track.obstacles) {
-    t << "\n[[obstacle]]\nname = \"" << o.name << "\"\nshape = \"box\"\n"
-      << "center = [" << io::toml_float(o.center.x) << ", " << io::toml_float(o.center.y) << ", "
-      << io::toml_float(o.center.z) << "]\n"
-      << "size = [" << io::toml_float(2 * o.half_extents.x) << ", "
-      << io::toml_float(2 * o.half_extents.y) << ", " << io::toml_float(2 * o.half_extents.z)
-      << "]\n"
-      << "yaw_deg = " << io::toml_float(o.yaw_rad / kDegToRad) << "\n"
-      << "surface = \"" << SurfaceTable::standard().by_id(o.surface).name << "\"\n";
+    t << "\n[[obstacle]]\nname = \"" << o.name << "\"\n";
+    if (o.shape == ObstacleShape::box) {
+      t << "shape = \"box\"\n"
+        << "center = " << vec3(o.position) << "  # m\n"
+        << "size = " << vec3({2 * o.half_extents.x, 2 * o.half_extents.y, 2 * o.half_extents.z})
+        << "  # m\n";
+    } else {
+      // The mesh goes along as OBJ (z up, metres) so the folder stands on its own.
+      fs::path rel = fs::path(o.mesh_file.empty() ? "obstacles/" + o.name + ".obj" : o.mesh_file);
+      rel.replace_extension(".obj");
+      if (written_meshes.insert(rel.string()).second && o.mesh) {
+        const fs::path out = io::resolve_inside(folder, rel.string(),
+                                                (folder / "track.toml").string(), "obstacle.mesh");
+        fs::create_directories(out.parent_path());
+        write_obj(out, *o.mesh);
+      }
+      t << "shape = \"mesh\"\nmesh = \"" << rel.generic_string() << "\"\n"
+        << "position = " << vec3(o.position) << "  # m\n"
+        << "scale = " << vec3(o.scale) << "\n";
+    }
+    t << "yaw_deg = " << io::toml_float(o.yaw_rad / kDegToRad) << "\n";
+    if (o.pitch_rad != 0.0) t << "pitch_deg = " << io::toml_float(o.pitch_rad / kDegToRad) << "\n";
+    if (o.roll_rad != 0.0) t << "roll_deg = " << io::toml_float(o.roll_rad / kDegToRad) << "\n";
+    t << "surface = \"" << SurfaceTable::standard().by_id(o.surface).name << "\"\n";
   }
   if (!t) throw std::runtime_error((folder / "track.toml").string() + ": cannot write");
   return q;

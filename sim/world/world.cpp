@@ -94,27 +94,25 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
   dynamics_->addCollisionObject(terrain_.get(), btBroadphaseProxy::StaticFilter,
                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
 
-  for (const BoxObstacle& o : track_->obstacles) {
-    // A triangle mesh, not a btBoxShape: Bullet's convex ray cast (GJK) is off by tens of
-    // centimetres on a long thin box (a 200 m wall), and the wheel rays must see it exactly.
-    auto mesh = std::make_unique<btTriangleMesh>();
-    btVector3 corner[8];
-    for (int i = 0; i < 8; ++i)
-      corner[i].setValue(btScalar((i & 1 ? 1 : -1) * o.half_extents.x),
-                         btScalar((i & 2 ? 1 : -1) * o.half_extents.y),
-                         btScalar((i & 4 ? 1 : -1) * o.half_extents.z));
-    static const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
-                                     {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
-                                     {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-    for (const auto& f : faces) mesh->addTriangle(corner[f[0]], corner[f[1]], corner[f[2]]);
+  for (const Obstacle& o : track_->obstacles) {
+    // A triangle mesh in world coordinates, the same triangles the probe scene holds -- not a
+    // btBoxShape: Bullet's convex ray cast (GJK) is off by tens of centimetres on a long thin
+    // box (a 200 m wall), and the wheel rays must see it exactly.
+    const TriangleMesh tris = obstacle_world_triangles(o);
+    if (tris.triangle_count() == 0) continue;
+    auto mesh = std::make_unique<btTriangleMesh>(true, false);
+    const auto vertex = [&](std::uint32_t i) {
+      return btVector3(tris.vertices[3 * i], tris.vertices[3 * i + 1], tris.vertices[3 * i + 2]);
+    };
+    for (std::size_t t = 0; t < tris.indices.size(); t += 3)
+      mesh->addTriangle(vertex(tris.indices[t]), vertex(tris.indices[t + 1]),
+                        vertex(tris.indices[t + 2]));
     auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
     auto tag = std::make_unique<GroundTag>();
     tag->surface = o.surface;
     auto obj = std::make_unique<btCollisionObject>();
     obj->setCollisionShape(shape.get());
-    obj->setWorldTransform(
-        btTransform(btQuaternion(btVector3(0, 0, 1), btScalar(o.yaw_rad)),
-                    btVector3(btScalar(o.center.x), btScalar(o.center.y), btScalar(o.center.z))));
+    obj->setWorldTransform(btTransform::getIdentity());
     obj->setCollisionFlags(obj->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
                            btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
     obj->setUserPointer(tag.get());

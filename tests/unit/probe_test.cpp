@@ -41,6 +41,38 @@ TEST(ProbeScene, TerrainHeightsAgreeWithTheHeightmapAndBullet) {
   EXPECT_LT(worst_bullet, 1e-3);
 }
 
+TEST(ProbeScene, MeshObstaclesAreSeenAlikeByEmbreeAndBullet) {
+  auto track = std::make_shared<Track>(make_procedural_track("flat:size_m=20"));
+  auto pyramid = std::make_shared<TriangleMesh>();  // base 2 x 2 m at z = 0, apex 1 m up
+  pyramid->vertices = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0, 0, 0, 1};
+  pyramid->indices = {0, 2, 1, 0, 3, 2, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
+  Obstacle rock;
+  rock.shape = ObstacleShape::mesh;
+  rock.mesh = pyramid;
+  rock.position = {3.0, -2.0, -0.2};
+  rock.scale = {1.0, 1.0, 2.0};
+  rock.yaw_rad = 0.4;
+  rock.surface = SurfaceTable::standard().find("rock")->id;
+  track->obstacles.push_back(rock);
+  ProbeScene probes(*track);
+  World world(track, WorldSettings{});
+  // On a face of the pyramid, halfway up: the height falls linearly from the apex.
+  for (double f : {0.0, 0.25, 0.5, 0.75}) {
+    const double x = 3.0 + f * std::cos(0.4), y = -2.0 + f * std::sin(0.4);
+    const auto hit = probes.height_at(x, y);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->kind, ProbeKind::obstacle);
+    EXPECT_EQ(SurfaceTable::standard().by_id(hit->surface).name, "rock");
+    EXPECT_NEAR(hit->point.z, -0.2 + 2.0 * (1.0 - f), 1e-4) << f;
+    const auto b = world.ray_cast(btVector3(btScalar(x), btScalar(y), 10),
+                                  btVector3(btScalar(x), btScalar(y), -10));
+    ASSERT_TRUE(b);
+    EXPECT_NEAR(double(b->point.z()), hit->point.z, 1e-4) << f;
+  }
+  // Beyond its base, the ground.
+  EXPECT_EQ(probes.height_at(5.0, -2.0)->kind, ProbeKind::terrain);
+}
+
 TEST(ProbeScene, SeesObstaclesWithTheirSurfaceAndFaceNormal) {
   const Track t = make_procedural_track("wall:distance_m=10,height_m=1.5,angle_deg=90,size_m=100");
   ProbeScene probes(t);

@@ -62,15 +62,15 @@ TEST(Procedural, WallIsABoxWhoseFacePassesThroughTheDistanceAtTheAngle) {
     const Track t =
         make_procedural_track("wall:distance_m=15,height_m=2,angle_deg=" + std::to_string(angle));
     ASSERT_EQ(t.obstacles.size(), 1u);
-    const BoxObstacle& w = t.obstacles[0];
+    const Obstacle& w = t.obstacles[0];
     EXPECT_NEAR(w.yaw_rad, angle * kDeg, 1e-12);
     // The box's local y axis, (-sin a, cos a) in the world, is the face normal: it points back
     // towards a bike coming along +x, and the face (local y = +half) passes through (15, 0).
     const double ly_x = -std::sin(w.yaw_rad), ly_y = std::cos(w.yaw_rad);
     EXPECT_LT(ly_x, 0.0);
-    EXPECT_NEAR((15.0 - w.center.x) * ly_x + (0.0 - w.center.y) * ly_y, w.half_extents.y, 1e-9);
-    EXPECT_NEAR(w.center.z + w.half_extents.z, 2.0, 1e-9);  // top at height_m
-    EXPECT_LT(w.center.z - w.half_extents.z, 0.0);          // footing below the ground
+    EXPECT_NEAR((15.0 - w.position.x) * ly_x + (0.0 - w.position.y) * ly_y, w.half_extents.y, 1e-9);
+    EXPECT_NEAR(w.position.z + w.half_extents.z, 2.0, 1e-9);  // top at height_m
+    EXPECT_LT(w.position.z - w.half_extents.z, 0.0);          // footing below the ground
     EXPECT_EQ(SurfaceTable::standard().by_id(w.surface).name, "concrete");
   }
 }

@@ -27,4 +27,15 @@ inline constexpr std::size_t kMaxInputEntries = 1000000;
 // Procedural tracks: at most this many samples per side (size_m / cell_m + 1).
 inline constexpr int kMaxProceduralSide = 8193;
 
+// Mesh files (track meshes, obstacle meshes) through assimp.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{2} << 30;
+inline constexpr std::size_t kMaxMeshTriangles = 50'000'000;
+inline constexpr double kMaxMeshCoordinateM = 1e6;
+inline constexpr int kMaxMeshNodeDepth = 256;
+// Obstacles listed in one track.toml, and rows of a centerline file.
+inline constexpr std::size_t kMaxObstacles = 100000;
+inline constexpr std::size_t kMaxCenterlinePoints = 1000000;
+// Centerline points may be at most this far apart (m): laps and the autopilot follow them.
+inline constexpr double kMaxCenterlineSpacingM = 2.0;
+
 }  // namespace singletrack::limits

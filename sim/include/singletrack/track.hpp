@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,14 +19,34 @@ struct StartPose {
   double heading_rad = 0.0;  // counter-clockwise from +x
 };
 
-// A static obstacle: a box with its own surface, standing on or in the terrain.
-struct BoxObstacle {
+// Triangles in some frame: x, y, z per vertex, three indices per triangle.
+struct TriangleMesh {
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> indices;
+  std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+enum class ObstacleShape : std::uint8_t { box, mesh };
+
+// A static obstacle standing on or in the terrain (a tree, a stone, a wall, a kerb): a box
+// primitive or a mesh file, placed by a transform. Bullet collides with it and the probe scene
+// sees it; the render mesh draws it.
+struct Obstacle {
   std::string name;
-  Vec3d center;          // world position of the box centre, m
-  Vec3d half_extents;    // half sizes along the box's own x, y, z, m
-  double yaw_rad = 0.0;  // rotation about world z, counter-clockwise
+  ObstacleShape shape = ObstacleShape::box;
+  Vec3d position;          // world position of the box centre or of the mesh's origin, m
+  Vec3d half_extents;      // box: half sizes along its own x, y, z, m
+  double yaw_rad = 0.0;    // rotation about z, counter-clockwise; applied last
+  double pitch_rad = 0.0;  // about y, applied second
+  double roll_rad = 0.0;   // about x, applied first
+  Vec3d scale{1, 1, 1};    // mesh: scale along its own axes, before rotation
+  std::string mesh_file;   // mesh: path relative to the track folder, as written in track.toml
+  std::shared_ptr<const TriangleMesh> mesh;  // mesh: triangles in the mesh's own frame, m
   std::uint8_t surface = 0;
 };
+
+// The obstacle's triangles in world coordinates (a box as 12 triangles, outward facing).
+TriangleMesh obstacle_world_triangles(const Obstacle& obstacle);
 
 // How the PNG heightmap maps to metres: z = z_offset + z_scale * png_value.
 struct HeightQuantisation {
@@ -39,7 +60,13 @@ struct Track {
   Heightmap heightmap;
   HeightQuantisation quantisation;  // as stored (folder tracks) or chosen on save
   StartPose start;
-  std::vector<BoxObstacle> obstacles;
+  std::vector<Obstacle> obstacles;
+  // The middle of the riding line, at most limits::kMaxCenterlineSpacingM between points (for
+  // laps, checkpoints and the autopilot); empty when the track names none.
+  std::vector<Vec3d> centerline;
+  bool centerline_closed = false;      // a loop (lap track) rather than start-to-finish
+  std::string centerline_file;         // as named in track.toml ("" when none)
+  std::string mesh_file;               // render mesh, relative to the folder ("" when none)
   std::vector<StartPose> checkpoints;  // in riding order; a fall can reset to the last passed
 };
 
