@@ -7,6 +7,7 @@ add_library(singletrack_sim STATIC
   mesh/mesh_import.cpp
   mesh/obj_writer.cpp
   terrain/heightmap.cpp
+  terrain/material_rules.cpp
   terrain/obstacles.cpp
   terrain/png_image.cpp
   terrain/procedural.cpp

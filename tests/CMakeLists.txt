@@ -12,6 +12,7 @@ function(singletrack_test name)
   target_compile_definitions(${name} PRIVATE
     SINGLETRACK_RUN_PATH="$<TARGET_FILE:singletrack-run>"
     MAKE_HILLS_PATH="$<TARGET_FILE:make_hills>"
+    HEIGHTMAP_BAKE_PATH="$<TARGET_FILE:heightmap_bake>"
     SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
     SINGLETRACK_DEFAULT_SCENARIO="${SINGLETRACK_SOURCE_CONTENT_DIR}/scenarios/default.toml")
   singletrack_warnings(${name})
@@ -31,10 +32,16 @@ singletrack_test(unit_tests
   unit/vehicle_parts_test.cpp
   unit/vehicle_test.cpp)
 
+# The content pipeline: heightmap_bake's core and the track generators.
+singletrack_test(content_tests
+  content/bake_test.cpp)
+target_link_libraries(content_tests PRIVATE singletrack_bake singletrack_tools)
+
 singletrack_test(cli_tests
+  cli/heightmap_bake_test.cpp
   cli/make_hills_test.cpp
   cli/singletrack_run_test.cpp)
-add_dependencies(cli_tests singletrack-run make_hills)
+add_dependencies(cli_tests singletrack-run make_hills heightmap_bake)
 
 # Benchmarks: built with the tests, run by hand (docs/PERFORMANCE.md), never a ctest.
 if(SINGLETRACK_BUILD_BENCHMARKS)

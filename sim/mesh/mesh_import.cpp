@@ -136,9 +136,20 @@ ImportedScene import_mesh_file(const fs::path& path, UpAxis up, const std::strin
     out.meshes.push_back(std::move(mesh));
   }
 
-  // y-up files turn +y into +z: (x, y, z) -> (x, -z, y), a proper rotation.
-  Transform root = identity_transform();
-  if (out.up == UpAxis::y) root = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1};
+  // y-up files turn +y into +z: C (x, y, z) = (x, -z, y), a proper rotation, exact in floats.
+  // Meshes and node transforms both go over, world = (C M C^-1)(C v), so each mesh's own frame
+  // is z-up too (an obstacle mesh is written and placed in that frame).
+  Transform root = identity_transform(), root_inverse = identity_transform();
+  if (out.up == UpAxis::y) {
+    root = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1};
+    root_inverse = {1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1};
+    for (ImportedMesh& mesh : out.meshes)
+      for (std::size_t v = 0; v + 2 < mesh.vertices.size(); v += 3) {
+        const float y = mesh.vertices[v + 1], z = mesh.vertices[v + 2];
+        mesh.vertices[v + 1] = -z;
+        mesh.vertices[v + 2] = y;
+      }
+  }
 
   // Walk the node tree without recursion, with a depth limit (a hostile file could nest deeply).
   struct Pending {
@@ -172,7 +183,7 @@ ImportedScene import_mesh_file(const fs::path& path, UpAxis up, const std::strin
         throw InputError(context_file, key,
                          name + ": more than " + std::to_string(limits::kMaxMeshTriangles) +
                              " triangles once nodes are instanced");
-      out.instances.push_back({p.node->mName.C_Str(), m, to_world});
+      out.instances.push_back({p.node->mName.C_Str(), m, multiply(to_world, root_inverse)});
     }
     for (unsigned c = p.node->mNumChildren; c-- > 0;)
       stack.push_back({p.node->mChildren[c], to_world, p.depth + 1});

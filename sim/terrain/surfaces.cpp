@@ -12,7 +12,8 @@ namespace singletrack {
 namespace {
 // The surface names the rest of the project refers to; a surfaces file must define them all.
 constexpr const char* kRequiredSurfaces[] = {"asphalt_dry", "asphalt_wet", "concrete", "gravel",
-                                             "sand",        "grass",       "dirt",     "ice"};
+                                             "sand",        "grass",       "dirt",     "ice",
+                                             "wood",        "rock"};
 }  // namespace
 
 SurfaceTable SurfaceTable::load(const std::filesystem::path& file) {

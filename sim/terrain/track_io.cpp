@@ -24,6 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr std::uint16_t kHolePixel = 255;  // holes.png: 255 where there is no surface, else 0
 
 // A distance for a message, to the millimetre.
 std::string metres(double v) {
@@ -180,6 +181,42 @@ std::vector<Vec3d> load_centerline(const fs::path& path, bool closed, const std:
   return points;
 }
 
+// The keys that place things on a track (start, checkpoints, obstacles, centerline, render
+// mesh): shared by track.toml and the layout files the content generators hand to
+// heightmap_bake.
+void read_layout(const io::TableReader& root, const fs::path& folder, Track& track) {
+  const std::string& file = root.file();
+  const SurfaceTable& surfaces = SurfaceTable::standard();
+  const auto pose = [](const io::TableReader& t) {
+    StartPose p;
+    p.x = t.number("x", io::between(-1e7, 1e7));
+    p.y = t.number("y", io::between(-1e7, 1e7));
+    p.heading_rad = t.number("heading_deg", io::between(-360.0, 360.0)) * kDegToRad;
+    t.finish();
+    return p;
+  };
+  track.start = pose(root.required_table("start"));
+  for (const auto& c : root.array_of_tables("checkpoint")) track.checkpoints.push_back(pose(c));
+  MeshCache meshes;
+  const auto obstacles = root.array_of_tables("obstacle");
+  if (obstacles.size() > limits::kMaxObstacles)
+    root.fail("obstacle", "more than " + std::to_string(limits::kMaxObstacles) + " obstacles");
+  for (const auto& o : obstacles)
+    track.obstacles.push_back(read_obstacle(o, surfaces, folder, meshes));
+  if (root.has("mesh")) {
+    track.mesh_file = root.string("mesh");
+    const fs::path mesh = io::resolve_inside(folder, track.mesh_file, file, "mesh");
+    if (!fs::is_regular_file(mesh)) root.fail("mesh", "no such file: " + mesh.string());
+  }
+  if (root.has("centerline")) {
+    track.centerline_file = root.string("centerline");
+    track.centerline_closed = root.boolean_or("centerline_closed", false);
+    track.centerline =
+        load_centerline(io::resolve_inside(folder, track.centerline_file, file, "centerline"),
+                        track.centerline_closed, file, "centerline");
+  }
+}
+
 void write_centerline(const fs::path& path, const std::vector<Vec3d>& points) {
   std::ofstream out(path, std::ios::trunc);
   out << "x,y,z\n";
@@ -232,6 +269,23 @@ Track load_track_folder(const fs::path& folder) {
       heights[i] = static_cast<float>(track.quantisation.z_offset +
                                       track.quantisation.z_scale * png.pixels[i]);
   }
+  if (hm.has("holes")) {
+    const fs::path hp = io::resolve_inside(folder, hm.string("holes"), file, hm.key_path("holes"));
+    const GrayImage mask = read_gray_png(hp, 8, file, hm.key_path("holes"));
+    if (mask.width != width || mask.height != height)
+      hm.fail("holes", hp.filename().string() + " is " + std::to_string(mask.width) + "x" +
+                           std::to_string(mask.height) + ", the heightmap is " +
+                           std::to_string(width) + "x" + std::to_string(height));
+    track.holes.resize(mask.pixels.size());
+    for (std::size_t i = 0; i < mask.pixels.size(); ++i) {
+      if (mask.pixels[i] != 0 && mask.pixels[i] != kHolePixel)
+        hm.fail("holes", hp.filename().string() + ": pixel (" +
+                             std::to_string(i % std::size_t(width)) + ", " +
+                             std::to_string(i / std::size_t(width)) + ") is " +
+                             std::to_string(mask.pixels[i]) + ", expected 0 or 255");
+      track.holes[i] = mask.pixels[i] ? 1 : 0;
+    }
+  }
   hm.finish();
 
   std::uint8_t default_surface = surfaces.find("asphalt_dry")->id;
@@ -267,42 +321,24 @@ Track load_track_folder(const fs::path& folder) {
               default_surface);
   }
 
-  const auto start = root.required_table("start");
-  track.start.x = start.number("x", io::between(-1e7, 1e7));
-  track.start.y = start.number("y", io::between(-1e7, 1e7));
-  track.start.heading_rad = start.number("heading_deg", io::between(-360.0, 360.0)) * kDegToRad;
-  start.finish();
-  if (!track.heightmap.contains(track.start.x, track.start.y))
-    start.fail("x", "start point lies outside the heightmap");
+  read_layout(root, folder, track);
+  const auto inside = [&](const StartPose& p) { return track.heightmap.contains(p.x, p.y); };
+  if (!inside(track.start)) root.fail("start.x", "start point lies outside the heightmap");
+  for (std::size_t i = 0; i < track.checkpoints.size(); ++i)
+    if (!inside(track.checkpoints[i]))
+      root.fail("checkpoint[" + std::to_string(i) + "].x", "checkpoint lies outside the heightmap");
+  root.finish();
+  return track;
+}
 
-  MeshCache meshes;
-  const auto obstacles = root.array_of_tables("obstacle");
-  if (obstacles.size() > limits::kMaxObstacles)
-    root.fail("obstacle", "more than " + std::to_string(limits::kMaxObstacles) + " obstacles");
-  for (const auto& o : obstacles)
-    track.obstacles.push_back(read_obstacle(o, surfaces, folder, meshes));
-  if (root.has("mesh")) {
-    track.mesh_file = root.string("mesh");
-    const fs::path mesh = io::resolve_inside(folder, track.mesh_file, file, "mesh");
-    if (!fs::is_regular_file(mesh)) root.fail("mesh", "no such file: " + mesh.string());
-  }
-  if (root.has("centerline")) {
-    track.centerline_file = root.string("centerline");
-    track.centerline_closed = root.boolean_or("centerline_closed", false);
-    track.centerline =
-        load_centerline(io::resolve_inside(folder, track.centerline_file, file, "centerline"),
-                        track.centerline_closed, file, "centerline");
-  }
-  for (const auto& c : root.array_of_tables("checkpoint")) {
-    StartPose pose;
-    pose.x = c.number("x", io::between(-1e7, 1e7));
-    pose.y = c.number("y", io::between(-1e7, 1e7));
-    pose.heading_rad = c.number("heading_deg", io::between(-360.0, 360.0)) * kDegToRad;
-    c.finish();
-    if (!track.heightmap.contains(pose.x, pose.y))
-      c.fail("x", "checkpoint lies outside the heightmap");
-    track.checkpoints.push_back(pose);
-  }
+Track load_track_layout(const fs::path& path) {
+  const std::string file = path.string();
+  const toml::table doc = io::parse_toml_file(path);
+  io::TableReader root(doc, file);
+  Track track;
+  track.source = file;
+  track.name = root.string("name");
+  read_layout(root, path.parent_path(), track);
   root.finish();
   return track;
 }
@@ -373,7 +409,21 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
     << "origin = [" << io::toml_float(hm.origin_x()) << ", " << io::toml_float(hm.origin_y())
     << "]  # world x, y of sample (0, 0), m\n"
     << "z_offset = " << io::toml_float(q.z_offset) << "    # m\n"
-    << "z_scale = " << io::toml_float(q.z_scale) << "     # m per PNG step\n\n";
+    << "z_scale = " << io::toml_float(q.z_scale) << "     # m per PNG step\n";
+  if (!track.holes.empty()) {
+    if (track.holes.size() != hm.samples().size())
+      throw std::runtime_error("track '" + track.name + "': hole mask does not match the grid");
+    GrayImage mask;
+    mask.width = hm.width();
+    mask.height = hm.height();
+    mask.bit_depth = 8;
+    mask.pixels.resize(track.holes.size());
+    for (std::size_t i = 0; i < mask.pixels.size(); ++i)
+      mask.pixels[i] = track.holes[i] ? kHolePixel : 0;
+    write_gray_png(folder / "holes.png", mask);
+    t << "holes = \"holes.png\"         # 255 where the baked mesh had no surface\n";
+  }
+  t << "\n";
   if (options.write_surfaces)
     t << "[surfaces]\npng = \"surfaces.png\"       # 8-bit surface ids, content/surfaces.toml\n\n";
   t << "[start]\n"

@@ -20,7 +20,8 @@ struct Surface {
 class SurfaceTable {
  public:
   // Loads and validates a surfaces file (ids 0..255 unique, names unique, every required
-  // name present: asphalt_dry, asphalt_wet, concrete, gravel, sand, grass, dirt, ice).
+  // name present: asphalt_dry, asphalt_wet, concrete, gravel, sand, grass, dirt, ice, wood,
+  // rock).
   static SurfaceTable load(const std::filesystem::path& file);
   // content/surfaces.toml from the content search path.
   static const SurfaceTable& standard();

@@ -68,10 +68,18 @@ struct Track {
   std::string centerline_file;         // as named in track.toml ("" when none)
   std::string mesh_file;               // render mesh, relative to the folder ("" when none)
   std::vector<StartPose> checkpoints;  // in riding order; a fall can reset to the last passed
+  // 1 where a baked mesh had no surface (heights there are filled from the nearest surface);
+  // empty when the track has no holes.
+  std::vector<std::uint8_t> holes;
 };
 
 // Loads <folder>/track.toml and the files it names. Throws InputError naming file, key, reason.
 Track load_track_folder(const std::filesystem::path& folder);
+
+// Reads a layout file: `name` and the keys of track.toml that place things on the terrain
+// ([start], [[checkpoint]], [[obstacle]], centerline, mesh) without a heightmap -- what a
+// content generator hands to heightmap_bake. Paths resolve beside the file.
+Track load_track_layout(const std::filesystem::path& path);
 
 // Resolves a scenario's `track` value: a procedural spec ("incline:grade_pct=8"), a content
 // track name (content/tracks/<name>/ on the search path), or a path to a track folder or its

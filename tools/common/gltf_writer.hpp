@@ -1,0 +1,68 @@
+// A small glTF 2.0 binary (.glb) writer for the content generators: meshes with positions,
+// normals and UVs, materials with a base colour and an optional embedded PNG texture, and
+// nodes with translation/rotation/scale. Geometry is given in Singletrack's frame (metres,
+// z up) and written in glTF's y-up frame (glTF 2.0 sec. 3.4), which heightmap_bake and the
+// renderer turn back on import.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace singletrack::tools {
+
+struct GltfMaterial {
+  std::string name;  // heightmap_bake maps it to a surface (content/bake/materials.toml)
+  std::array<float, 4> base_color{1, 1, 1, 1};  // linear RGBA
+  float roughness = 0.9f;
+  float metallic = 0.0f;
+  std::vector<std::uint8_t> texture_png;  // encoded PNG; empty: no texture
+};
+
+struct GltfPrimitive {
+  std::vector<float> positions;  // x, y, z per vertex, z up, m
+  std::vector<float> normals;    // unit, per vertex (empty: computed from the faces)
+  std::vector<float> uvs;        // u, v per vertex (empty: none)
+  std::vector<std::uint32_t> indices;
+  int material = -1;
+};
+
+struct GltfMesh {
+  std::string name;
+  std::vector<GltfPrimitive> primitives;
+};
+
+struct GltfNode {
+  std::string name;  // heightmap_bake keeps nodes named "obstacle*" out of the ground
+  int mesh = -1;
+  std::array<double, 3> translation{0, 0, 0};  // z-up frame, m
+  double yaw_rad = 0;                          // about z
+  std::array<double, 3> scale{1, 1, 1};
+};
+
+class GltfDocument {
+ public:
+  int add_material(GltfMaterial material);
+  int add_mesh(GltfMesh mesh);
+  int add_node(GltfNode node);
+  std::size_t triangle_count() const;
+  // Writes the .glb file. Throws std::runtime_error on I/O failure.
+  void write_glb(const std::filesystem::path& path) const;
+
+ private:
+  std::vector<GltfMaterial> materials_;
+  std::vector<GltfMesh> meshes_;
+  std::vector<GltfNode> nodes_;
+};
+
+// Per-vertex normals from the area-weighted face normals.
+std::vector<float> smooth_normals(const std::vector<float>& positions,
+                                  const std::vector<std::uint32_t>& indices);
+
+// Encodes an RGB(A) image as PNG (stb_image_write).
+std::vector<std::uint8_t> encode_png(int width, int height, int channels,
+                                     const std::vector<std::uint8_t>& pixels);
+
+}  // namespace singletrack::tools
