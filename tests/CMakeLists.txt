@@ -34,8 +34,10 @@ singletrack_test(unit_tests
 
 # The content pipeline: heightmap_bake's core and the track generators.
 singletrack_test(content_tests
-  content/bake_test.cpp)
+  content/bake_test.cpp
+  content/tracks_test.cpp)
 target_link_libraries(content_tests PRIVATE singletrack_bake singletrack_tools)
+add_dependencies(content_tests content)  # the generated tracks are measured
 
 singletrack_test(cli_tests
   cli/heightmap_bake_test.cpp

@@ -8,8 +8,16 @@ target_link_libraries(make_hills PRIVATE singletrack::sim PkgConfig::CLI11)
 singletrack_warnings(make_hills)
 
 # Shared by the content tools: the glTF writer.
-add_library(singletrack_tools STATIC common/gltf_writer.cpp)
-target_include_directories(singletrack_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+# (The tools read their configurations with sim's strict TOML reader: sim/ is on their path.)
+add_library(singletrack_tools STATIC
+  common/gltf_writer.cpp
+  make_track/layout.cpp
+  make_track/mesh_builders.cpp
+  make_track/path.cpp)
+target_include_directories(singletrack_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common
+                                                    ${CMAKE_CURRENT_SOURCE_DIR}/make_track
+                                                    ${CMAKE_SOURCE_DIR}/sim)
+target_compile_definitions(singletrack_tools PUBLIC TOML_EXCEPTIONS=1)
 target_link_libraries(singletrack_tools PUBLIC singletrack::sim PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB)
 singletrack_warnings(singletrack_tools)
 
@@ -20,5 +28,21 @@ target_link_libraries(singletrack_bake PUBLIC singletrack::sim PRIVATE embree Th
 singletrack_warnings(singletrack_bake)
 
 add_executable(heightmap_bake heightmap_bake/main.cpp)
-target_link_libraries(heightmap_bake PRIVATE singletrack_bake PkgConfig::CLI11)
+target_link_libraries(heightmap_bake PRIVATE singletrack_bake singletrack_tools PkgConfig::CLI11)
 singletrack_warnings(heightmap_bake)
+
+# make_track: the generated tracks' meshes, centerlines and layouts.
+add_library(singletrack_generators STATIC
+  make_track/mountain_road.cpp
+  make_track/offroad.cpp
+  make_track/velodrome.cpp)
+target_link_libraries(singletrack_generators PUBLIC singletrack_tools)
+singletrack_warnings(singletrack_generators)
+add_executable(make_track make_track/main.cpp)
+target_link_libraries(make_track PRIVATE singletrack_generators PkgConfig::CLI11)
+singletrack_warnings(make_track)
+
+# track_preview: a top-view PNG of a track folder.
+add_executable(track_preview track_preview/main.cpp)
+target_link_libraries(track_preview PRIVATE singletrack_tools PkgConfig::CLI11)
+singletrack_warnings(track_preview)

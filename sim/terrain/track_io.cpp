@@ -339,6 +339,7 @@ Track load_track_layout(const fs::path& path) {
   track.source = file;
   track.name = root.string("name");
   read_layout(root, path.parent_path(), track);
+  root.accept("bake");  // heightmap_bake's own settings, read by it
   root.finish();
   return track;
 }

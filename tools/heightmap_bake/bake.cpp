@@ -138,6 +138,10 @@ BakeResult bake(const ImportedScene& scene, const BakeOptions& opt, const std::s
   // Obstacles: one per (node, mesh), the mesh written once however often it is placed.
   std::map<std::size_t, std::shared_ptr<const TriangleMesh>> obstacle_meshes;
   std::vector<const MeshInstance*> ground;
+  // A node holding several meshes (one per material: a tree's trunk and crown) gives one
+  // obstacle per mesh, named node/mesh.
+  std::map<std::string, int> meshes_per_node;
+  for (const MeshInstance& inst : scene.instances) ++meshes_per_node[inst.node_name];
   for (const MeshInstance& inst : scene.instances) {
     const ImportedMesh& mesh = scene.meshes[inst.mesh];
     if (!is_obstacle_node(inst.node_name, opt.obstacle_prefix)) {
@@ -148,7 +152,8 @@ BakeResult bake(const ImportedScene& scene, const BakeOptions& opt, const std::s
     auto& local = obstacle_meshes[inst.mesh];
     if (!local) local = std::make_shared<TriangleMesh>(TriangleMesh{mesh.vertices, mesh.indices});
     Obstacle o;
-    o.name = inst.node_name;
+    o.name =
+        meshes_per_node[inst.node_name] > 1 ? inst.node_name + "/" + mesh.name : inst.node_name;
     o.shape = ObstacleShape::mesh;
     o.mesh = local;
     o.mesh_file = "obstacles/" + std::to_string(inst.mesh) + "_" + file_safe(mesh.name) + ".obj";

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "bake.hpp"
+#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/surfaces.hpp"
 
@@ -90,6 +91,15 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  // A layout may carry the bake's cell size ([bake] cell_m); the command line wins.
+  if (!layout_path.empty() && cell == 0 && resolution == 0) {
+    const toml::table doc = io::parse_toml_file(layout_path);
+    const io::TableReader root(doc, layout_path);
+    if (const auto b = root.table("bake")) {
+      cell = b->number("cell_m", {0.0, 1000.0, true});
+      b->finish();
+    }
   }
   if (cell == 0 && resolution == 0)
     throw InputError("heightmap_bake", "--cell", "give --cell or --resolution");
