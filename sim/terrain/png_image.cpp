@@ -68,12 +68,19 @@ GrayImage read_gray_png(const std::filesystem::path& path, int bit_depth,
   return img;
 }
 
+constexpr int kPngCompressionLevel = 2;  // zlib 0..9
+
 void write_gray_png(const std::filesystem::path& path, const GrayImage& image) {
   if (image.bit_depth != 8 && image.bit_depth != 16)
     throw std::invalid_argument("bit depth must be 8 or 16");
   Ctx ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) throw std::runtime_error("spng_ctx_new failed");
   spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+  // Heightmaps are smooth: the "up" filter alone leaves small residuals, and a fast deflate
+  // level keeps a 4096^2 bake's write under a second (zlib level 6 with every filter tried took
+  // 3.5 s for 1.3x smaller files).
+  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, kPngCompressionLevel);
+  spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_UP);
   spng_ihdr ihdr{};
   ihdr.width = static_cast<std::uint32_t>(image.width);
   ihdr.height = static_cast<std::uint32_t>(image.height);

@@ -209,6 +209,11 @@ BakeResult bake(const ImportedScene& scene, const BakeOptions& opt, const std::s
   // Grid rays run exactly along shared triangle edges wherever the mesh is a grid itself: the
   // robust (watertight) intersector leaves no cracks there.
   rtcSetSceneFlags(rtc, RTC_SCENE_FLAG_ROBUST);
+  const RTCBuildQuality quality = opt.quality == BakeOptions::Quality::low ? RTC_BUILD_QUALITY_LOW
+                                  : opt.quality == BakeOptions::Quality::high
+                                      ? RTC_BUILD_QUALITY_HIGH
+                                      : RTC_BUILD_QUALITY_MEDIUM;
+  rtcSetSceneBuildQuality(rtc, quality);
   std::vector<std::uint8_t> geometry_surface;
   struct Triangles {
     const float* vertices = nullptr;
@@ -219,6 +224,7 @@ BakeResult bake(const ImportedScene& scene, const BakeOptions& opt, const std::s
     const ImportedMesh& mesh = scene.meshes[inst->mesh];
     if (mesh.triangle_count() == 0) continue;
     RTCGeometry g = rtcNewGeometry(device.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(g, quality);
     const std::size_t nv = mesh.vertices.size() / 3;
     auto* v = static_cast<float*>(
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, nv));

@@ -30,6 +30,9 @@ struct BakeOptions {
   Pick pick = Pick::highest;
   std::string obstacle_prefix = "obstacle";  // node names starting so (any case) are obstacles
   MaterialRules rules;
+  // Embree BVH build quality: low builds fastest, high traces fastest (Embree 3 manual,
+  // rtcSetSceneBuildQuality).
+  enum class Quality { low, medium, high } quality = Quality::medium;
   bool stream = true;  // trace a row per rtcIntersect1M call; false: one rtcIntersect1 per ray
   // Called from the calling thread now and then with rows done and rows in all.
   std::function<void(int, int)> progress;

@@ -85,6 +85,9 @@ int run(int argc, char** argv) {
                  "TOML with name, [start], [[checkpoint]], centerline, mesh to put in track.toml");
   app.add_option("--name", name, "track name (default: the output folder's name)");
   app.add_flag("-q,--quiet", quiet, "no progress bar, no summary");
+  std::string quality = "medium";
+  app.add_option("--quality", quality, "Embree BVH quality: low (fastest build), medium, high")
+      ->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_flag("--single-rays", single_rays, "one rtcIntersect1 per ray (for comparison)");
   try {
     app.parse(argc, argv);
@@ -113,6 +116,9 @@ int run(int argc, char** argv) {
   opt.threads = threads;
   opt.pick = pick == "lowest" ? bake::Pick::lowest : bake::Pick::highest;
   opt.stream = !single_rays;
+  opt.quality = quality == "low"    ? bake::BakeOptions::Quality::low
+                : quality == "high" ? bake::BakeOptions::Quality::high
+                                    : bake::BakeOptions::Quality::medium;
   opt.rules =
       materials_path.empty() ? MaterialRules::standard() : MaterialRules::load(materials_path);
   if (!default_surface.empty()) {
