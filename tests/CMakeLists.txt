@@ -13,6 +13,7 @@ function(singletrack_test name)
     SINGLETRACK_RUN_PATH="$<TARGET_FILE:singletrack-run>"
     MAKE_HILLS_PATH="$<TARGET_FILE:make_hills>"
     HEIGHTMAP_BAKE_PATH="$<TARGET_FILE:heightmap_bake>"
+    MAKE_TRACK_PATH="$<TARGET_FILE:make_track>"
     SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
     SINGLETRACK_DEFAULT_SCENARIO="${SINGLETRACK_SOURCE_CONTENT_DIR}/scenarios/default.toml")
   singletrack_warnings(${name})
@@ -42,8 +43,9 @@ add_dependencies(content_tests content)  # the generated tracks are measured
 singletrack_test(cli_tests
   cli/heightmap_bake_test.cpp
   cli/make_hills_test.cpp
+  cli/make_track_test.cpp
   cli/singletrack_run_test.cpp)
-add_dependencies(cli_tests singletrack-run make_hills heightmap_bake)
+add_dependencies(cli_tests singletrack-run make_hills heightmap_bake make_track)
 
 # Benchmarks: built with the tests, run by hand (docs/PERFORMANCE.md), never a ctest.
 if(SINGLETRACK_BUILD_BENCHMARKS)
