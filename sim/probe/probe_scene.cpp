@@ -39,6 +39,9 @@ class FastFloats {
 constexpr int kWindowMargin = 64;
 // Height-at queries start this far above the highest surface, m.
 constexpr double kAboveEverything = 10.0;
+// Obstacle rays of a height query end this far below the terrain: an obstacle face flush with
+// the ground still counts.
+constexpr double kBelowTerrainM = 1e-4;
 
 }  // namespace
 
@@ -49,10 +52,14 @@ struct ProbeScene::Impl {
   unsigned terrain_id = RTC_INVALID_GEOMETRY_ID;
   std::vector<unsigned> obstacle_ids;
   std::vector<std::uint8_t> obstacle_surfaces;
-  int c0 = -1, r0 = -1, c1 = -1, r1 = -1;  // window cells [c0, c1) x [r0, r1)
-  double top = 0;                          // highest point of terrain and obstacles
-  double bottom = 0;                       // lowest
-  std::vector<RTCRayHit> scratch;          // reused between calls: no allocation per step
+  // The obstacles alone, for height queries: the terrain's height there is the grid's own
+  // (exact and O(1)); only what stands on it needs rays.
+  RTCScene obstacles_only = nullptr;
+  std::vector<std::uint8_t> obstacles_only_surfaces;  // by geometry id in that scene
+  int c0 = -1, r0 = -1, c1 = -1, r1 = -1;             // window cells [c0, c1) x [r0, r1)
+  double top = 0;                                     // highest point of terrain and obstacles
+  double bottom = 0;                                  // lowest
+  std::vector<RTCRayHit> scratch;  // reused between calls: no allocation per step
   std::vector<ProbeRay> scratch_rays;
 
   explicit Impl(const Track& t) : track(t) {}
@@ -67,30 +74,44 @@ ProbeScene::ProbeScene(const Track& track) : impl_(std::make_unique<Impl>(track)
   for (const Obstacle& o : track.obstacles) {
     const TriangleMesh tris = obstacle_world_triangles(o);
     if (tris.triangle_count() == 0) continue;
-    RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    const std::size_t nv = tris.vertices.size() / 3;
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
-    std::copy(tris.vertices.begin(), tris.vertices.end(), v);
-    for (std::size_t i = 0; i < nv; ++i) {
-      m.top = std::max(m.top, double(tris.vertices[3 * i + 2]));
-      m.bottom = std::min(m.bottom, double(tris.vertices[3 * i + 2]));
+    for (std::size_t i = 2; i < tris.vertices.size(); i += 3) {
+      m.top = std::max(m.top, double(tris.vertices[i]));
+      m.bottom = std::min(m.bottom, double(tris.vertices[i]));
     }
-    auto* idx = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-                                tris.triangle_count()));
-    std::copy(tris.indices.begin(), tris.indices.end(), idx);
-    rtcCommitGeometry(g);
-    m.obstacle_ids.push_back(rtcAttachGeometry(m.scene, g));
-    m.obstacle_surfaces.push_back(o.surface);
-    rtcReleaseGeometry(g);
+    if (!m.obstacles_only) {
+      m.obstacles_only = rtcNewScene(device());
+      rtcSetSceneBuildQuality(m.obstacles_only, RTC_BUILD_QUALITY_LOW);
+    }
+    for (RTCScene target : {m.scene, m.obstacles_only}) {
+      RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                            tris.vertices.size() / 3));
+      std::copy(tris.vertices.begin(), tris.vertices.end(), v);
+      auto* idx = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                  3 * sizeof(unsigned), tris.triangle_count()));
+      std::copy(tris.indices.begin(), tris.indices.end(), idx);
+      rtcCommitGeometry(g);
+      const unsigned id = rtcAttachGeometry(target, g);
+      rtcReleaseGeometry(g);
+      if (target == m.scene) {
+        m.obstacle_ids.push_back(id);
+        m.obstacle_surfaces.push_back(o.surface);
+      } else {
+        if (m.obstacles_only_surfaces.size() <= id) m.obstacles_only_surfaces.resize(id + 1);
+        m.obstacles_only_surfaces[id] = o.surface;
+      }
+    }
   }
+  if (m.obstacles_only) rtcCommitScene(m.obstacles_only);
   const Heightmap& hm = track.heightmap;
   cover(hm.origin_x(), hm.origin_y(), hm.origin_x(), hm.origin_y());
 }
 
 ProbeScene::~ProbeScene() {
   if (impl_->scene) rtcReleaseScene(impl_->scene);
+  if (impl_->obstacles_only) rtcReleaseScene(impl_->obstacles_only);
 }
 
 void ProbeScene::cover(double x0, double y0, double x1, double y1) {
@@ -172,6 +193,54 @@ void to_embree(const ProbeRay& r, RTCRayHit& rh) {
 
 }  // namespace
 
+void ProbeScene::intersect(void* scene_handle, const std::vector<ProbeRay>& rays) {
+  Impl& m = *impl_;
+  const auto scene = static_cast<RTCScene>(scene_handle);
+  std::vector<RTCRayHit>& rh = m.scratch;
+  rh.resize(rays.size());
+  {
+    FastFloats ftz;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    if (rays.size() <= 4) {
+      // A per-step probe set: one SIMD packet of four, filled straight from the rays.
+      alignas(16) RTCRayHit4 packet;
+      alignas(16) int valid[4];
+      for (std::size_t k = 0; k < 4; ++k) {
+        const bool on = k < rays.size();
+        valid[k] = on ? -1 : 0;
+        const ProbeRay& r = rays[on ? k : 0];
+        packet.ray.org_x[k] = float(r.origin.x);
+        packet.ray.org_y[k] = float(r.origin.y);
+        packet.ray.org_z[k] = float(r.origin.z);
+        packet.ray.dir_x[k] = float(r.direction.x);
+        packet.ray.dir_y[k] = float(r.direction.y);
+        packet.ray.dir_z[k] = float(r.direction.z);
+        packet.ray.tnear[k] = 0.0f;
+        packet.ray.tfar[k] = float(r.max_distance);
+        packet.ray.mask[k] = 0xffffffffu;
+        packet.ray.flags[k] = 0;
+        packet.ray.time[k] = 0;
+        packet.ray.id[k] = unsigned(k);
+        packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect4(valid, scene, &ctx, &packet);
+      for (std::size_t k = 0; k < rays.size(); ++k) {
+        rh[k].ray.tfar = packet.ray.tfar[k];
+        rh[k].hit.geomID = packet.hit.geomID[k];
+        rh[k].hit.Ng_x = packet.hit.Ng_x[k];
+        rh[k].hit.Ng_y = packet.hit.Ng_y[k];
+        rh[k].hit.Ng_z = packet.hit.Ng_z[k];
+      }
+    } else {
+      for (std::size_t i = 0; i < rays.size(); ++i) to_embree(rays[i], rh[i]);
+      rtcIntersect1M(scene, &ctx, rh.data(), unsigned(rh.size()), sizeof(RTCRayHit));
+    }
+  }
+}
+
 std::optional<ProbeHit> ProbeScene::cast(const ProbeRay& ray) {
   std::vector<std::optional<ProbeHit>> hits;
   cast_many({ray}, hits);
@@ -196,49 +265,8 @@ void ProbeScene::cast_many(const std::vector<ProbeRay>& rays,
   }
   cover(x0, y0, x1, y1);
 
-  std::vector<RTCRayHit>& rh = m.scratch;
-  rh.resize(rays.size());
-  for (std::size_t i = 0; i < rays.size(); ++i) to_embree(rays[i], rh[i]);
-  {
-    FastFloats ftz;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    if (rh.size() <= 4) {
-      // A per-step probe set: one SIMD packet of four.
-      alignas(16) RTCRayHit4 packet;
-      alignas(16) int valid[4];
-      for (int k = 0; k < 4; ++k) {
-        const bool on = std::size_t(k) < rh.size();
-        valid[k] = on ? -1 : 0;
-        const RTCRayHit& r = rh[on ? std::size_t(k) : 0];
-        packet.ray.org_x[k] = r.ray.org_x;
-        packet.ray.org_y[k] = r.ray.org_y;
-        packet.ray.org_z[k] = r.ray.org_z;
-        packet.ray.dir_x[k] = r.ray.dir_x;
-        packet.ray.dir_y[k] = r.ray.dir_y;
-        packet.ray.dir_z[k] = r.ray.dir_z;
-        packet.ray.tnear[k] = r.ray.tnear;
-        packet.ray.tfar[k] = r.ray.tfar;
-        packet.ray.mask[k] = r.ray.mask;
-        packet.ray.flags[k] = 0;
-        packet.ray.time[k] = 0;
-        packet.ray.id[k] = unsigned(k);
-        packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-      }
-      rtcIntersect4(valid, m.scene, &ctx, &packet);
-      for (std::size_t k = 0; k < rh.size(); ++k) {
-        rh[k].ray.tfar = packet.ray.tfar[k];
-        rh[k].hit.geomID = packet.hit.geomID[k];
-        rh[k].hit.Ng_x = packet.hit.Ng_x[k];
-        rh[k].hit.Ng_y = packet.hit.Ng_y[k];
-        rh[k].hit.Ng_z = packet.hit.Ng_z[k];
-      }
-    } else {
-      rtcIntersect1M(m.scene, &ctx, rh.data(), unsigned(rh.size()), sizeof(RTCRayHit));
-    }
-  }
+  intersect(m.scene, rays);
+  const std::vector<RTCRayHit>& rh = m.scratch;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const RTCRayHit& h = rh[i];
     if (h.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
@@ -275,12 +303,49 @@ std::optional<ProbeHit> ProbeScene::height_at(double x, double y) {
 
 void ProbeScene::heights_at(const std::vector<std::pair<double, double>>& points,
                             std::vector<std::optional<ProbeHit>>& hits) {
-  const double from = impl_->top + kAboveEverything;
-  const double depth = from - impl_->bottom + kAboveEverything;
-  std::vector<ProbeRay>& rays = impl_->scratch_rays;
+  // The terrain from the grid itself: Heightmap::height is the plane of the same triangle a
+  // ray would hit (the probe scene's terrain is built on that split), at the cost of a lookup
+  // rather than a BVH descent. Obstacles standing on it through their own small scene.
+  Impl& m = *impl_;
+  const Heightmap& hm = m.track.heightmap;
+  const double from = m.top + kAboveEverything;
+  hits.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto [x, y] = points[i];
+    hits[i].reset();
+    if (!hm.contains(x, y)) continue;
+    ProbeHit p;
+    p.point = {x, y, hm.height(x, y)};
+    p.normal = hm.facet_normal(x, y);
+    p.distance = from - p.point.z;
+    p.kind = ProbeKind::terrain;
+    p.surface = hm.surface_at(x, y);
+    hits[i] = p;
+  }
+  if (!m.obstacles_only) return;
+  std::vector<ProbeRay>& rays = m.scratch_rays;
   rays.clear();
-  for (const auto& [x, y] : points) rays.push_back({{x, y, from}, {0, 0, -1}, depth});
-  cast_many(rays, hits);
+  const double depth = from - m.bottom + kAboveEverything;
+  for (std::size_t i = 0; i < points.size(); ++i)  // down to the terrain, not through it
+    rays.push_back({{points[i].first, points[i].second, from},
+                    {0, 0, -1},
+                    hits[i] ? hits[i]->distance + kBelowTerrainM : depth});
+  intersect(m.obstacles_only, rays);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const RTCRayHit& h = m.scratch[i];
+    if (h.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    ProbeHit p;
+    p.distance = h.ray.tfar;
+    p.point = {points[i].first, points[i].second, from - p.distance};
+    Vec3d n{h.hit.Ng_x, h.hit.Ng_y, h.hit.Ng_z};
+    const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+    n = {n.x / len, n.y / len, n.z / len};
+    if (n.z < 0) n = {-n.x, -n.y, -n.z};  // facing the ray's origin, above
+    p.normal = n;
+    p.kind = ProbeKind::obstacle;
+    p.surface = m.obstacles_only_surfaces[h.hit.geomID];
+    if (!hits[i] || p.point.z >= hits[i]->point.z) hits[i] = p;
+  }
 }
 
 }  // namespace singletrack

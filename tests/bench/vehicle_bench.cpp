@@ -5,6 +5,7 @@
 //   build/vehicle_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 
 #include "singletrack/probe_scene.hpp"
@@ -18,6 +19,9 @@ namespace {
 
 // 1025 x 1025 samples at 0.25 m: the size of a baked content track.
 const char* kTrack = "flat:size_m=256,cell_m=0.25";
+// The same with a 100 m wall 50 m off (an obstacle in the probe scene).
+const char* kWallTrack =
+    "wall:distance_m=50,height_m=1.5,angle_deg=60,size_m=256,cell_m=0.25,length_m=100";
 constexpr double kDt = 1.0 / 240;
 
 void BM_BicycleStep(benchmark::State& state) {
@@ -92,17 +96,25 @@ BENCHMARK(BM_BareBulletTwoRayHover);
 // The vertical probes of every step around a bike at (x, 0): the front wheel's tip, the ground
 // just beyond it, and the two banking probes (the contacts come from the wheel casts; the side
 // probes are cast only when the tip meets something).
-std::vector<std::pair<double, double>> probe_set(double x) {
-  return {{x + 1.315, 0.0}, {x + 1.465, 0.0}, {x, 0.05}, {x, -0.05}};
+// Filled in place, as the vehicle fills its own (no allocation per step).
+void probe_set(double x, std::vector<std::pair<double, double>>& points) {
+  points.assign({{x + 1.315, 0.0}, {x + 1.465, 0.0}, {x, 0.05}, {x, -0.05}});
 }
 
+// The probe set as four vertical rays through the whole Embree scene (terrain and obstacles),
+// one rtcIntersect4 packet.
 void BM_ProbeSetEmbree(benchmark::State& state) {
   const Track track = make_procedural_track(kTrack);
   ProbeScene probes(track);
   std::vector<std::optional<ProbeHit>> hits;
+  std::vector<std::pair<double, double>> points;
+  std::vector<ProbeRay> rays;
   double x = -100;
   for (auto _ : state) {
-    probes.heights_at(probe_set(x), hits);
+    probe_set(x, points);
+    rays.clear();
+    for (const auto& [px, py] : points) rays.push_back({{px, py, 10.0}, {0, 0, -1}, 20.0});
+    probes.cast_many(rays, hits);
     x = x > 100 ? -100 : x + 0.03;
     benchmark::DoNotOptimize(hits.data());
   }
@@ -110,12 +122,33 @@ void BM_ProbeSetEmbree(benchmark::State& state) {
 }
 BENCHMARK(BM_ProbeSetEmbree);
 
+// The probe set as the vehicle takes it (ProbeScene::heights_at): the terrain from the grid's
+// own triangles, obstacles by an rtcIntersect4 packet through their own scene. Argument 1: a
+// track with an obstacle (a 100 m wall beside the probes), 0: none.
+void BM_ProbeSetHeights(benchmark::State& state) {
+  const Track track = make_procedural_track(state.range(0) ? kWallTrack : kTrack);
+  ProbeScene probes(track);
+  std::vector<std::optional<ProbeHit>> hits;
+  std::vector<std::pair<double, double>> points;
+  double x = -100;
+  for (auto _ : state) {
+    probe_set(x, points);
+    probes.heights_at(points, hits);
+    x = x > 100 ? -100 : x + 0.03;
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 4);
+}
+BENCHMARK(BM_ProbeSetHeights)->Arg(0)->Arg(1);
+
 void BM_ProbeSetBullet(benchmark::State& state) {
   auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
   World world(track, WorldSettings{});
+  std::vector<std::pair<double, double>> points;
   double x = -100;
   for (auto _ : state) {
-    for (const auto& [px, py] : probe_set(x)) {
+    probe_set(x, points);
+    for (const auto& [px, py] : points) {
       auto hit = world.ray_cast(btVector3(btScalar(px), btScalar(py), 10),
                                 btVector3(btScalar(px), btScalar(py), -10));
       benchmark::DoNotOptimize(hit);
@@ -125,6 +158,48 @@ void BM_ProbeSetBullet(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 4);
 }
 BENCHMARK(BM_ProbeSetBullet);
+
+// The probe share measured robustly on a shared machine: blocks of 64 vehicle steps and 64
+// probe sets alternate inside one loop, each block timed, so a change of load hits both alike.
+// Counters: step_ns, probe_set_ns and share_pct = probe set / step. Argument 1: both on the
+// track with a wall (obstacle rays included), 0: the flat track.
+void BM_ProbeShareOfStep(benchmark::State& state) {
+  const char* track_spec = state.range(0) ? kWallTrack : kTrack;
+  const Scenario s =
+      parse_scenario_text(std::string("track = \"") + track_spec +
+                              "\"\nvehicle = \"bicycle\"\nduration_s = 86400.0\n"
+                              "[start]\nx = -100.0\nspeed_mps = 8.0\n[[input]]\nt = 0.0\n"
+                              "power_w = 250.0\nlean_deg = 10.0\n",
+                          "bench");
+  Simulation sim(s);
+  for (int i = 0; i < 240; ++i) sim.step();
+  const Track track = make_procedural_track(track_spec);
+  ProbeScene probes(track);
+  std::vector<std::optional<ProbeHit>> hits;
+  std::vector<std::pair<double, double>> points;
+  double x = -100, step_s = 0, probe_s = 0;
+  constexpr int kBlock = 64;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < kBlock; ++i) sim.step();
+    const auto t1 = Clock::now();
+    for (int i = 0; i < kBlock; ++i) {
+      probe_set(x, points);
+      probes.heights_at(points, hits);
+      x = x > 100 ? -100 : x + 0.03;
+      benchmark::DoNotOptimize(hits.data());
+    }
+    const auto t2 = Clock::now();
+    step_s += std::chrono::duration<double>(t1 - t0).count();
+    probe_s += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double n = double(state.iterations()) * kBlock;
+  state.counters["step_ns"] = step_s / n * 1e9;
+  state.counters["probe_set_ns"] = probe_s / n * 1e9;
+  state.counters["share_pct"] = 100.0 * probe_s / step_s;
+}
+BENCHMARK(BM_ProbeShareOfStep)->Arg(0)->Arg(1);
 
 // A 100 m look-ahead ray, slanted down onto the terrain far ahead.
 void BM_LongRayEmbree(benchmark::State& state) {

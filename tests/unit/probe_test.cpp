@@ -110,11 +110,35 @@ TEST(ProbeScene, BatchesGiveTheSameHitsAsSingleRays) {
 TEST(ProbeScene, TheTerrainWindowFollowsTheQueries) {
   const Track t = make_procedural_track("incline:grade_pct=5");  // 2001 x 2001 samples
   ProbeScene probes(t);
+  const auto down = [&](double x, double y) {  // a ray, which needs the Embree terrain there
+    return probes.cast({{x, y, 200.0}, {0, 0, -1}, 400.0});
+  };
   const int before = probes.window_builds();
-  EXPECT_NEAR(probes.height_at(0.0, 0.0)->point.z, 0.0, 1e-4);
-  EXPECT_NEAR(probes.height_at(900.0, -800.0)->point.z, 45.0, 1e-3);
+  EXPECT_NEAR(down(0.0, 0.0)->point.z, 0.0, 1e-4);
+  EXPECT_NEAR(down(900.0, -800.0)->point.z, 45.0, 1e-3);
   EXPECT_GT(probes.window_builds(), before);
-  EXPECT_NEAR(probes.height_at(-950.0, 950.0)->point.z, -47.5, 1e-3);
+  EXPECT_NEAR(down(-950.0, 950.0)->point.z, -47.5, 1e-3);
+  // Height queries need no window: they read the grid.
+  const int builds = probes.window_builds();
+  EXPECT_NEAR(probes.height_at(950.0, -950.0)->point.z, 47.5, 1e-3);
+  EXPECT_EQ(probes.window_builds(), builds);
+}
+
+TEST(ProbeScene, HeightQueriesAgreeWithRaysOnTerrainAndObstacles) {
+  // The grid lookup plus obstacle rays answers as a vertical ray through the whole scene does.
+  const Track t = make_procedural_track("wall:distance_m=10,height_m=1.5,angle_deg=60,size_m=60");
+  ProbeScene probes(t);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-25.0, 25.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = u(rng), y = u(rng);
+    const auto h = probes.height_at(x, y);
+    const auto r = probes.cast({{x, y, 50.0}, {0, 0, -1}, 100.0});
+    ASSERT_TRUE(h && r);
+    EXPECT_EQ(h->kind, r->kind) << x << ", " << y;
+    EXPECT_NEAR(h->point.z, r->point.z, 1e-4) << x << ", " << y;
+    EXPECT_EQ(h->surface, r->surface);
+  }
 }
 
 }  // namespace

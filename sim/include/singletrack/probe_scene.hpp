@@ -43,9 +43,10 @@ class ProbeScene {
   std::optional<ProbeHit> cast(const ProbeRay& ray);
   // A batch of rays traced as one coherent stream (rtcIntersect1M).
   void cast_many(const std::vector<ProbeRay>& rays, std::vector<std::optional<ProbeHit>>& hits);
-  // The highest surface (terrain or obstacle) at (x, y).
+  // The highest surface (terrain or obstacle) at (x, y): the terrain from the grid's own
+  // triangles (the same ones a ray meets), obstacles by rays through a scene of their own.
   std::optional<ProbeHit> height_at(double x, double y);
-  // The same for many points, traced as one batch.
+  // The same for many points, the obstacle rays as one batch.
   void heights_at(const std::vector<std::pair<double, double>>& points,
                   std::vector<std::optional<ProbeHit>>& hits);
 
@@ -59,6 +60,8 @@ class ProbeScene {
  private:
   struct Impl;
   void cover(double x0, double y0, double x1, double y1);
+  // Traces rays through a scene (an RTCScene) into Impl::scratch: packets of four, else a stream.
+  void intersect(void* scene, const std::vector<ProbeRay>& rays);
   std::unique_ptr<Impl> impl_;
   int window_builds_ = 0;
 };
