@@ -29,6 +29,7 @@ set(SINGLETRACK_BUILD_CONTENT_DIR ${CMAKE_BINARY_DIR}/content)
 add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(content)
+add_subdirectory(render)
 
 if(SINGLETRACK_BUILD_TESTS)
   enable_testing()

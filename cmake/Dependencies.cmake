@@ -13,6 +13,8 @@ find_package(embree 3.13 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(GLEW REQUIRED IMPORTED_TARGET glew)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(OpenGL REQUIRED)
 find_package(Threads REQUIRED)
 
 if(SINGLETRACK_BUILD_TESTS)

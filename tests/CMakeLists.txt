@@ -40,6 +40,14 @@ singletrack_test(content_tests
 target_link_libraries(content_tests PRIVATE singletrack_bake singletrack_tools)
 add_dependencies(content_tests content)  # the generated tracks are measured
 
+# Play: input mapping and IK without a display; the real window under Xvfb.
+singletrack_test(input_tests render/input_test.cpp)
+target_link_libraries(input_tests PRIVATE singletrack_render)
+singletrack_test(render_tests render/render_test.cpp render/display.cpp)
+target_link_libraries(render_tests PRIVATE PkgConfig::STB)
+target_compile_definitions(render_tests PRIVATE SINGLETRACK_PATH="$<TARGET_FILE:singletrack>")
+add_dependencies(render_tests singletrack content)
+
 singletrack_test(cli_tests
   cli/heightmap_bake_test.cpp
   cli/make_hills_test.cpp

@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev     # summary JSON
   libspng-dev            # 16-bit PNG heightmaps
   libstb-dev             # image helpers
+  libimgui-dev           # HUD, menus and panels of play
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format
   xvfb xauth libgl1-mesa-dri mesa-utils  # headless rendering tests

@@ -57,7 +57,7 @@ void Simulation::record_event(const std::string& type) {
 void Simulation::step() {
   // Inputs take effect from their time on (an entry at t applies at the first step at or after t).
   const double t = time_s();
-  while (next_input_ < scenario_.inputs.size() &&
+  while (!live_ && next_input_ < scenario_.inputs.size() &&
          scenario_.inputs[next_input_].t <= t + 0.5 * dt()) {
     apply_input(scenario_.inputs[next_input_], controls_);
     ++next_input_;
@@ -86,6 +86,16 @@ void Simulation::step() {
   distance_m_ += std::sqrt(dx * dx + dy * dy + dz * dz);
   last_position_ = s.position;
   max_speed_mps_ = std::max(max_speed_mps_, speed_of(s.velocity));
+}
+
+void Simulation::set_live_controls(const Controls& controls) {
+  live_ = true;
+  controls_ = controls;
+}
+
+void Simulation::reset_to_checkpoint() {
+  body_->reset_to_checkpoint();
+  for (const std::string& e : body_->take_events()) record_event(e);
 }
 
 std::vector<std::string> Simulation::columns() const {

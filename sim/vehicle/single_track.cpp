@@ -650,6 +650,44 @@ void SingleTrackBody::reset_after_fall() {
   pending_events_.push_back("reset");
 }
 
+namespace {
+RigidPose rigid_pose(const btRigidBody& b) {
+  const btTransform& t = b.getWorldTransform();
+  const btQuaternion q = t.getRotation();
+  RigidPose p;
+  p.position = {t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z()};
+  p.qx = q.x(), p.qy = q.y(), p.qz = q.z(), p.qw = q.w();
+  return p;
+}
+}  // namespace
+
+BodyPose SingleTrackBody::pose() const {
+  BodyPose p;
+  p.frame = rigid_pose(*frame_);
+  p.has_rider = true;
+  p.rider = rigid_pose(*rider_);
+  const btVector3 up = frame_->getWorldTransform().getBasis().getColumn(2);
+  for (const auto* w : {&front_, &rear_}) {
+    const WheelState& ws = w == &front_ ? state_.front : state_.rear;
+    const WheelParams& wp = w == &front_ ? params_.front : params_.rear;
+    const btVector3 hub =
+        body_point(w->mount.x(), 0, w->mount.z()) - up * btScalar(ws.suspension_m);
+    p.wheels.push_back({{hub.x(), hub.y(), hub.z()}, wp.radius_m, ws.spin_angle_rad, ws.contact});
+  }
+  p.steer_rad = state_.steer_rad;
+  p.crank_angle_rad = pedalling_ ? pedalling_->crank_angle_rad() : 0.0;
+  p.falling = state_.falling;
+  return p;
+}
+
+void SingleTrackBody::reset_to_checkpoint() {
+  // Asked for, not a fall: to the checkpoint whatever the scenario's reset rule says.
+  const bool rule = start_.reset_to_checkpoint;
+  start_.reset_to_checkpoint = true;
+  reset_after_fall();
+  start_.reset_to_checkpoint = rule;
+}
+
 BodyState SingleTrackBody::state() const {
   BodyState s;
   const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();

@@ -68,6 +68,8 @@ class SingleTrackBody : public Body {
   void before_step(const Controls& controls, double) override { controls_ = controls; }
   void after_step(double) override {}
   BodyState state() const override;
+  BodyPose pose() const override;
+  void reset_to_checkpoint() override;
   void effective_params(ParamList& out) const override;
   void telemetry_columns(std::vector<std::string>& numeric,
                          std::vector<std::string>& text) const override;

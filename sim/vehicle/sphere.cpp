@@ -107,4 +107,13 @@ void SphereBody::effective_params(ParamList& out) const {
   out["crr"] = params_.surface_rolling_resistance ? s.crr : 0.0;
 }
 
+BodyPose SphereBody::pose() const {
+  BodyPose p;
+  const btTransform& t = body_->getWorldTransform();
+  const btQuaternion q = t.getRotation();
+  p.frame.position = {t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z()};
+  p.frame.qx = q.x(), p.frame.qy = q.y(), p.frame.qz = q.z(), p.frame.qw = q.w();
+  return p;
+}
+
 }  // namespace singletrack

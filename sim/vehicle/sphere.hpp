@@ -34,6 +34,7 @@ class SphereBody : public Body {
   void before_step(const Controls&, double) override {}
   void after_step(double dt) override;
   BodyState state() const override;
+  BodyPose pose() const override;
   void effective_params(ParamList& out) const override;
 
   const btRigidBody& rigid_body() const { return *body_; }

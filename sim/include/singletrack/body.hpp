@@ -43,6 +43,30 @@ struct BodyState {
   bool ground_contact = false;
 };
 
+// Where a rigid part of a body is, for drawing: position and unit quaternion (world frame).
+struct RigidPose {
+  Vec3d position;
+  double qx = 0, qy = 0, qz = 0, qw = 1;
+};
+
+struct WheelPose {
+  Vec3d hub;  // world position of the hub, m
+  double radius_m = 0;
+  double spin_angle_rad = 0;  // accumulated rotation, + = rolling forward
+  bool contact = false;
+};
+
+// Everything a renderer needs to draw a body at one instant; it only reads this.
+struct BodyPose {
+  RigidPose frame;  // the main body (the sphere; the bike's frame)
+  bool has_rider = false;
+  RigidPose rider;                // the rider's body
+  std::vector<WheelPose> wheels;  // front first
+  double steer_rad = 0;           // handlebar angle, + = right
+  double crank_angle_rad = 0;     // pedals (bicycle)
+  bool falling = false;
+};
+
 // Effective physical parameters of a run, by name, for the summary (sorted by name).
 using ParamList = std::map<std::string, double>;
 
@@ -64,6 +88,10 @@ class Body {
                                 std::vector<std::string>& /*text*/) const {}
   // Events the body raised during the last step ("over_the_bars", ...), then forgotten.
   virtual std::vector<std::string> take_events() { return {}; }
+  // The pose for drawing.
+  virtual BodyPose pose() const = 0;
+  // Puts the body back at the last checkpoint passed (or the start), at rest, upright.
+  virtual void reset_to_checkpoint() {}
 };
 
 }  // namespace singletrack

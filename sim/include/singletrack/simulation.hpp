@@ -47,6 +47,12 @@ class Simulation {
 
   // One fixed step: inputs at t, the body's forces, Bullet, events.
   void step();
+  // Live driving (play): from now on the controls are these, set before each step, and the
+  // scenario's input timeline no longer applies.
+  void set_live_controls(const Controls& controls);
+  // Play's R: back to the last checkpoint passed (or the start).
+  void reset_to_checkpoint();
+  Body& mutable_body() { return *body_; }
 
   const Scenario& scenario() const { return scenario_; }
   const Track& track() const { return *track_; }
@@ -71,6 +77,7 @@ class Simulation {
   std::unique_ptr<Body> body_;
   Controls controls_;
   std::size_t next_input_ = 0;
+  bool live_ = false;
   long long step_ = 0;
   long long total_steps_ = 0;
   std::vector<Event> events_;

@@ -1,0 +1,25 @@
+# render: the interactive player, built on sim. Input mapping is kept free of the window system
+# (singletrack_input) so that it is tested without a display.
+add_library(singletrack_input STATIC input/controls_mapping.cpp)
+target_include_directories(singletrack_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sim)
+target_compile_definitions(singletrack_input PUBLIC TOML_EXCEPTIONS=1)
+target_link_libraries(singletrack_input PUBLIC singletrack::sim)
+singletrack_warnings(singletrack_input)
+
+add_library(singletrack_render STATIC
+  gl/mesh.cpp
+  gl/shader.cpp
+  scene/bike_model.cpp
+  scene/renderer.cpp
+  scene/track_scene.cpp
+  ui/camera.cpp
+  ui/hud.cpp
+  app/pose_blend.cpp)
+target_include_directories(singletrack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(singletrack_render PUBLIC singletrack_input PkgConfig::GLEW PkgConfig::GLM PkgConfig::IMGUI
+                                                 PkgConfig::STB assimp::assimp OpenGL::GL glfw)
+singletrack_warnings(singletrack_render)
+
+add_executable(singletrack app/main.cpp)
+target_link_libraries(singletrack PRIVATE singletrack_render PkgConfig::CLI11)
+singletrack_warnings(singletrack)

@@ -1,0 +1,411 @@
+// singletrack: play a track. A start menu (keyboard, gamepad or mouse) chooses the vehicle, the
+// track and the input device, or the command line does:
+//
+//   singletrack [--track NAME] [--vehicle bicycle|motocross] [--input keyboard|gamepad]
+//               [--frames N --screenshot FILE.png] [--script SCENARIO.toml] [--bench-frames N]
+//
+// Physics runs at the scenario's fixed step, decoupled from the frame rate by an accumulator;
+// the drawn pose is interpolated between steps. --frames runs N frames of 1/60 s each (any
+// machine, the same frames), saves the last and exits 0; --bench-frames prints per-frame figures.
+// GLFW must not pull in gl.h: GLEW supplies OpenGL.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <stb_image_write.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <memory>
+
+#include "app/pose_blend.hpp"
+#include "gl/gl.hpp"
+#include "input/controls_mapping.hpp"
+#include "scene/renderer.hpp"
+#include "singletrack/content_paths.hpp"
+#include "singletrack/error.hpp"
+#include "singletrack/scenario.hpp"
+#include "singletrack/simulation.hpp"
+#include "ui/camera.hpp"
+#include "ui/hud.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace singletrack;
+using namespace singletrack::render;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kFixedFrameS = 1.0 / 60;  // frame time of --frames / --bench-frames runs
+constexpr double kMaxFrameS = 0.25;        // a stalled frame does not make physics run away
+constexpr int kPlayStepHz = 240;           // physics rate of play (the scenarios' default)
+
+struct Options {
+  std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
+  int frames = 0, bench_frames = 0, width = 1280, height = 720;
+  bool menu = true, hide_bike = false, hide_hud = false;
+};
+
+// A run of play: the simulation, its drawing and the input state.
+struct Session {
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<TrackScene> scene;
+  std::unique_ptr<BikeModel> bike;
+  std::unique_ptr<ControlsMapper> mapper;
+  BodyPose previous, current;
+  std::vector<std::string> columns;
+  double accumulator = 0;
+  bool scripted = false;
+  std::string vehicle;
+};
+
+Session start_session(const Options& o) {
+  Session s;
+  Scenario scenario;
+  if (!o.script.empty()) {
+    std::vector<std::string> sets;
+    scenario = load_scenario(o.script, sets);
+    s.scripted = true;
+  } else {
+    scenario = parse_scenario_text(
+        "track = \"" + o.track + "\"\nvehicle = \"" + o.vehicle +
+            "\"\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n",
+        "play");
+  }
+  s.sim = std::make_unique<Simulation>(scenario);
+  const Track& t = s.sim->track();
+  const fs::path folder = fs::is_directory(t.source) ? fs::path(t.source) : fs::path();
+  s.scene = std::make_unique<TrackScene>(t, folder);
+  s.vehicle = scenario.vehicle;
+  s.bike = std::make_unique<BikeModel>(scenario.vehicle.find("motocross") != std::string::npos);
+  s.mapper = std::make_unique<ControlsMapper>(InputSettings::standard());
+  s.current = s.previous = s.sim->body().pose();
+  s.columns = s.sim->columns();
+  return s;
+}
+
+KeyState read_keys(GLFWwindow* w) {
+  const auto down = [&](int k) { return glfwGetKey(w, k) == GLFW_PRESS; };
+  KeyState k;
+  k.throttle = down(GLFW_KEY_W) || down(GLFW_KEY_UP);
+  k.brake = down(GLFW_KEY_S) || down(GLFW_KEY_DOWN);
+  k.front_brake = down(GLFW_KEY_Q);
+  k.rear_brake = down(GLFW_KEY_E);
+  k.lean_left = down(GLFW_KEY_A) || down(GLFW_KEY_LEFT);
+  k.lean_right = down(GLFW_KEY_D) || down(GLFW_KEY_RIGHT);
+  k.rider_forward = down(GLFW_KEY_X);
+  k.rider_back = down(GLFW_KEY_Z);
+  return k;
+}
+
+bool read_gamepad(GamepadState& pad) {
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+    GLFWgamepadstate st;
+    if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &st)) {
+      pad.lean_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_X];
+      pad.rider_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_Y];
+      pad.throttle_axis = st.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER];
+      pad.brake_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER];
+      return true;
+    }
+  }
+  return false;
+}
+
+void save_screenshot(const std::string& path, int width, int height) {
+  std::vector<unsigned char> px(std::size_t(width) * std::size_t(height) * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, px.data());
+  stbi_flip_vertically_on_write(1);
+  if (!stbi_write_png(path.c_str(), width, height, 3, px.data(), width * 3))
+    throw std::runtime_error(path + ": cannot write the screenshot");
+}
+
+// The start menu: returns true when the player starts a run.
+bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, int height) {
+  const float scale = float(height) / 720.0f;
+  ImGui::GetIO().FontGlobalScale = 1.6f * scale;
+  ImGui::SetNextWindowPos(ImVec2(float(width) / 2, float(height) / 2), 0, ImVec2(0.5f, 0.5f));
+  ImGui::Begin("Singletrack", nullptr,
+               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  ImGui::TextUnformatted("Vehicle");
+  for (const char* v : {"bicycle", "motocross"})
+    if (ImGui::RadioButton(v, o.vehicle == v)) o.vehicle = v;
+  ImGui::Separator();
+  ImGui::TextUnformatted("Track");
+  for (const std::string& t : tracks)
+    if (ImGui::RadioButton(t.c_str(), o.track == t)) o.track = t;
+  ImGui::Separator();
+  ImGui::TextUnformatted("Input");
+  for (const char* i : {"keyboard", "gamepad"})
+    if (ImGui::RadioButton(i, o.input == i)) o.input = i;
+  ImGui::Separator();
+  const bool go = ImGui::Button("Ride (Enter)") || ImGui::IsKeyPressed(ImGuiKey_Enter);
+  ImGui::End();
+  return go;
+}
+
+std::vector<std::string> list_tracks() {
+  std::vector<std::string> names = {"velodrome", "mountain_road", "offroad"};
+  for (const fs::path& root : content_search_path()) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(root / "tracks", ec))
+      if (fs::exists(e.path() / "track.toml") &&
+          std::find(names.begin(), names.end(), e.path().filename().string()) == names.end())
+        names.push_back(e.path().filename().string());
+  }
+  return names;
+}
+
+int run(int argc, char** argv) {
+  Options o;
+  CLI::App app{"Singletrack: ride a bicycle or a motocross bike over real terrain"};
+  auto* track_opt = app.add_option("--track", o.track, "track name or folder (skips the menu)");
+  auto* vehicle_opt =
+      app.add_option("--vehicle", o.vehicle, "bicycle or motocross (skips the menu)");
+  app.add_option("--input", o.input, "keyboard or gamepad")
+      ->check(CLI::IsMember({"keyboard", "gamepad"}));
+  app.add_option("--frames", o.frames, "run N frames of 1/60 s, then exit")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--screenshot", o.screenshot, "with --frames: save the last frame here (PNG)");
+  app.add_option("--script", o.script,
+                 "drive the bike by this scenario's inputs (its track and vehicle)");
+  app.add_option("--bench-frames", o.bench_frames,
+                 "print per-frame CPU time, draw calls, triangles")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--width", o.width, "window width")->check(CLI::Range(320, 7680));
+  app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 4320));
+  app.add_flag("--hide-bike", o.hide_bike, "draw the track only (for comparing renders)");
+  app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  const bool scripted_frames = o.frames > 0 || o.bench_frames > 0;
+  o.menu = !(track_opt->count() || vehicle_opt->count() || !o.script.empty() || scripted_frames);
+  if (!o.screenshot.empty() && o.frames == 0)
+    throw InputError("singletrack", "--screenshot", "needs --frames N");
+
+  if (!glfwInit()) throw std::runtime_error("GLFW cannot start (no display? run under Xvfb)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, scripted_frames ? GLFW_FALSE : GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "Singletrack", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    throw std::runtime_error("cannot open an OpenGL 3.3 core window");
+  }
+  glfwMakeContextCurrent(window);
+  glewExperimental = GL_TRUE;
+  if (glewInit() != GLEW_OK) throw std::runtime_error("GLEW cannot load OpenGL");
+  glGetError();  // GLEW's init may leave one behind
+  glfwSwapInterval(scripted_frames ? 0 : 1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  int result = 0;
+  {
+    Renderer renderer;
+    Camera camera;
+    std::optional<Session> session;
+    if (!o.menu) session = start_session(o);
+    const std::vector<std::string> tracks = list_tracks();
+    bool paused = false, help = false;
+    std::string message;
+    double message_until = 0;
+    int frame = 0;
+    double sim_cpu = 0, draw_cpu = 0;
+    DrawStats totals;
+    bool keys_prev[512] = {};
+    double last = glfwGetTime();
+    double drag_x = 0, drag_y = 0;
+    bool dragging = false;
+
+    while (!glfwWindowShouldClose(window)) {
+      glfwPollEvents();
+      const double now = glfwGetTime();
+      const double dt = scripted_frames ? kFixedFrameS : std::min(kMaxFrameS, now - last);
+      last = now;
+      const auto pressed = [&](int key) {
+        const bool d = glfwGetKey(window, key) == GLFW_PRESS;
+        const bool edge = d && !keys_prev[key];
+        keys_prev[key] = d;
+        return edge;
+      };
+      int fb_w = 0, fb_h = 0;
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+
+      if (!session) {
+        glViewport(0, 0, fb_w, fb_h);
+        glClearColor(0.1f, 0.12f, 0.16f, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (draw_menu(o, tracks, fb_w, fb_h)) {
+          try {
+            session = start_session(o);
+          } catch (const InputError& e) {
+            message = e.what();  // back to the menu with the reason
+          }
+        }
+        if (!message.empty()) {
+          ImGui::SetNextWindowPos(ImVec2(10, float(fb_h) - 10), 0, ImVec2(0, 1));
+          ImGui::Begin("error", nullptr,
+                       ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize);
+          ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", message.c_str());
+          ImGui::End();
+        }
+        if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, 1);
+      } else {
+        Session& s = *session;
+        if (pressed(GLFW_KEY_ESCAPE)) {
+          if (o.menu) {
+            session.reset();
+            ImGui::EndFrame();
+            continue;
+          }
+          glfwSetWindowShouldClose(window, 1);
+        }
+        if (pressed(GLFW_KEY_P)) paused = !paused;
+        if (pressed(GLFW_KEY_F1)) help = !help;
+        if (pressed(GLFW_KEY_C)) camera.cycle();
+        if (pressed(GLFW_KEY_R)) {
+          s.sim->reset_to_checkpoint();
+          s.previous = s.current = s.sim->body().pose();
+        }
+        static int gear = 0;
+        for (int g = 0; g <= 5; ++g)
+          if (pressed(GLFW_KEY_0 + g)) gear = g;
+        if (pressed(GLFW_KEY_PAGE_UP)) gear = std::min(gear + 1, 5);
+        if (pressed(GLFW_KEY_PAGE_DOWN)) gear = std::max(gear - 1, 0);
+        const bool shot = pressed(GLFW_KEY_F12);
+        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
+            !ImGui::GetIO().WantCaptureMouse) {
+          double mx, my;
+          glfwGetCursorPos(window, &mx, &my);
+          if (dragging) camera.orbit_by(float(drag_x - mx) * 0.01f, float(my - drag_y) * 0.01f);
+          drag_x = mx, drag_y = my, dragging = true;
+        } else {
+          dragging = false;
+        }
+
+        // Physics at its fixed step; the controls sampled once per frame.
+        const auto t_sim = Clock::now();
+        if (!paused) {
+          Controls c;
+          GamepadState pad;
+          if (o.input == "gamepad" && read_gamepad(pad)) {
+            c = s.mapper->from_gamepad(pad);
+          } else if (scripted_frames) {
+            c.throttle = 0.35;  // a gentle default ride
+          } else {
+            c = s.mapper->from_keys(read_keys(window), dt);
+          }
+          c.gear = gear;
+          if (!s.scripted) s.sim->set_live_controls(c);
+          s.accumulator += dt;
+          const double step = s.sim->dt();
+          while (s.accumulator >= step) {
+            s.previous = s.current;
+            s.sim->step();
+            s.current = s.sim->body().pose();
+            s.accumulator -= step;
+          }
+        }
+        const BodyPose pose = blend(s.previous, s.current, s.accumulator / s.sim->dt());
+        sim_cpu += std::chrono::duration<double>(Clock::now() - t_sim).count();
+
+        const auto t_draw = Clock::now();
+        View view = camera.view(pose, fb_w, fb_h, dt);
+        const DrawStats stats =
+            renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(), &pose);
+        totals.draw_calls += stats.draw_calls;
+        totals.triangles += stats.triangles;
+        if (!o.hide_hud) {
+          HudValues hud;
+          std::vector<double> numeric;
+          std::vector<std::string> text;
+          s.sim->body().telemetry_values(numeric, text);
+          for (std::size_t i = 0; i < numeric.size() && i + 11 < s.columns.size(); ++i)
+            hud.v[s.columns[i + 11]] = numeric[i];
+          const BodyState st = s.sim->body().state();
+          hud.v["speed_mps"] = std::hypot(st.velocity.x, st.velocity.y, st.velocity.z);
+          hud.vehicle = s.vehicle;
+          hud.time_s = s.sim->time_s();
+          hud.paused = paused;
+          hud.help = help;
+          hud.camera = camera.mode() == CameraMode::chase          ? "chase"
+                       : camera.mode() == CameraMode::first_person ? "first person"
+                                                                   : "orbit";
+          if (now < message_until) hud.message = message;
+          draw_hud(hud, fb_w, fb_h);
+        }
+        draw_cpu += std::chrono::duration<double>(Clock::now() - t_draw).count();
+        if (shot) {
+          ImGui::Render();
+          ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+          char name[64];
+          const std::time_t t = std::time(nullptr);
+          std::strftime(name, sizeof name, "singletrack-%Y%m%d-%H%M%S.png", std::localtime(&t));
+          save_screenshot(name, fb_w, fb_h);
+          message = std::string("saved ") + name;
+          message_until = now + 3;
+          glfwSwapBuffers(window);
+          continue;
+        }
+      }
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      ++frame;
+      if (o.frames > 0 && frame >= o.frames) {
+        if (!o.screenshot.empty()) save_screenshot(o.screenshot, fb_w, fb_h);
+        break;
+      }
+      if (o.bench_frames > 0 && frame >= o.bench_frames) {
+        std::printf("frames: %d at %dx%d\n", frame, fb_w, fb_h);
+        std::printf("cpu per frame: simulation %.3f ms, culling + submission %.3f ms\n",
+                    1e3 * sim_cpu / frame, 1e3 * draw_cpu / frame);
+        std::printf("draw calls per frame: %.1f\ntriangles per frame: %.0f\n",
+                    double(totals.draw_calls) / frame, double(totals.triangles) / frame);
+        break;
+      }
+      glfwSwapBuffers(window);
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const singletrack::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

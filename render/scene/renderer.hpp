@@ -1,0 +1,33 @@
+// One frame: the sun's shadow map, a sky gradient, the track and the bike lit by the sun with
+// distance fog. The renderer only reads what it is given.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <memory>
+
+#include "gl/shader.hpp"
+#include "scene/bike_model.hpp"
+#include "scene/track_scene.hpp"
+
+namespace singletrack::render {
+
+struct View {
+  glm::vec3 eye, target, up{0, 0, 1};
+  float fov_deg = 60;
+  int width = 1280, height = 720;
+};
+
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  // Draws the scene; bike may be null (nothing to draw on the track).
+  DrawStats draw(const View& view, const TrackScene& track, const BikeModel* bike,
+                 const BodyPose* pose);
+
+ private:
+  std::unique_ptr<Shader> lit_, depth_, sky_;
+  GLuint shadow_fbo_ = 0, shadow_map_ = 0, sky_vao_ = 0;
+};
+
+}  // namespace singletrack::render

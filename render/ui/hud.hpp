@@ -1,0 +1,28 @@
+// The cyclometer-style HUD (seed 001 sec. 2.7, 3.3, 7.4.2): speed, power and available power,
+// cadence, gear, fatigue F and lean danger L as letters coloured green to red with their values;
+// on the motocross bike rpm and gear. Plus the help overlay (F1) and the pause banner. Drawn with
+// Dear ImGui, scaled to the window's height so that 1280x720 and 1920x1080 read alike.
+#pragma once
+
+#include <map>
+#include <string>
+
+namespace singletrack::render {
+
+struct HudValues {
+  std::map<std::string, double> v;  // telemetry columns by name
+  std::string vehicle;
+  double time_s = 0;
+  bool paused = false;
+  bool help = false;
+  std::string camera;
+  std::string message;  // e.g. "screenshot saved"
+};
+
+// Inside an ImGui frame.
+void draw_hud(const HudValues& hud, int width, int height);
+
+// The keys of play, for the help overlay and the docs.
+const char* const* key_help_lines();
+
+}  // namespace singletrack::render

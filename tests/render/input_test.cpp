@@ -1,0 +1,112 @@
+// Devices to controls without a display: keys ramp into analogue values at the configured
+// rates, gamepad axes map through the dead zone; and the rider's feet reach the pedals by IK.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "input/controls_mapping.hpp"
+#include "scene/bike_model.hpp"
+
+namespace singletrack::render {
+namespace {
+
+TEST(Input, AHeldLeanKeyRampsTheTargetAndReleasedItReturns) {
+  const InputSettings s = InputSettings::standard();
+  ControlsMapper m(s);
+  KeyState k;
+  k.lean_right = true;
+  Controls c;
+  for (int i = 0; i < 30; ++i) c = m.from_keys(k, 0.01);  // 0.3 s held
+  EXPECT_NEAR(c.lean_deg, std::min(s.max_lean_deg, 0.3 * s.key_lean_rate_deg_s), 1e-9);
+  for (int i = 0; i < 200; ++i) c = m.from_keys(k, 0.01);
+  EXPECT_NEAR(c.lean_deg, s.max_lean_deg, 1e-9);  // held long: full deflection
+  k.lean_right = false;
+  for (int i = 0; i < 10; ++i) c = m.from_keys(k, 0.01);
+  EXPECT_NEAR(c.lean_deg, s.max_lean_deg - 0.1 * s.key_lean_return_deg_s, 1e-9);
+  k.lean_left = true;
+  for (int i = 0; i < 300; ++i) c = m.from_keys(k, 0.01);
+  EXPECT_NEAR(c.lean_deg, -s.max_lean_deg, 1e-9);
+}
+
+TEST(Input, ThrottleAndSeparateBrakesRamp) {
+  const InputSettings s = InputSettings::standard();
+  ControlsMapper m(s);
+  KeyState k;
+  k.throttle = true;
+  k.front_brake = true;
+  Controls c = m.from_keys(k, 0.1);
+  EXPECT_NEAR(c.throttle, 0.1 * s.key_throttle_rate_s, 1e-12);
+  EXPECT_NEAR(c.brake_front, std::min(1.0, 0.1 * s.key_brake_rate_s), 1e-12);
+  EXPECT_EQ(c.brake_rear, 0.0);
+  k = KeyState{};
+  k.brake = true;  // both
+  for (int i = 0; i < 20; ++i) c = m.from_keys(k, 0.1);
+  EXPECT_EQ(c.brake_front, 1.0);
+  EXPECT_EQ(c.brake_rear, 1.0);
+  EXPECT_EQ(c.throttle, 0.0);
+}
+
+TEST(Input, GamepadAxesMapThroughTheDeadZone) {
+  const InputSettings s = InputSettings::standard();
+  const ControlsMapper m(s);
+  GamepadState p;
+  p.lean_axis = s.gamepad_deadzone * 0.5;  // inside the dead zone
+  EXPECT_EQ(m.from_gamepad(p).lean_deg, 0.0);
+  p.lean_axis = -1.0;
+  EXPECT_NEAR(m.from_gamepad(p).lean_deg, -s.max_lean_deg, 1e-12);
+  p.lean_axis = 0.5 * (1 + s.gamepad_deadzone);  // halfway past the dead zone
+  EXPECT_NEAR(m.from_gamepad(p).lean_deg, 0.5 * s.max_lean_deg, 1e-9);
+  p.throttle_axis = 0.0;  // trigger half pressed
+  p.brake_axis = 1.0;
+  const Controls c = m.from_gamepad(p);
+  EXPECT_NEAR(c.throttle, 0.5, 1e-12);
+  EXPECT_EQ(c.brake_front, 1.0);
+  EXPECT_EQ(c.brake_rear, 1.0);
+}
+
+TEST(Input, BadSettingsFileIsAClearError) {
+  const auto dir = std::filesystem::temp_directory_path() / "singletrack-input-test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "input.toml") << "max_lean_deg = 500.0\n[keyboard]\n[gamepad]\n";
+  try {
+    InputSettings::load(dir / "input.toml");
+    ADD_FAILURE() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("max_lean_deg"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RiderIk, FeetStayOnThePedalsOverAFullCrankTurn) {
+  BodyPose pose;
+  pose.frame.position = {3, 4, 0.5};
+  pose.frame.qz = std::sin(0.3), pose.frame.qw = std::cos(0.3);  // turned 0.6 rad
+  pose.has_rider = true;
+  pose.wheels = {{{0, 0, 0}, 0.34, 0, true}, {{0, 0, 0}, 0.34, 0, true}};
+  // Hubs 1 m apart along the frame's forward axis, at hub height.
+  const double h = 0.6;
+  pose.wheels[0].hub = {3 + 0.5 * std::cos(h), 4 + 0.5 * std::sin(h), 0.34};
+  pose.wheels[1].hub = {3 - 0.5 * std::cos(h), 4 - 0.5 * std::sin(h), 0.34};
+  double worst = 0;
+  for (int i = 0; i < 72; ++i) {
+    pose.crank_angle_rad = 2 * std::numbers::pi * i / 72;
+    glm::vec3 pl, pr, fl, fr;
+    BikeModel::pedal_positions(pose, pl, pr);
+    BikeModel::foot_positions(pose, fl, fr);
+    worst = std::max({worst, double(glm::distance(pl, fl)), double(glm::distance(pr, fr))});
+  }
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(RiderIk, TwoBoneJointKeepsBothLengths) {
+  const glm::vec3 root(0, 0, 1), target(0.3f, 0.1f, 0.2f);
+  const glm::vec3 knee = two_bone_joint(root, target, 0.45f, 0.45f, glm::vec3(1, 0, 0));
+  EXPECT_NEAR(glm::distance(root, knee), 0.45, 1e-5);
+  EXPECT_NEAR(glm::distance(knee, target), 0.45, 1e-5);
+  EXPECT_GT(knee.x, 0.15f);  // bent forwards
+}
+
+}  // namespace
+}  // namespace singletrack::render

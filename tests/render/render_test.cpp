@@ -1,0 +1,129 @@
+// The real window, under Xvfb + llvmpipe: `singletrack --frames N --screenshot` renders, and the
+// images show what play shows -- sky above the horizon, the track's colours, the bike and rider
+// near the centre of the 3rd-person view, the HUD -- the same frame every time.
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <cmath>
+
+#include "display.hpp"
+#include "test_support.hpp"
+
+namespace singletrack {
+namespace {
+
+struct Image {
+  int w = 0, h = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const {
+    return &rgb[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 3];
+  }
+};
+
+Image read_png(const std::filesystem::path& p) {
+  Image img;
+  int n = 0;
+  unsigned char* px = stbi_load(p.string().c_str(), &img.w, &img.h, &n, 3);
+  if (!px) return img;
+  img.rgb.assign(px, px + std::size_t(img.w) * std::size_t(img.h) * 3);
+  stbi_image_free(px);
+  return img;
+}
+
+// Renders `frames` frames and reads the last one.
+Image render(const test::TempDir& dir, const std::string& name, std::vector<std::string> args,
+             int frames = 40) {
+  std::vector<std::string> argv = {SINGLETRACK_PATH, "--frames", std::to_string(frames),
+                                   "--screenshot", (dir / (name + ".png")).string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const auto r = test::run_process(argv);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return read_png(dir / (name + ".png"));
+}
+
+// Mean absolute difference over a box (fractions of the image), 0..255.
+double difference(const Image& a, const Image& b, double x0, double y0, double x1, double y1) {
+  double sum = 0;
+  long n = 0;
+  for (int y = int(y0 * a.h); y < int(y1 * a.h); ++y)
+    for (int x = int(x0 * a.w); x < int(x1 * a.w); ++x, ++n)
+      for (int c = 0; c < 3; ++c) sum += std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c]));
+  return n ? sum / (3.0 * double(n)) : 0;
+}
+
+class Render : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!test::ensure_display()) GTEST_FAIL() << "no display and Xvfb cannot start";
+  }
+  test::TempDir dir;
+};
+
+TEST_F(Render, VelodromeFrameShowsSkyTrackBikeAndHud) {
+  const Image img = render(dir, "full", {"--track", "velodrome", "--vehicle", "bicycle"});
+  ASSERT_EQ(img.w, 1280);
+  ASSERT_EQ(img.h, 720);
+  // Not blank: the pixels vary.
+  double mean = 0, var = 0;
+  for (unsigned char v : img.rgb) mean += v;
+  mean /= double(img.rgb.size());
+  for (unsigned char v : img.rgb) var += (v - mean) * (v - mean);
+  EXPECT_GT(std::sqrt(var / double(img.rgb.size())), 20.0);
+  // Sky above the horizon: the top rows' centre is blue over red.
+  const unsigned char* sky = img.at(img.w / 2, img.h / 6);
+  EXPECT_GT(sky[2], sky[0] + 20);
+  // The track's colours in the lower half: grey concrete and the red sprinter's line.
+  long grey = 0, red = 0;
+  for (int y = img.h / 2; y < img.h; ++y)
+    for (int x = 0; x < img.w; ++x) {
+      const unsigned char* p = img.at(x, y);
+      grey += std::abs(p[0] - p[1]) < 12 && std::abs(p[1] - p[2]) < 12 && p[0] > 120;
+      red += p[0] > 150 && p[1] < 80 && p[2] < 80;
+    }
+  EXPECT_GT(grey, img.w * img.h / 10);
+  EXPECT_GT(red, 500);
+  // The bike and rider near the centre: a render without them differs there, not in the sky.
+  const Image no_bike =
+      render(dir, "no_bike", {"--track", "velodrome", "--vehicle", "bicycle", "--hide-bike"});
+  EXPECT_GT(difference(img, no_bike, 0.45, 0.4, 0.55, 0.8), 15.0);
+  EXPECT_LT(difference(img, no_bike, 0.4, 0.0, 0.6, 0.15), 1.0);
+  // The HUD: top left.
+  const Image no_hud =
+      render(dir, "no_hud", {"--track", "velodrome", "--vehicle", "bicycle", "--hide-hud"});
+  EXPECT_GT(difference(img, no_hud, 0.0, 0.0, 0.22, 0.2), 10.0);
+  EXPECT_LT(difference(img, no_hud, 0.4, 0.35, 0.6, 0.85), 1.0);
+}
+
+TEST_F(Render, TheSameFrameTwiceIsTheSameImage) {
+  const Image a = render(dir, "a", {"--track", "velodrome", "--vehicle", "bicycle"}, 20);
+  const Image b = render(dir, "b", {"--track", "velodrome", "--vehicle", "bicycle"}, 20);
+  ASSERT_FALSE(a.rgb.empty());
+  EXPECT_EQ(a.rgb, b.rgb);
+}
+
+TEST_F(Render, EveryGeneratedTrackAndAHeightmapOnlyTrackRender) {
+  for (const auto& [track, vehicle] : std::vector<std::pair<std::string, std::string>>{
+           {"mountain_road", "bicycle"}, {"offroad", "motocross"}, {"hills", "motocross"}}) {
+    const Image img =
+        render(dir, track,
+               {"--track", track, "--vehicle", vehicle, "--width", "640", "--height", "360"}, 10);
+    ASSERT_EQ(img.w, 640) << track;
+    const unsigned char* sky = img.at(img.w / 2, 5);
+    EXPECT_GT(sky[2], sky[0]) << track;
+    // Something other than sky in the lower half (the ground).
+    const unsigned char* ground = img.at(img.w / 4, img.h - 5);
+    EXPECT_FALSE(ground[2] > ground[0] + 40 && ground[2] > 180) << track;
+  }
+}
+
+TEST_F(Render, BadArgumentsAreClearErrors) {
+  const auto r = test::run_process({SINGLETRACK_PATH, "--track", "no_such_track", "--frames", "1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no_such_track"), std::string::npos) << r.err;
+  const auto s = test::run_process({SINGLETRACK_PATH, "--screenshot", "x.png"});
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("--frames"), std::string::npos) << s.err;
+}
+
+}  // namespace
+}  // namespace singletrack
