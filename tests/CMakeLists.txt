@@ -22,6 +22,7 @@ endfunction()
 
 singletrack_test(unit_tests
   unit/crash_test.cpp
+  unit/play_api_test.cpp
   unit/drivetrain_test.cpp
   unit/heightmap_test.cpp
   unit/probe_test.cpp

@@ -1,0 +1,93 @@
+// What play uses of the simulation: the pose it draws (the frame, rider and wheels where the
+// bodies are), live controls that replace the scenario's inputs, and R's reset to the last
+// checkpoint.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "singletrack/scenario.hpp"
+#include "singletrack/simulation.hpp"
+
+namespace singletrack {
+namespace {
+
+Scenario bicycle_on(const std::string& track, const std::string& extra = "") {
+  return parse_scenario_text(
+      "track = \"" + track +
+          "\"\nvehicle = \"bicycle\"\nduration_s = 60.0\n[start]\nspeed_mps = 6.0\n" + extra,
+      "test");
+}
+
+TEST(PlayApi, ThePoseIsWhereTheBodiesAre) {
+  Simulation sim(bicycle_on("flat:size_m=200"));
+  for (int i = 0; i < 240; ++i) sim.step();
+  const BodyPose p = sim.body().pose();
+  const BodyState s = sim.body().state();
+  ASSERT_EQ(p.wheels.size(), 2u);
+  EXPECT_TRUE(p.has_rider);
+  // The front hub ahead of the rear along the heading, both about a wheel radius up.
+  const double dx = p.wheels[0].hub.x - p.wheels[1].hub.x,
+               dy = p.wheels[0].hub.y - p.wheels[1].hub.y;
+  EXPECT_GT(dx * std::cos(s.heading_rad) + dy * std::sin(s.heading_rad), 0.8);
+  for (const WheelPose& w : p.wheels) {
+    EXPECT_NEAR(w.hub.z, w.radius_m, 0.05);
+    EXPECT_TRUE(w.contact);
+  }
+  // Rolling forward: the wheels have turned by distance / radius (the angle kept within a turn).
+  const double rolled = sim.summary().distance_m / p.wheels[1].radius_m;
+  EXPECT_NEAR(std::remainder(p.wheels[1].spin_angle_rad - rolled, 2 * M_PI), 0.0, 0.3);
+  // The rider above the frame; the quaternions unit.
+  EXPECT_GT(p.rider.position.z, p.frame.position.z);
+  EXPECT_NEAR(p.frame.qx * p.frame.qx + p.frame.qy * p.frame.qy + p.frame.qz * p.frame.qz +
+                  p.frame.qw * p.frame.qw,
+              1.0, 1e-6);
+}
+
+TEST(PlayApi, LiveControlsReplaceTheScenarioInputs) {
+  // The scenario would brake hard at t = 0.5 s; live controls keep pedalling instead.
+  Simulation scripted(
+      bicycle_on("flat:size_m=200", "[[input]]\nt = 0.5\nbrake_front = 1.0\nbrake_rear = 1.0\n"));
+  Simulation live(
+      bicycle_on("flat:size_m=200", "[[input]]\nt = 0.5\nbrake_front = 1.0\nbrake_rear = 1.0\n"));
+  Controls pedal;
+  pedal.power_override = true;
+  pedal.power_w = 200;
+  live.set_live_controls(pedal);
+  for (int i = 0; i < 480; ++i) scripted.step(), live.step();
+  const auto speed = [](const Simulation& s) {
+    const Vec3d v = s.body().state().velocity;
+    return std::hypot(v.x, v.y);
+  };
+  EXPECT_LT(speed(scripted), 1.0);
+  EXPECT_GT(speed(live), 5.5);
+}
+
+TEST(PlayApi, ResetGoesToTheLastCheckpointUprightAndAtRest) {
+  // The velodrome's first checkpoint is an eighth of a lap on; pass it, then reset.
+  Simulation sim(
+      parse_scenario_text("track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = "
+                          "60.0\n[start]\nspeed_mps = 10.0\n",
+                          "test"));
+  const StartPose cp = sim.track().checkpoints.at(0);
+  Controls c;
+  c.power_override = true;
+  c.power_w = 250;
+  sim.set_live_controls(c);
+  for (int i = 0; i < 240 * 8 && std::hypot(sim.body().state().position.x - cp.x,
+                                            sim.body().state().position.y - cp.y) > 1.0;
+       ++i)
+    sim.step();
+  for (int i = 0; i < 24; ++i) sim.step();
+  sim.reset_to_checkpoint();
+  const BodyState s = sim.body().state();
+  EXPECT_NEAR(s.position.x, cp.x, 0.3);
+  EXPECT_NEAR(s.position.y, cp.y, 0.3);
+  EXPECT_NEAR(std::remainder(s.heading_rad - cp.heading_rad, 2 * M_PI), 0.0, 0.05);
+  EXPECT_NEAR(s.roll_rad, 0.0, 0.05);
+  bool reset_event = false;
+  for (const Event& e : sim.events()) reset_event |= e.type == "reset";
+  EXPECT_TRUE(reset_event);
+}
+
+}  // namespace
+}  // namespace singletrack
