@@ -1,7 +1,8 @@
 // singletrack: play a track. A start menu (keyboard, gamepad or mouse) chooses the vehicle, the
 // track and the input device, or the command line does:
 //
-//   singletrack [--track NAME] [--vehicle bicycle|motocross] [--input keyboard|gamepad]
+//   singletrack [--track NAME] [--vehicle bicycle|motocross] [--input
+//   keyboard|gamepad|joystick|wheel]
 //               [--frames N --screenshot FILE.png] [--script SCENARIO.toml] [--bench-frames N]
 //
 // Physics runs at the scenario's fixed step, decoupled from the frame rate by an accumulator;
@@ -82,24 +83,68 @@ Session start_session(const Options& o) {
   s.scene = std::make_unique<TrackScene>(t, folder);
   s.vehicle = scenario.vehicle;
   s.bike = std::make_unique<BikeModel>(scenario.vehicle.find("motocross") != std::string::npos);
-  s.mapper = std::make_unique<ControlsMapper>(InputSettings::standard());
+  std::filesystem::path config;
+  bool written = false;
+  s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));
+  if (written) std::cerr << "singletrack: wrote your input settings to " << config.string() << "\n";
   s.current = s.previous = s.sim->body().pose();
   s.columns = s.sim->columns();
   return s;
 }
 
-KeyState read_keys(GLFWwindow* w) {
-  const auto down = [&](int k) { return glfwGetKey(w, k) == GLFW_PRESS; };
+int glfw_key(const std::string& name) {
+  if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
+  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+  static const std::pair<const char*, int> named[] = {{"up", GLFW_KEY_UP},
+                                                      {"down", GLFW_KEY_DOWN},
+                                                      {"left", GLFW_KEY_LEFT},
+                                                      {"right", GLFW_KEY_RIGHT},
+                                                      {"space", GLFW_KEY_SPACE},
+                                                      {"enter", GLFW_KEY_ENTER},
+                                                      {"left_shift", GLFW_KEY_LEFT_SHIFT},
+                                                      {"right_shift", GLFW_KEY_RIGHT_SHIFT},
+                                                      {"left_control", GLFW_KEY_LEFT_CONTROL},
+                                                      {"right_control", GLFW_KEY_RIGHT_CONTROL},
+                                                      {"tab", GLFW_KEY_TAB},
+                                                      {"page_up", GLFW_KEY_PAGE_UP},
+                                                      {"page_down", GLFW_KEY_PAGE_DOWN}};
+  for (const auto& [n, k] : named)
+    if (name == n) return k;
+  return GLFW_KEY_UNKNOWN;
+}
+
+// The keys as bound in the input settings.
+KeyState read_keys(GLFWwindow* w, const InputSettings& settings) {
+  const auto held = [&](const char* action) {
+    const auto it = settings.keys.find(action);
+    if (it == settings.keys.end()) return false;
+    for (const std::string& name : it->second)
+      if (glfwGetKey(w, glfw_key(name)) == GLFW_PRESS) return true;
+    return false;
+  };
   KeyState k;
-  k.throttle = down(GLFW_KEY_W) || down(GLFW_KEY_UP);
-  k.brake = down(GLFW_KEY_S) || down(GLFW_KEY_DOWN);
-  k.front_brake = down(GLFW_KEY_Q);
-  k.rear_brake = down(GLFW_KEY_E);
-  k.lean_left = down(GLFW_KEY_A) || down(GLFW_KEY_LEFT);
-  k.lean_right = down(GLFW_KEY_D) || down(GLFW_KEY_RIGHT);
-  k.rider_forward = down(GLFW_KEY_X);
-  k.rider_back = down(GLFW_KEY_Z);
+  k.throttle = held("throttle");
+  k.brake = held("brake");
+  k.front_brake = held("front_brake");
+  k.rear_brake = held("rear_brake");
+  k.lean_left = held("lean_left");
+  k.lean_right = held("lean_right");
+  k.rider_forward = held("rider_forward");
+  k.rider_back = held("rider_back");
   return k;
+}
+
+// The first joystick plugged in (one plugged in later is found the next frame), its raw axes.
+bool read_joystick(std::vector<double>& axes) {
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+    int n = 0;
+    if (!glfwJoystickPresent(j)) continue;
+    const float* a = glfwGetJoystickAxes(j, &n);
+    if (!a) continue;
+    axes.assign(a, a + n);
+    return true;
+  }
+  return false;
 }
 
 bool read_gamepad(GamepadState& pad) {
@@ -143,7 +188,7 @@ bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, in
     if (ImGui::RadioButton(t.c_str(), o.track == t)) o.track = t;
   ImGui::Separator();
   ImGui::TextUnformatted("Input");
-  for (const char* i : {"keyboard", "gamepad"})
+  for (const char* i : {"keyboard", "gamepad", "joystick", "wheel"})
     if (ImGui::RadioButton(i, o.input == i)) o.input = i;
   ImGui::Separator();
   const bool go = ImGui::Button("Ride (Enter)") || ImGui::IsKeyPressed(ImGuiKey_Enter);
@@ -213,6 +258,9 @@ int run(int argc, char** argv) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
+  // The menu answers the keyboard (arrows, space, Enter) and a gamepad (d-pad, A) as well.
+  ImGui::GetIO().ConfigFlags |=
+      ImGuiConfigFlags_NavEnableKeyboard | ImGuiConfigFlags_NavEnableGamepad;
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
@@ -310,12 +358,17 @@ int run(int argc, char** argv) {
         if (!paused) {
           Controls c;
           GamepadState pad;
+          std::vector<double> axes;
           if (o.input == "gamepad" && read_gamepad(pad)) {
             c = s.mapper->from_gamepad(pad);
+          } else if (o.input == "joystick" && read_joystick(axes)) {
+            c = s.mapper->from_joystick(axes);
+          } else if (o.input == "wheel" && read_joystick(axes)) {
+            c = s.mapper->from_wheel(axes);
           } else if (scripted_frames) {
             c.throttle = 0.35;  // a gentle default ride
           } else {
-            c = s.mapper->from_keys(read_keys(window), dt);
+            c = s.mapper->from_keys(read_keys(window, s.mapper->settings()), dt);
           }
           c.gear = gear;
           if (!s.scripted) s.sim->set_live_controls(c);

@@ -2,12 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "io/toml_reader.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 
 namespace singletrack::render {
+
+bool known_key(const std::string& name) {
+  static const char* const named[] = {
+      "up",          "down",         "left",          "right", "space",   "enter",    "left_shift",
+      "right_shift", "left_control", "right_control", "tab",   "page_up", "page_down"};
+  if (name.size() == 1 &&
+      ((name[0] >= 'a' && name[0] <= 'z') || (name[0] >= '0' && name[0] <= '9')))
+    return true;
+  for (const char* n : named)
+    if (name == n) return true;
+  return false;
+}
 
 InputSettings InputSettings::load(const std::filesystem::path& file) {
   const toml::table doc = io::parse_toml_file(file);
@@ -20,12 +33,68 @@ InputSettings InputSettings::load(const std::filesystem::path& file) {
   s.key_throttle_rate_s = k.number("throttle_rate_per_s", io::between(0.1, 100));
   s.key_brake_rate_s = k.number("brake_rate_per_s", io::between(0.1, 100));
   s.rider_lean_rate_s = k.number("rider_lean_rate_per_s", io::between(0.1, 100));
+  for (const char* action : {"throttle", "brake", "front_brake", "rear_brake", "lean_left",
+                             "lean_right", "rider_forward", "rider_back"}) {
+    const toml::array* a = k.raw()[action].as_array();
+    if (!a) k.fail(action, "missing: a list of key names");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const auto* name = (*a)[i].as_string();
+      if (!name || !known_key(name->get()))
+        k.fail(action,
+               "entry " + std::to_string(i) + " is not a known key name (see the file's header)");
+      s.keys[action].push_back(name->get());
+    }
+    k.accept(action);
+  }
   k.finish();
   const auto g = root.required_table("gamepad");
   s.gamepad_deadzone = g.number("deadzone", io::between(0, 0.9));
   g.finish();
+  const auto j = root.required_table("joystick");
+  const std::string mode = j.string("mode");
+  if (mode != "2-axis" && mode != "4-axis") j.fail("mode", "must be \"2-axis\" or \"4-axis\"");
+  s.joystick_four_axis = mode == "4-axis";
+  s.joystick_threshold_deg = j.number("threshold_deg", io::between(0.5, 60));
+  s.joystick_major_deg = j.number("major_threshold_deg", io::between(0.5, 60));
+  s.joystick_minor_deg = j.number("minor_threshold_deg", io::between(0, 60));
+  s.joystick_sensitivity_min = j.number("sensitivity_min", io::between(0.05, 10));
+  s.joystick_sensitivity_max =
+      j.number("sensitivity_max", io::between(s.joystick_sensitivity_min, 10));
+  s.joystick_turn_axis = int(j.integer("turn_axis", 0, 31));
+  s.joystick_pedal_axis = int(j.integer("pedal_axis", 0, 31));
+  s.joystick_minor_axis = int(j.integer("minor_axis", 0, 31));
+  s.joystick_slider_axis = int(j.integer("slider_axis", 0, 31));
+  s.joystick_invert_pedal = j.boolean("invert_pedal");
+  j.finish();
+  const auto w = root.required_table("wheel");
+  s.wheel_rotation_deg = w.number("rotation_deg", io::between(90, 3600));
+  s.wheel_threshold_deg = w.number("threshold_deg", io::between(1, 90));
+  s.wheel_steer_axis = int(w.integer("steer_axis", 0, 31));
+  s.wheel_throttle_axis = int(w.integer("throttle_axis", 0, 31));
+  s.wheel_brake_axis = int(w.integer("brake_axis", 0, 31));
+  w.finish();
   root.finish();
   return s;
+}
+
+InputSettings InputSettings::user(std::filesystem::path& path, bool& written) {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  const std::filesystem::path base =
+      xdg && *xdg ? std::filesystem::path(xdg)
+                  : std::filesystem::path(home && *home ? home : ".") / ".config";
+  path = base / "singletrack" / "input.toml";
+  written = false;
+  if (!std::filesystem::exists(path)) {
+    const auto defaults = find_content("input.toml");
+    if (!defaults) throw InputError("input.toml", "", "not found on the content search path");
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    std::filesystem::copy_file(*defaults, path, ec);
+    if (ec) return load(*defaults);  // a read-only home: play with the defaults
+    written = true;
+  }
+  return load(path);
 }
 
 InputSettings InputSettings::standard() {
@@ -64,6 +133,43 @@ Controls ControlsMapper::from_keys(const KeyState& k, double dt) {
   c.brake_front = brake_front_;
   c.brake_rear = brake_rear_;
   c.rider_lean = rider_lean_;
+  return c;
+}
+
+namespace {
+double axis(const std::vector<double>& axes, int i) {
+  return i >= 0 && std::size_t(i) < axes.size() ? std::clamp(axes[std::size_t(i)], -1.0, 1.0) : 0.0;
+}
+}  // namespace
+
+Controls ControlsMapper::from_joystick(const std::vector<double>& axes) const {
+  Controls c;
+  const double turn = deadzone(axis(axes, s_.joystick_turn_axis), s_.gamepad_deadzone);
+  if (s_.joystick_four_axis) {
+    // Major and minor turning axes, both scaled by the slider (seed 001 sec. 3.1).
+    const double slider = 0.5 * (axis(axes, s_.joystick_slider_axis) + 1.0);
+    const double sensitivity = s_.joystick_sensitivity_min +
+                               (s_.joystick_sensitivity_max - s_.joystick_sensitivity_min) * slider;
+    const double minor = deadzone(axis(axes, s_.joystick_minor_axis), s_.gamepad_deadzone);
+    c.lean_deg = (turn * s_.joystick_major_deg + minor * s_.joystick_minor_deg) * sensitivity;
+  } else {
+    c.lean_deg = turn * s_.joystick_threshold_deg;
+  }
+  double pedal = deadzone(axis(axes, s_.joystick_pedal_axis), s_.gamepad_deadzone);
+  if (s_.joystick_invert_pedal) pedal = -pedal;
+  c.throttle = std::max(0.0, pedal);
+  c.brake_front = c.brake_rear = std::max(0.0, -pedal);
+  return c;
+}
+
+Controls ControlsMapper::from_wheel(const std::vector<double>& axes) const {
+  Controls c;
+  // The wheel's angle, then 1 deg of target per (half rotation / threshold) deg of wheel.
+  const double half_rotation = s_.wheel_rotation_deg / 2;
+  const double wheel_deg = axis(axes, s_.wheel_steer_axis) * half_rotation;
+  c.lean_deg = wheel_deg * s_.wheel_threshold_deg / half_rotation;
+  c.throttle = 0.5 * (axis(axes, s_.wheel_throttle_axis) + 1.0);
+  c.brake_front = c.brake_rear = 0.5 * (axis(axes, s_.wheel_brake_axis) + 1.0);
   return c;
 }
 

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "singletrack/body.hpp"
 
@@ -19,9 +22,28 @@ struct InputSettings {
   double key_brake_rate_s = 4.0;      // brakes likewise
   double rider_lean_rate_s = 2.0;     // rider lean forward/back keys, per second
   double gamepad_deadzone = 0.12;     // stick travel ignored around the centre, fraction
+  // Keyboard bindings: action name -> key names (content/input.toml lists them).
+  std::map<std::string, std::vector<std::string>> keys;
+  // Joysticks (seed 001 sec. 3.1).
+  bool joystick_four_axis = false;
+  double joystick_threshold_deg = 10, joystick_major_deg = 20, joystick_minor_deg = 5;
+  double joystick_sensitivity_min = 0.5, joystick_sensitivity_max = 1.5;
+  int joystick_turn_axis = 0, joystick_pedal_axis = 1, joystick_minor_axis = 2,
+      joystick_slider_axis = 3;
+  bool joystick_invert_pedal = true;
+  // Steering wheels (seed 001 sec. 3.2).
+  double wheel_rotation_deg = 900, wheel_threshold_deg = 45;
+  int wheel_steer_axis = 0, wheel_throttle_axis = 1, wheel_brake_axis = 2;
+
   static InputSettings load(const std::filesystem::path& file);
   static InputSettings standard();  // content/input.toml on the content path
+  // The user's copy ($XDG_CONFIG_HOME or ~/.config, singletrack/input.toml), written from
+  // content/input.toml on first run; `written` says whether it was just created.
+  static InputSettings user(std::filesystem::path& path, bool& written);
 };
+
+// Whether a key name is one content/input.toml may bind (a-z, 0-9, arrows, ...).
+bool known_key(const std::string& name);
 
 // What the keyboard holds at one instant.
 struct KeyState {
@@ -46,6 +68,10 @@ class ControlsMapper {
   Controls from_keys(const KeyState& keys, double dt);
   // Gamepad: axes read directly (with the dead zone).
   Controls from_gamepad(const GamepadState& pad) const;
+  // A joystick's raw axes (-1..1) in its 2-axis or 4-axis mode.
+  Controls from_joystick(const std::vector<double>& axes) const;
+  // A steering wheel's raw axes: the wheel's angle scaled by threshold / half its rotation.
+  Controls from_wheel(const std::vector<double>& axes) const;
   const InputSettings& settings() const { return s_; }
 
  private:

@@ -1,6 +1,7 @@
 // Devices to controls without a display: keys ramp into analogue values at the configured
 // rates, gamepad axes map through the dead zone; and the rider's feet reach the pedals by IK.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -8,6 +9,8 @@
 
 #include "input/controls_mapping.hpp"
 #include "scene/bike_model.hpp"
+#include "singletrack/content_paths.hpp"
+#include "singletrack/error.hpp"
 
 namespace singletrack::render {
 namespace {
@@ -66,16 +69,104 @@ TEST(Input, GamepadAxesMapThroughTheDeadZone) {
   EXPECT_EQ(c.brake_rear, 1.0);
 }
 
+TEST(Input, JoystickTwoAxisModeTurnsUpToItsThreshold) {
+  InputSettings s = InputSettings::standard();
+  s.joystick_four_axis = false;
+  const ControlsMapper m(s);
+  std::vector<double> axes(4, 0.0);
+  axes[std::size_t(s.joystick_turn_axis)] = 1.0;
+  axes[std::size_t(s.joystick_pedal_axis)] =
+      s.joystick_invert_pedal ? -1.0 : 1.0;  // pushed forward
+  Controls c = m.from_joystick(axes);
+  EXPECT_NEAR(c.lean_deg, s.joystick_threshold_deg, 1e-12);  // seed 001 sec. 3.1: 10 deg
+  EXPECT_NEAR(c.throttle, 1.0, 1e-12);
+  EXPECT_EQ(c.brake_front, 0.0);
+  axes[std::size_t(s.joystick_pedal_axis)] = s.joystick_invert_pedal ? 1.0 : -1.0;  // pulled back
+  c = m.from_joystick(axes);
+  EXPECT_EQ(c.throttle, 0.0);
+  EXPECT_NEAR(c.brake_rear, 1.0, 1e-12);
+}
+
+TEST(Input, JoystickFourAxisModeAddsTheMinorAxisScaledByTheSlider) {
+  InputSettings s = InputSettings::standard();
+  s.joystick_four_axis = true;
+  s.gamepad_deadzone = 0.0;
+  const ControlsMapper m(s);
+  std::vector<double> axes(4, 0.0);
+  axes[std::size_t(s.joystick_turn_axis)] = 0.5;
+  axes[std::size_t(s.joystick_minor_axis)] = -1.0;
+  axes[std::size_t(s.joystick_slider_axis)] = -1.0;  // least sensitive
+  EXPECT_NEAR(m.from_joystick(axes).lean_deg,
+              (0.5 * s.joystick_major_deg - s.joystick_minor_deg) * s.joystick_sensitivity_min,
+              1e-12);
+  axes[std::size_t(s.joystick_slider_axis)] = 1.0;  // most
+  EXPECT_NEAR(m.from_joystick(axes).lean_deg,
+              (0.5 * s.joystick_major_deg - s.joystick_minor_deg) * s.joystick_sensitivity_max,
+              1e-12);
+}
+
+TEST(Input, SteeringWheelGivesOneDegreeForTenAt900And45) {
+  InputSettings s = InputSettings::standard();
+  s.wheel_rotation_deg = 900;
+  s.wheel_threshold_deg = 45;
+  const ControlsMapper m(s);
+  std::vector<double> axes(3, -1.0);                     // pedals released
+  axes[std::size_t(s.wheel_steer_axis)] = 10.0 / 450.0;  // 10 deg of wheel
+  const Controls c = m.from_wheel(axes);
+  EXPECT_NEAR(c.lean_deg, 1.0, 1e-12);  // seed 001 sec. 3.2
+  EXPECT_EQ(c.throttle, 0.0);
+  EXPECT_EQ(c.brake_front, 0.0);
+}
+
+TEST(Input, TheUserCopyIsWrittenOnFirstRunAndReadAfter) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("singletrack-config-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+  std::filesystem::path path;
+  bool written = false;
+  InputSettings::user(path, written);
+  EXPECT_TRUE(written);
+  EXPECT_EQ(path, dir / "singletrack" / "input.toml");
+  // Remapped by the user: read back on the next run, not overwritten.
+  std::string text;
+  {
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text.replace(text.find("max_lean_deg = 35.0"), 19, "max_lean_deg = 20.0");
+  std::ofstream(path) << text;
+  const InputSettings again = InputSettings::user(path, written);
+  EXPECT_FALSE(written);
+  EXPECT_EQ(again.max_lean_deg, 20.0);
+  std::filesystem::remove_all(dir);
+  unsetenv("XDG_CONFIG_HOME");
+}
+
 TEST(Input, BadSettingsFileIsAClearError) {
   const auto dir = std::filesystem::temp_directory_path() / "singletrack-input-test";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "input.toml") << "max_lean_deg = 500.0\n[keyboard]\n[gamepad]\n";
-  try {
-    InputSettings::load(dir / "input.toml");
-    ADD_FAILURE() << "accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("max_lean_deg"), std::string::npos) << e.what();
-  }
+  const auto expect_error = [&](const std::string& from, const std::string& to,
+                                const std::string& why) {
+    std::string text;
+    {
+      std::ifstream in(find_content("input.toml").value());
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(dir / "input.toml") << text;
+    try {
+      InputSettings::load(dir / "input.toml");
+      ADD_FAILURE() << "accepted: " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  expect_error("max_lean_deg = 35.0", "max_lean_deg = 500.0", "max_lean_deg");
+  expect_error("throttle = [\"w\", \"up\"]", "throttle = [\"w\", \"warp\"]", "keyboard.throttle");
+  expect_error("mode = \"2-axis\"", "mode = \"3-axis\"", "joystick.mode");
+  expect_error("deadzone = 0.12", "deadzone = nan", "gamepad.deadzone");
   std::filesystem::remove_all(dir);
 }
 

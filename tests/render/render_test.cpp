@@ -55,6 +55,7 @@ class Render : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!test::ensure_display()) GTEST_FAIL() << "no display and Xvfb cannot start";
+    setenv("XDG_CONFIG_HOME", dir.path().c_str(), 1);  // the player's config copy goes here
   }
   test::TempDir dir;
 };
