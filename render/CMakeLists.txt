@@ -13,6 +13,7 @@ add_library(singletrack_render STATIC
   scene/renderer.cpp
   scene/track_scene.cpp
   ui/camera.cpp
+  ui/debug_overlay.cpp
   ui/hud.cpp
   app/pose_blend.cpp)
 target_include_directories(singletrack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

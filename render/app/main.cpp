@@ -32,6 +32,7 @@
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
 #include "ui/camera.hpp"
+#include "ui/debug_overlay.hpp"
 #include "ui/hud.hpp"
 
 namespace {
@@ -48,7 +49,7 @@ constexpr int kPlayStepHz = 240;           // physics rate of play (the scenario
 struct Options {
   std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
   int frames = 0, bench_frames = 0, width = 1280, height = 720;
-  bool menu = true, hide_bike = false, hide_hud = false;
+  bool menu = true, hide_bike = false, hide_hud = false, debug = false;
 };
 
 // A run of play: the simulation, its drawing and the input state.
@@ -228,6 +229,7 @@ int run(int argc, char** argv) {
   app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 4320));
   app.add_flag("--hide-bike", o.hide_bike, "draw the track only (for comparing renders)");
   app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
+  app.add_flag("--debug-overlay", o.debug, "start with the debug overlay on (Shift+D / F3)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -272,7 +274,8 @@ int run(int argc, char** argv) {
     std::optional<Session> session;
     if (!o.menu) session = start_session(o);
     const std::vector<std::string> tracks = list_tracks();
-    bool paused = false, help = false;
+    bool paused = false, help = false, debug = o.debug;
+    DebugOverlay overlay;
     std::string message;
     double message_until = 0;
     int frame = 0;
@@ -332,6 +335,10 @@ int run(int argc, char** argv) {
         }
         if (pressed(GLFW_KEY_P)) paused = !paused;
         if (pressed(GLFW_KEY_F1)) help = !help;
+        // D leans right in WASD: the overlay is Shift+D (or F3).
+        const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                           glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+        if ((pressed(GLFW_KEY_D) && shift) || pressed(GLFW_KEY_F3)) debug = !debug;
         if (pressed(GLFW_KEY_C)) camera.cycle();
         if (pressed(GLFW_KEY_R)) {
           s.sim->reset_to_checkpoint();
@@ -390,6 +397,12 @@ int run(int argc, char** argv) {
             renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(), &pose);
         totals.draw_calls += stats.draw_calls;
         totals.triangles += stats.triangles;
+        {
+          const BodyState st = s.sim->body().state();
+          overlay.record(std::hypot(st.velocity.x, st.velocity.y, st.velocity.z), st.roll_rad,
+                         pose);
+        }
+        if (debug) overlay.draw(pose, view);
         if (!o.hide_hud) {
           HudValues hud;
           std::vector<double> numeric;

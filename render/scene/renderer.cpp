@@ -100,6 +100,12 @@ void main() {
 
 }  // namespace
 
+glm::mat4 view_projection(const View& view) {
+  const glm::mat4 proj = glm::perspective(glm::radians(view.fov_deg),
+                                          float(view.width) / float(view.height), 0.1f, 3000.0f);
+  return proj * glm::lookAt(view.eye, view.target, view.up);
+}
+
 Renderer::Renderer() {
   lit_ = std::make_unique<Shader>(kLitVs, kLitFs, "lit");
   depth_ = std::make_unique<Shader>(kDepthVs, kDepthFs, "depth");

@@ -17,6 +17,9 @@ struct View {
   int width = 1280, height = 720;
 };
 
+// The camera's projection times view, as the renderer draws with it.
+glm::mat4 view_projection(const View& view);
+
 class Renderer {
  public:
   Renderer();

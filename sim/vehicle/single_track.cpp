@@ -234,6 +234,7 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
     st.suspension_m = p.suspension_length_m;
     st.compression_m = 0;
     st.load_n = st.f_long_n = st.f_lat_n = st.rolling_n = 0;
+    st.force.setZero();
     st.slip_angle_rad = st.slip_ratio = 0;
     const double sign = st.spin_rad_s >= 0 ? 1.0 : -1.0;
     const double spun = st.spin_rad_s - sign * brake_torque * dt / p.spin_inertia_kg_m2;
@@ -303,6 +304,7 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   st.rolling_n = std::fabs(rolling);
   st.surface = surface_id;
   st.contact_point = point;
+  st.force = force;
   st.contact_normal = normal;
 }
 
@@ -672,11 +674,27 @@ BodyPose SingleTrackBody::pose() const {
     const WheelParams& wp = w == &front_ ? params_.front : params_.rear;
     const btVector3 hub =
         body_point(w->mount.x(), 0, w->mount.z()) - up * btScalar(ws.suspension_m);
-    p.wheels.push_back({{hub.x(), hub.y(), hub.z()}, wp.radius_m, ws.spin_angle_rad, ws.contact});
+    WheelPose w_pose;
+    w_pose.hub = {hub.x(), hub.y(), hub.z()};
+    w_pose.radius_m = wp.radius_m;
+    w_pose.spin_angle_rad = ws.spin_angle_rad;
+    w_pose.contact = ws.contact;
+    w_pose.contact_point = {ws.contact_point.x(), ws.contact_point.y(), ws.contact_point.z()};
+    w_pose.force_n = {ws.force.x(), ws.force.y(), ws.force.z()};
+    p.wheels.push_back(w_pose);
   }
   p.steer_rad = state_.steer_rad;
   p.crank_angle_rad = pedalling_ ? pedalling_->crank_angle_rad() : 0.0;
   p.falling = state_.falling;
+  p.lean_target_rad = state_.lean_target_rad;
+  for (std::size_t i = 0; i < probe_points_.size() && i < probe_hits_.size(); ++i) {
+    ProbePose probe;
+    probe.x = probe_points_[i].first;
+    probe.y = probe_points_[i].second;
+    probe.hit = probe_hits_[i].has_value();
+    if (probe.hit) probe.z = probe_hits_[i]->point.z;
+    p.probes.push_back(probe);
+  }
   return p;
 }
 

@@ -38,6 +38,7 @@ struct WheelState {
   std::uint8_t surface = 0;
   btVector3 contact_point{0, 0, 0};
   btVector3 contact_normal{0, 0, 1};
+  btVector3 force{0, 0, 0};  // what the contact applies to the frame (load, tyre, rolling), N
 };
 
 // Everything about the vehicle that changes, for telemetry, rendering and replays.

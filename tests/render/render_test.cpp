@@ -95,6 +95,14 @@ TEST_F(Render, VelodromeFrameShowsSkyTrackBikeAndHud) {
   EXPECT_LT(difference(img, no_hud, 0.4, 0.35, 0.6, 0.85), 1.0);
 }
 
+TEST_F(Render, TheDebugOverlayDrawsOverTheScene) {
+  const Image plain = render(dir, "plain", {"--track", "velodrome", "--vehicle", "bicycle"}, 20);
+  const Image debug =
+      render(dir, "debug", {"--track", "velodrome", "--vehicle", "bicycle", "--debug-overlay"}, 20);
+  EXPECT_GT(difference(plain, debug, 0.0, 0.65, 0.35, 1.0), 10.0);  // graphs, bottom left
+  EXPECT_GT(difference(plain, debug, 0.4, 0.5, 0.6, 0.95), 0.5);  // contacts and forces at the bike
+}
+
 TEST_F(Render, TheSameFrameTwiceIsTheSameImage) {
   const Image a = render(dir, "a", {"--track", "velodrome", "--vehicle", "bicycle"}, 20);
   const Image b = render(dir, "b", {"--track", "velodrome", "--vehicle", "bicycle"}, 20);

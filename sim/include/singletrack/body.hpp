@@ -54,6 +54,15 @@ struct WheelPose {
   double radius_m = 0;
   double spin_angle_rad = 0;  // accumulated rotation, + = rolling forward
   bool contact = false;
+  Vec3d contact_point;  // where the wheel touches (valid with contact), m
+  Vec3d force_n;        // what that contact applies: load, tyre forces, rolling, N
+};
+
+// One vertical probe of the step (seed 001 sec. 6.2: tip, beyond, banking probes).
+struct ProbePose {
+  double x = 0, y = 0;  // where it looked, m
+  bool hit = false;
+  double z = 0;  // the highest surface there, m
 };
 
 // Everything a renderer needs to draw a body at one instant; it only reads this.
@@ -64,7 +73,9 @@ struct BodyPose {
   std::vector<WheelPose> wheels;  // front first
   double steer_rad = 0;           // handlebar angle, + = right
   double crank_angle_rad = 0;     // pedals (bicycle)
+  double lean_target_rad = 0;     // the filtered target roll
   bool falling = false;
+  std::vector<ProbePose> probes;  // the last step's height probes
 };
 
 // Effective physical parameters of a run, by name, for the summary (sorted by name).

@@ -1,0 +1,89 @@
+#include "ui/debug_overlay.hpp"
+
+#include <imgui.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace singletrack::render {
+
+namespace {
+constexpr float kNewtonsToMetres = 1.0f / 1000.0f;  // force arrows: 1 m per kN
+constexpr double kRadToDeg = 57.29577951308232;
+
+// World point to screen pixels; false behind the camera.
+bool project(const glm::mat4& vp, const View& v, glm::vec3 p, ImVec2& out) {
+  const glm::vec4 c = vp * glm::vec4(p, 1);
+  if (c.w <= 0.01f) return false;
+  out = ImVec2((c.x / c.w * 0.5f + 0.5f) * float(v.width),
+               (1 - (c.y / c.w * 0.5f + 0.5f)) * float(v.height));
+  return true;
+}
+glm::vec3 g(const Vec3d& v) {
+  return {v.x, v.y, v.z};
+}
+}  // namespace
+
+void DebugOverlay::record(double speed, double roll, const BodyPose& pose) {
+  const auto push = [](std::deque<float>& d, double v) {
+    d.push_back(float(v));
+    if (d.size() > kHistory) d.pop_front();
+  };
+  push(speed_, speed * 3.6);
+  push(roll_, roll * kRadToDeg);
+  push(steer_, pose.steer_rad * kRadToDeg);
+}
+
+void DebugOverlay::draw(const BodyPose& pose, const View& view) const {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const glm::mat4 vp = view_projection(view);
+  const auto line = [&](glm::vec3 a, glm::vec3 b, ImU32 colour, float width) {
+    ImVec2 pa, pb;
+    if (project(vp, view, a, pa) && project(vp, view, b, pb)) dl->AddLine(pa, pb, colour, width);
+  };
+  const auto dot = [&](glm::vec3 a, ImU32 colour, float r) {
+    ImVec2 pa;
+    if (project(vp, view, a, pa)) dl->AddCircleFilled(pa, r, colour);
+  };
+  for (const WheelPose& w : pose.wheels) {
+    if (!w.contact) continue;
+    const glm::vec3 c = g(w.contact_point), f = g(w.force_n);
+    line(g(w.hub), c, IM_COL32(255, 255, 0, 255), 2);  // suspension and tyre
+    dot(c, IM_COL32(255, 40, 40, 255), 5);             // contact
+    line(c, c + glm::vec3(0, 0, f.z) * kNewtonsToMetres, IM_COL32(80, 160, 255, 255), 3);  // load
+    line(c, c + glm::vec3(f.x, f.y, 0) * kNewtonsToMetres * 5.0f, IM_COL32(255, 120, 0, 255),
+         3);  // tyre, x5
+  }
+  for (const ProbePose& p : pose.probes) {
+    const glm::vec3 top(p.x, p.y, p.hit ? p.z + 1.0 : pose.frame.position.z + 1.0);
+    line(top, p.hit ? glm::vec3(p.x, p.y, p.z) : top - glm::vec3(0, 0, 3),
+         IM_COL32(0, 255, 180, 255), 1.5f);
+    if (p.hit) dot({p.x, p.y, p.z}, IM_COL32(0, 255, 180, 255), 3.5f);
+  }
+
+  const float scale = float(view.height) / 720.0f;
+  ImGui::SetNextWindowPos(ImVec2(16 * scale, float(view.height) - 16 * scale), 0, ImVec2(0, 1));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("debug", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+  const float roll = roll_.empty() ? 0 : roll_.back();
+  ImGui::Text("roll %6.1f deg   target %6.1f deg", roll, pose.lean_target_rad * kRadToDeg);
+  const auto plot = [&](const char* label, const std::deque<float>& d) {
+    const std::vector<float> v(d.begin(), d.end());
+    char overlay[48];
+    std::snprintf(overlay, sizeof overlay, "%s %.1f", label, v.empty() ? 0.0f : v.back());
+    ImGui::PlotLines("##", v.data(), int(v.size()), 0, overlay, FLT_MAX, FLT_MAX,
+                     ImVec2(320 * scale, 50 * scale));
+  };
+  plot("speed km/h", speed_);
+  plot("roll deg", roll_);
+  plot("steer deg", steer_);
+  ImGui::TextUnformatted("yellow suspension, red contact, blue load");
+  ImGui::TextUnformatted("orange tyre force x5, green probes");
+  ImGui::End();
+}
+
+}  // namespace singletrack::render
