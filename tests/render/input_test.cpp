@@ -175,11 +175,12 @@ TEST(RiderIk, FeetStayOnThePedalsOverAFullCrankTurn) {
   pose.frame.position = {3, 4, 0.5};
   pose.frame.qz = std::sin(0.3), pose.frame.qw = std::cos(0.3);  // turned 0.6 rad
   pose.has_rider = true;
-  pose.wheels = {{{0, 0, 0}, 0.34, 0, true}, {{0, 0, 0}, 0.34, 0, true}};
+  pose.wheels.resize(2);
   // Hubs 1 m apart along the frame's forward axis, at hub height.
   const double h = 0.6;
   pose.wheels[0].hub = {3 + 0.5 * std::cos(h), 4 + 0.5 * std::sin(h), 0.34};
   pose.wheels[1].hub = {3 - 0.5 * std::cos(h), 4 - 0.5 * std::sin(h), 0.34};
+  for (WheelPose& w : pose.wheels) w.radius_m = 0.34, w.contact = true;
   double worst = 0;
   for (int i = 0; i < 72; ++i) {
     pose.crank_angle_rad = 2 * std::numbers::pi * i / 72;
