@@ -15,6 +15,7 @@ add_library(singletrack_render STATIC
   ui/camera.cpp
   ui/debug_overlay.cpp
   ui/hud.cpp
+  ui/tuning_panel.cpp
   app/pose_blend.cpp)
 target_include_directories(singletrack_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singletrack_render PUBLIC singletrack_input PkgConfig::GLEW PkgConfig::GLM PkgConfig::IMGUI

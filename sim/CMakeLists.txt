@@ -31,6 +31,7 @@ add_library(singletrack_sim STATIC
   vehicle/tyre.cpp
   vehicle/vehicle_params.cpp
   vehicle/vehicle_file.cpp
+  vehicle/vehicle_write.cpp
   scenario/environment.cpp
   scenario/scenario.cpp
   scenario/simulation.cpp

@@ -34,6 +34,7 @@
 #include "ui/camera.hpp"
 #include "ui/debug_overlay.hpp"
 #include "ui/hud.hpp"
+#include "ui/tuning_panel.hpp"
 
 namespace {
 
@@ -49,7 +50,7 @@ constexpr int kPlayStepHz = 240;           // physics rate of play (the scenario
 struct Options {
   std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
   int frames = 0, bench_frames = 0, width = 1280, height = 720;
-  bool menu = true, hide_bike = false, hide_hud = false, debug = false;
+  bool menu = true, hide_bike = false, hide_hud = false, debug = false, tuning = false;
 };
 
 // A run of play: the simulation, its drawing and the input state.
@@ -230,6 +231,7 @@ int run(int argc, char** argv) {
   app.add_flag("--hide-bike", o.hide_bike, "draw the track only (for comparing renders)");
   app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
   app.add_flag("--debug-overlay", o.debug, "start with the debug overlay on (Shift+D / F3)");
+  app.add_flag("--tuning-panel", o.tuning, "start with the tuning panel open (T)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -274,7 +276,8 @@ int run(int argc, char** argv) {
     std::optional<Session> session;
     if (!o.menu) session = start_session(o);
     const std::vector<std::string> tracks = list_tracks();
-    bool paused = false, help = false, debug = o.debug;
+    bool paused = false, help = false, debug = o.debug, tuning = o.tuning;
+    TuningPanel tuning_panel;
     DebugOverlay overlay;
     std::string message;
     double message_until = 0;
@@ -334,6 +337,7 @@ int run(int argc, char** argv) {
           glfwSetWindowShouldClose(window, 1);
         }
         if (pressed(GLFW_KEY_P)) paused = !paused;
+        if (pressed(GLFW_KEY_T)) tuning = !tuning;
         if (pressed(GLFW_KEY_F1)) help = !help;
         // D leans right in WASD: the overlay is Shift+D (or F3).
         const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
@@ -403,6 +407,7 @@ int run(int argc, char** argv) {
                          pose);
         }
         if (debug) overlay.draw(pose, view);
+        if (tuning) tuning_panel.draw(*s.sim, fb_h);
         if (!o.hide_hud) {
           HudValues hud;
           std::vector<double> numeric;

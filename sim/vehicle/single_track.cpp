@@ -131,18 +131,7 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
   rider_mount_->setLinearUpperLimit(bt(travel));
   rider_mount_->setAngularLowerLimit(btVector3(0, 0, 0));
   rider_mount_->setAngularUpperLimit(btVector3(0, 0, 0));
-  const double k[3] = {params_.rider.spring_n_per_m.x, params_.rider.spring_n_per_m.y,
-                       params_.rider.spring_n_per_m.z};
-  const double d[3] = {params_.rider.damping_n_s_per_m.x, params_.rider.damping_n_s_per_m.y,
-                       params_.rider.damping_n_s_per_m.z};
-  for (int i = 0; i < 3; ++i) {
-    rider_mount_->enableSpring(i, true);
-    rider_mount_->setStiffness(i, btScalar(k[i]));
-    rider_mount_->setDamping(i, btScalar(d[i]));
-  }
-  rider_mount_->setEquilibriumPoint(0, 0);
-  rider_mount_->setEquilibriumPoint(1, 0);
-  rider_mount_->setEquilibriumPoint(2, btScalar(params_.rider.body.mass_kg * g / k[2]));
+  apply_rider_mount_springs();
   rider_mount_->setOverrideNumSolverIterations(kRiderMountSolverIterations);
   world.dynamics().addConstraint(rider_mount_.get(), true);
 
@@ -696,6 +685,89 @@ BodyPose SingleTrackBody::pose() const {
     p.probes.push_back(probe);
   }
   return p;
+}
+
+namespace {
+// What the tuning panel offers (seed 000's authors tuned these by trial, sec. 4.1-4.5): the
+// steering gains of eq. 3, the stabiliser's springs and dampers, the rider's mount, the thrust
+// point. Ranges: wide but sane, so that a slider cannot make the simulation explode.
+double* tunable_field(VehicleParams& p, const std::string& key) {
+  if (key == "steering.cs") return &p.steering.cs;
+  if (key == "steering.cn") return &p.steering.cn;
+  if (key == "steering.cy") return &p.steering.cy;
+  if (key == "stabiliser.roll.spring_nm_per_rad") return &p.stabiliser.roll.spring_nm_per_rad;
+  if (key == "stabiliser.roll.damping_nm_s_per_rad") return &p.stabiliser.roll.damping_nm_s_per_rad;
+  if (key == "stabiliser.pitch.spring_nm_per_rad") return &p.stabiliser.pitch.spring_nm_per_rad;
+  if (key == "stabiliser.pitch.damping_nm_s_per_rad")
+    return &p.stabiliser.pitch.damping_nm_s_per_rad;
+  if (key == "rider.spring_n_per_m[0]") return &p.rider.spring_n_per_m.x;
+  if (key == "rider.spring_n_per_m[1]") return &p.rider.spring_n_per_m.y;
+  if (key == "rider.spring_n_per_m[2]") return &p.rider.spring_n_per_m.z;
+  if (key == "rider.damping_n_s_per_m[0]") return &p.rider.damping_n_s_per_m.x;
+  if (key == "rider.damping_n_s_per_m[1]") return &p.rider.damping_n_s_per_m.y;
+  if (key == "rider.damping_n_s_per_m[2]") return &p.rider.damping_n_s_per_m.z;
+  if (key == "drive.thrust_point_m[0]") return &p.drive.thrust_point.x;
+  if (key == "drive.thrust_point_m[1]") return &p.drive.thrust_point.z;
+  return nullptr;
+}
+struct TunableRange {
+  const char* key;
+  double min, max;
+  const char* unit;
+};
+constexpr TunableRange kTunables[] = {
+    {"steering.cs", 0, 400, "m/s"},
+    {"steering.cn", -50, 50, "m/s"},
+    {"steering.cy", -50, 50, "m/s"},
+    {"stabiliser.roll.spring_nm_per_rad", 0, 50000, "N m/rad"},
+    {"stabiliser.roll.damping_nm_s_per_rad", 0, 5000, "N m s/rad"},
+    {"stabiliser.pitch.spring_nm_per_rad", 0, 50000, "N m/rad"},
+    {"stabiliser.pitch.damping_nm_s_per_rad", 0, 5000, "N m s/rad"},
+    {"rider.spring_n_per_m[0]", 1000, 200000, "N/m"},
+    {"rider.spring_n_per_m[1]", 1000, 200000, "N/m"},
+    {"rider.spring_n_per_m[2]", 1000, 200000, "N/m"},
+    {"rider.damping_n_s_per_m[0]", 10, 20000, "N s/m"},
+    {"rider.damping_n_s_per_m[1]", 10, 20000, "N s/m"},
+    {"rider.damping_n_s_per_m[2]", 10, 20000, "N s/m"},
+    {"drive.thrust_point_m[0]", -1, 2, "m"},
+    {"drive.thrust_point_m[1]", -0.5, 1.5, "m"},
+};
+}  // namespace
+
+void SingleTrackBody::apply_rider_mount_springs() {
+  const double g = environment_.gravity_mps2;
+  const double k[3] = {params_.rider.spring_n_per_m.x, params_.rider.spring_n_per_m.y,
+                       params_.rider.spring_n_per_m.z};
+  const double d[3] = {params_.rider.damping_n_s_per_m.x, params_.rider.damping_n_s_per_m.y,
+                       params_.rider.damping_n_s_per_m.z};
+  for (int i = 0; i < 3; ++i) {
+    rider_mount_->enableSpring(i, true);
+    rider_mount_->setStiffness(i, btScalar(k[i]));
+    rider_mount_->setDamping(i, btScalar(d[i]));
+  }
+  rider_mount_->setEquilibriumPoint(0, 0);
+  rider_mount_->setEquilibriumPoint(1, 0);
+  // Preloaded by the rider's weight, so the rider sits where the file puts him.
+  rider_mount_->setEquilibriumPoint(2, btScalar(params_.rider.body.mass_kg * g / k[2]));
+}
+
+std::vector<Tunable> SingleTrackBody::tunables() const {
+  std::vector<Tunable> out;
+  VehicleParams copy = params_;
+  for (const TunableRange& t : kTunables)
+    out.push_back({t.key, *tunable_field(copy, t.key), t.min, t.max, t.unit});
+  return out;
+}
+
+bool SingleTrackBody::set_tunable(const std::string& key, double value) {
+  for (const TunableRange& t : kTunables) {
+    if (key != t.key) continue;
+    if (!std::isfinite(value) || value < t.min || value > t.max) return false;
+    *tunable_field(params_, key) = value;
+    if (key.rfind("rider.", 0) == 0) apply_rider_mount_springs();
+    return true;
+  }
+  return false;
 }
 
 void SingleTrackBody::reset_to_checkpoint() {

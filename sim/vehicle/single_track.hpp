@@ -71,6 +71,8 @@ class SingleTrackBody : public Body {
   BodyState state() const override;
   BodyPose pose() const override;
   void reset_to_checkpoint() override;
+  std::vector<Tunable> tunables() const override;
+  bool set_tunable(const std::string& key, double value) override;
   void effective_params(ParamList& out) const override;
   void telemetry_columns(std::vector<std::string>& numeric,
                          std::vector<std::string>& text) const override;
@@ -92,6 +94,7 @@ class SingleTrackBody : public Body {
   void probe_and_classify(double dt, const btVector3& fwd, double roll_rad);
   void start_fall();
   void reset_after_fall();
+  void apply_rider_mount_springs();
   void apply_com_velocity_change(const btVector3& dv);
   void update_wheel(Wheel& w, const btVector3& heading_on_ground_dir, double brake,
                     double extra_load_n, double dt);

@@ -2,11 +2,16 @@
 // bodies are), live controls that replace the scenario's inputs, and R's reset to the last
 // checkpoint.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
+#include "singletrack/error.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
+#include "singletrack/vehicle.hpp"
 
 namespace singletrack {
 namespace {
@@ -87,6 +92,68 @@ TEST(PlayApi, ResetGoesToTheLastCheckpointUprightAndAtRest) {
   bool reset_event = false;
   for (const Event& e : sim.events()) reset_event |= e.type == "reset";
   EXPECT_TRUE(reset_event);
+}
+
+TEST(PlayApi, TunablesChangeTheRideLiveWithinTheirRanges) {
+  Simulation sim(bicycle_on("flat:size_m=200"));
+  const std::vector<Tunable> t = sim.body().tunables();
+  ASSERT_GE(t.size(), 10u);
+  const auto value = [&](const std::string& key) {
+    for (const Tunable& x : sim.body().tunables())
+      if (x.key == key) return x.value;
+    return -1.0;
+  };
+  EXPECT_EQ(value("steering.cs"), 40.0);  // content/vehicles/bicycle.toml
+  EXPECT_TRUE(sim.mutable_body().set_tunable("steering.cs", 55.0));
+  EXPECT_EQ(value("steering.cs"), 55.0);
+  EXPECT_FALSE(sim.mutable_body().set_tunable("steering.cs", 1e9));  // out of range
+  EXPECT_FALSE(sim.mutable_body().set_tunable("steering.cs", std::nan("")));
+  EXPECT_FALSE(sim.mutable_body().set_tunable("no.such.key", 1.0));
+  EXPECT_EQ(value("steering.cs"), 55.0);
+  // A softer rider mount lets the rider sag further under his weight: it takes effect live.
+  for (int i = 0; i < 240; ++i) sim.step();
+  const double before = sim.body().pose().rider.position.z - sim.body().pose().frame.position.z;
+  ASSERT_TRUE(sim.mutable_body().set_tunable("rider.spring_n_per_m[2]", 5000.0));
+  for (int i = 0; i < 480; ++i) sim.step();
+  const double after = sim.body().pose().rider.position.z - sim.body().pose().frame.position.z;
+  EXPECT_NEAR(before, after, 0.02);  // the rest point is preloaded by the weight: same seat height
+}
+
+TEST(PlayApi, TunedValuesAreWrittenBackKeepingTheComments) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("singletrack-tune-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "bicycle.toml";
+  std::filesystem::copy_file(
+      std::filesystem::path(SINGLETRACK_SOURCE_CONTENT_DIR) / "vehicles/bicycle.toml", file,
+      std::filesystem::copy_options::overwrite_existing);
+  write_vehicle_values(file, {{"steering.cs", 52.5},
+                              {"stabiliser.pitch.damping_nm_s_per_rad", 275.0},
+                              {"rider.spring_n_per_m[1]", 18000.0},
+                              {"drive.thrust_point_m[1]", 0.1}});
+  std::string text;
+  {
+    std::ifstream in(file);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  EXPECT_NE(text.find("cs = 52.5"), std::string::npos);
+  EXPECT_NE(text.find("# m/s: seed 000 eq. 3 gain on (roll - target roll), tuned"),
+            std::string::npos);
+  EXPECT_NE(text.find("spring_n_per_m = [20000.0, 18000.0, 20000.0]"), std::string::npos);
+  EXPECT_NE(text.find("thrust_point_m = [0.0, 0.1]"), std::string::npos);
+  // The roll table's damping is untouched: the pitch one was asked for.
+  EXPECT_NE(text.find("damping_nm_s_per_rad = 275.0"), std::string::npos);
+  EXPECT_NE(text.find("damping_nm_s_per_rad = 300.0  # N m s/rad: applied"), std::string::npos);
+  // And it still loads, with the values.
+  Simulation sim(parse_scenario_text(
+      "track = \"flat\"\nvehicle = \"" + file.string() + "\"\nduration_s = 1.0\n", "t"));
+  for (const Tunable& t : sim.body().tunables()) {
+    if (t.key == "steering.cs") {
+      EXPECT_EQ(t.value, 52.5);
+    }
+  }
+  EXPECT_THROW(write_vehicle_values(file, {{"steering.nope", 1.0}}), InputError);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

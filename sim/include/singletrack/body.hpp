@@ -78,6 +78,14 @@ struct BodyPose {
   std::vector<ProbePose> probes;  // the last step's height probes
 };
 
+// A parameter a player may tune live (play's tuning panel): its vehicle-file key (dotted, with
+// [i] for an array element), value, sane range and unit.
+struct Tunable {
+  std::string key;
+  double value = 0, min = 0, max = 0;
+  std::string unit;
+};
+
 // Effective physical parameters of a run, by name, for the summary (sorted by name).
 using ParamList = std::map<std::string, double>;
 
@@ -103,6 +111,10 @@ class Body {
   virtual BodyPose pose() const = 0;
   // Puts the body back at the last checkpoint passed (or the start), at rest, upright.
   virtual void reset_to_checkpoint() {}
+  // The parameters play's tuning panel offers, and setting one (false: not a tunable key or
+  // outside its range).
+  virtual std::vector<Tunable> tunables() const { return {}; }
+  virtual bool set_tunable(const std::string& /*key*/, double /*value*/) { return false; }
 };
 
 }  // namespace singletrack

@@ -53,6 +53,7 @@ class Simulation {
   // Play's R: back to the last checkpoint passed (or the start).
   void reset_to_checkpoint();
   Body& mutable_body() { return *body_; }
+  const std::string& vehicle_file() const { return vehicle_.file; }
 
   const Scenario& scenario() const { return scenario_; }
   const Track& track() const { return *track_; }

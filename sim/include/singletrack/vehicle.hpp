@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "singletrack/body.hpp"
 #include "singletrack/environment.hpp"
@@ -32,5 +34,11 @@ VehicleDescription load_vehicle(const std::string& value, const std::filesystem:
 // Builds the body the description names into the world at the start state.
 std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world,
                                 const Environment& environment, const StartState& start);
+
+// Writes tuned values back into a vehicle file in place: each key (dotted table path, [i] for an
+// array element, e.g. "steering.cs", "rider.spring_n_per_m[2]") has its value replaced on its
+// own line, the comments and layout kept. Throws InputError naming a key the file lacks.
+void write_vehicle_values(const std::filesystem::path& file,
+                          const std::vector<std::pair<std::string, double>>& values);
 
 }  // namespace singletrack
