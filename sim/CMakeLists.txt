@@ -33,6 +33,7 @@ add_library(singletrack_sim STATIC
   vehicle/vehicle_file.cpp
   vehicle/vehicle_write.cpp
   scenario/environment.cpp
+  scenario/lap_timer.cpp
   scenario/scenario.cpp
   scenario/simulation.cpp
   scenario/telemetry.cpp

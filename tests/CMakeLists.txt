@@ -25,6 +25,7 @@ singletrack_test(unit_tests
   unit/play_api_test.cpp
   unit/drivetrain_test.cpp
   unit/heightmap_test.cpp
+  unit/lap_timer_test.cpp
   unit/probe_test.cpp
   unit/procedural_test.cpp
   unit/scenario_test.cpp

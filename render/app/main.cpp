@@ -419,6 +419,16 @@ int run(int argc, char** argv) {
           hud.v["speed_mps"] = std::hypot(st.velocity.x, st.velocity.y, st.velocity.z);
           hud.vehicle = s.vehicle;
           hud.time_s = s.sim->time_s();
+          const LapState& lap = s.sim->laps().state();
+          hud.laps = !s.sim->track().checkpoints.empty();
+          hud.finish_line = !s.sim->laps().closed();
+          hud.lap_s = s.sim->time_s() - lap.lap_start_s;
+          hud.laps_done = lap.laps;
+          hud.finished = lap.finished;
+          const auto or_zero = [](double v) { return std::isnan(v) ? 0.0 : v; };
+          hud.last_lap_s = or_zero(lap.last_lap_s);
+          hud.best_lap_s = or_zero(lap.best_lap_s);
+          hud.split_s = or_zero(lap.last_split_s);
           hud.paused = paused;
           hud.help = help;
           hud.camera = camera.mode() == CameraMode::chase          ? "chase"

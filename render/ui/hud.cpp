@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace singletrack::render {
 
@@ -69,8 +70,22 @@ void draw_hud(const HudValues& h, int width, int height) {
   ImGui::TextColored(danger_colour(danger), "L");
   ImGui::SameLine();
   ImGui::Text("%4.2f", danger);
-  const int minutes = int(h.time_s / 60);
-  ImGui::Text("time %d:%04.1f", minutes, h.time_s - 60 * minutes);
+  const auto clock = [](double s) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%d:%04.1f", int(s / 60), s - 60 * int(s / 60));
+    return std::string(b);
+  };
+  const auto or_dash = [&](double s) { return s > 0 ? clock(s) : std::string("-:--.-"); };
+  if (h.laps && !h.finish_line) {
+    ImGui::Text("lap %d  %s", h.laps_done + 1, clock(h.lap_s).c_str());
+    ImGui::Text("last %s  best %s", or_dash(h.last_lap_s).c_str(), or_dash(h.best_lap_s).c_str());
+    ImGui::Text("split %s", or_dash(h.split_s).c_str());
+  } else if (h.laps) {
+    ImGui::Text("%s %s  split %s", h.finished ? "finished" : "time", clock(h.time_s).c_str(),
+                or_dash(h.split_s).c_str());
+  } else {
+    ImGui::Text("time %s", clock(h.time_s).c_str());
+  }
   ImGui::End();
 
   ImGui::SetNextWindowPos(ImVec2(float(width) - 16 * scale, 16 * scale), 0, ImVec2(1, 0));

@@ -13,6 +13,11 @@ struct HudValues {
   std::map<std::string, double> v;  // telemetry columns by name
   std::string vehicle;
   double time_s = 0;
+  bool laps = false;         // the track times laps (it has checkpoints)
+  bool finish_line = false;  // an open track: its last gate is the finish
+  double lap_s = 0, last_lap_s = 0, best_lap_s = 0, split_s = 0;  // 0: none yet
+  int laps_done = 0;
+  bool finished = false;
   bool paused = false;
   bool help = false;
   std::string camera;

@@ -42,6 +42,7 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   body_ = make_body(vehicle_, *world_, environment_, start);
   total_steps_ = std::max<long long>(1, std::llround(scenario_.duration_s * scenario_.step_hz));
   last_position_ = body_->state().position;
+  laps_ = LapTimer(*track_);
 }
 
 Simulation::~Simulation() {
@@ -49,9 +50,9 @@ Simulation::~Simulation() {
   world_.reset();
 }
 
-void Simulation::record_event(const std::string& type) {
+void Simulation::record_event(const std::string& type, double event_time_s) {
   const BodyState s = body_->state();
-  events_.push_back({time_s(), type, speed_of(s.velocity), s.position});
+  events_.push_back({time_s(), type, speed_of(s.velocity), s.position, event_time_s});
 }
 
 void Simulation::step() {
@@ -81,6 +82,10 @@ void Simulation::step() {
     record_event("takeoff");
   }
 
+  lap_events_.clear();
+  laps_.update(time_s(), last_position_, s.position, lap_events_);
+  for (const LapEvent& e : lap_events_) record_event(e.type, e.time_s);
+
   const double dx = s.position.x - last_position_.x, dy = s.position.y - last_position_.y,
                dz = s.position.z - last_position_.z;
   distance_m_ += std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -103,6 +108,8 @@ std::vector<std::string> Simulation::columns() const {
       "t", "x", "y", "z", "vx", "vy", "vz", "speed_mps", "heading_deg", "roll_deg", "pitch_deg"};
   std::vector<std::string> text;
   body_->telemetry_columns(numeric, text);
+  // Lap timing (0 until there is a value).
+  numeric.insert(numeric.end(), {"laps", "lap_time_s", "last_lap_s", "best_lap_s", "split_s"});
   numeric.insert(numeric.end(), text.begin(), text.end());
   numeric.push_back("event");
   return numeric;
@@ -123,6 +130,12 @@ TelemetryRow Simulation::row() {
               s.roll_rad * kRadToDeg,
               s.pitch_rad * kRadToDeg};
   body_->telemetry_values(r.values, r.texts);
+  // 0 stands for "none yet" (no lap time is 0): NaN would make rows compare unequal.
+  const LapState& lap = laps_.state();
+  const auto or_zero = [](double v) { return std::isnan(v) ? 0.0 : v; };
+  r.values.insert(r.values.end(),
+                  {double(lap.laps), time_s() - lap.lap_start_s, or_zero(lap.last_lap_s),
+                   or_zero(lap.best_lap_s), or_zero(lap.last_split_s)});
   for (; events_reported_ < events_.size(); ++events_reported_) {
     if (!r.events.empty()) r.events += ';';
     r.events += events_[events_reported_].type;
@@ -141,6 +154,9 @@ RunSummary Simulation::summary() const {
   out.distance_m = distance_m_;
   out.max_speed_mps = max_speed_mps_;
   out.events = events_;
+  out.lap_length_m = laps_.lap_length_m();
+  out.lap_times_s = laps_.state().lap_times_s;
+  out.best_lap_s = laps_.state().best_lap_s;
   body_->effective_params(out.params);
   out.params["g"] = environment_.gravity_mps2;
   out.params["air_density"] = environment_.air_density();
@@ -189,13 +205,16 @@ std::string summary_json(const RunSummary& s) {
   j["distance_m"] = s.distance_m;
   j["max_speed_mps"] = s.max_speed_mps;
   j["events"] = nlohmann::ordered_json::array();
-  for (const Event& e : s.events)
-    j["events"].push_back({{"t", e.t},
-                           {"type", e.type},
-                           {"speed_mps", e.speed_mps},
-                           {"x", e.position.x},
-                           {"y", e.position.y},
-                           {"z", e.position.z}});
+  for (const Event& e : s.events) {
+    nlohmann::ordered_json ev = {
+        {"t", e.t},          {"type", e.type},    {"speed_mps", e.speed_mps},
+        {"x", e.position.x}, {"y", e.position.y}, {"z", e.position.z}};
+    if (!std::isnan(e.time_s)) ev["time_s"] = e.time_s;
+    j["events"].push_back(ev);
+  }
+  j["lap_length_m"] = s.lap_length_m;
+  j["laps_s"] = s.lap_times_s;
+  if (!std::isnan(s.best_lap_s)) j["best_lap_s"] = s.best_lap_s;
   j["params"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : s.params) j["params"][k] = v;
   return j.dump(2) + "\n";

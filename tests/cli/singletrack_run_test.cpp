@@ -30,7 +30,8 @@ TEST(SingletrackRun, WritesTelemetryAndSummary) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = test::read_file(dir / "t.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "t,x,y,z,vx,vy,vz,speed_mps,heading_deg,roll_deg,pitch_deg,event");
+            "t,x,y,z,vx,vy,vz,speed_mps,heading_deg,roll_deg,pitch_deg,laps,lap_time_s,last_lap_s,"
+            "best_lap_s,split_s,event");
   // 3 s at 100 Hz: rows at t = 0, 0.01, ..., 3.0.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 301);
   const auto j = nlohmann::json::parse(test::read_file(dir / "s.json"));

@@ -43,9 +43,11 @@ void write_layout(const std::filesystem::path& dir, const Layout& layout) {
     std::ofstream csv(dir / "centerline.csv", std::ios::trunc);
     csv << "x,y,z\n";
     const int n = std::max(2, int(std::ceil(path.length() / layout.centerline_step_m)));
-    // A closed line's last row is its first point again: the loop is explicit in the file.
+    // A closed line's last row is its first point again: the loop is explicit in the file. A
+    // lap track's line begins at the start line, so that a lap runs from its first row.
+    const double s0 = path.closed ? layout.start_s : 0.0;
     for (int i = 0; i <= n; ++i) {
-      const PathPoint p = point_at(path, path.length() * i / n);
+      const PathPoint p = point_at(path, s0 + path.length() * i / n);
       csv << io::format_double(std::round(p.x * 1e4) / 1e4) << ','
           << io::format_double(std::round(p.y * 1e4) / 1e4) << ','
           << io::format_double(std::round(p.z * 1e4) / 1e4) << '\n';

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "singletrack/body.hpp"
 #include "singletrack/environment.hpp"
+#include "singletrack/lap_timer.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/telemetry.hpp"
 #include "singletrack/track.hpp"
@@ -31,6 +33,9 @@ struct RunSummary {
   double max_speed_mps = 0.0;
   std::vector<Event> events;
   ParamList params;
+  double lap_length_m = 0;          // the centerline's length (0: the track has none)
+  std::vector<double> lap_times_s;  // completed laps
+  double best_lap_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Simulation {
@@ -62,13 +67,15 @@ class Simulation {
   World& world() { return *world_; }
   const Controls& controls() const { return controls_; }
   const std::vector<Event>& events() const { return events_; }
+  const LapTimer& laps() const { return laps_; }
 
   std::vector<std::string> columns() const;
   TelemetryRow row();  // the current state; takes the events since the previous row
   RunSummary summary() const;
 
  private:
-  void record_event(const std::string& type);
+  void record_event(const std::string& type,
+                    double time_s = std::numeric_limits<double>::quiet_NaN());
 
   Scenario scenario_;
   std::shared_ptr<const Track> track_;
@@ -76,6 +83,8 @@ class Simulation {
   VehicleDescription vehicle_;
   std::unique_ptr<World> world_;
   std::unique_ptr<Body> body_;
+  LapTimer laps_;
+  std::vector<LapEvent> lap_events_;  // reused each step
   Controls controls_;
   std::size_t next_input_ = 0;
   bool live_ = false;

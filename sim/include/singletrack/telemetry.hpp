@@ -1,6 +1,7 @@
 // Telemetry: one row of named columns every 1/output_hz, and the events of the run.
 #pragma once
 
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ struct Event {
   std::string type;  // "landing", "takeoff", ...
   double speed_mps = 0.0;
   Vec3d position;
+  double time_s = std::numeric_limits<double>::quiet_NaN();  // a split, lap or finish time
 };
 
 struct TelemetryRow {
