@@ -1,5 +1,6 @@
 # sim: the simulation library. No OpenGL here: render/ and tools/ build on it.
 add_library(singletrack_sim STATIC
+  control/autopilot.cpp
   io/content_paths.cpp
   io/overrides.cpp
   io/paths.cpp

@@ -21,6 +21,7 @@ function(singletrack_test name)
 endfunction()
 
 singletrack_test(unit_tests
+  unit/autopilot_test.cpp
   unit/crash_test.cpp
   unit/play_api_test.cpp
   unit/drivetrain_test.cpp

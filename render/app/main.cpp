@@ -43,9 +43,10 @@ using namespace singletrack;
 using namespace singletrack::render;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kFixedFrameS = 1.0 / 60;  // frame time of --frames / --bench-frames runs
-constexpr double kMaxFrameS = 0.25;        // a stalled frame does not make physics run away
-constexpr int kPlayStepHz = 240;           // physics rate of play (the scenarios' default)
+constexpr double kFixedFrameS = 1.0 / 60;    // frame time of --frames / --bench-frames runs
+constexpr double kMaxFrameS = 0.25;          // a stalled frame does not make physics run away
+constexpr double kUnattendedSpeedMps = 8.0;  // the autopilot's speed in --frames runs
+constexpr int kPlayStepHz = 240;             // physics rate of play (the scenarios' default)
 
 struct Options {
   std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
@@ -78,6 +79,16 @@ Session start_session(const Options& o) {
         "track = \"" + o.track + "\"\nvehicle = \"" + o.vehicle +
             "\"\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n",
         "play");
+    // Unattended frames (--frames, --bench-frames) ride with the autopilot where the track has
+    // a line to follow.
+    if (o.frames > 0 || o.bench_frames > 0) {
+      const Track probe = resolve_track(o.track, ".", "play", "--track");
+      if (probe.centerline.size() >= 2) {
+        scenario.autopilot = true;
+        scenario.autopilot_params.speed_mps = kUnattendedSpeedMps;
+        s.scripted = true;
+      }
+    }
   }
   s.sim = std::make_unique<Simulation>(scenario);
   const Track& t = s.sim->track();

@@ -65,7 +65,8 @@ void apply_assignment(toml::table& doc, const std::string& assignment) {
   const std::string head = key.substr(0, dot);
   static const std::vector<std::string> scalars = {"track", "vehicle", "duration_s", "step_hz",
                                                    "output_hz"};
-  static const std::vector<std::string> tables = {"start", "environment", "params", "falls"};
+  static const std::vector<std::string> tables = {"start", "environment", "params", "falls",
+                                                  "autopilot"};
   if (dot == std::string::npos) {
     if (std::find(scalars.begin(), scalars.end(), head) == scalars.end())
       throw InputError("--set", key, "unknown scenario key");
@@ -109,6 +110,16 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
       s.start_heading_deg = start->number("heading_deg", io::between(-360.0, 360.0));
     s.start_speed_mps = start->number_or("speed_mps", 0.0, io::between(0.0, 200.0));
     start->finish();
+  }
+  if (auto ap = r.table("autopilot")) {
+    s.autopilot = true;
+    AutopilotParams& a = s.autopilot_params;
+    a.speed_mps = ap->number("speed_mps", io::between(0.5, 100));
+    a.lookahead_s = ap->number_or("lookahead_s", a.lookahead_s, io::between(0.05, 10));
+    a.lookahead_min_m = ap->number_or("lookahead_min_m", a.lookahead_min_m, io::between(0.5, 100));
+    a.max_lean_deg = ap->number_or("max_lean_deg", a.max_lean_deg, io::between(1, 60));
+    a.lateral_accel_g = ap->number_or("lateral_accel_g", a.lateral_accel_g, io::between(0.05, 2));
+    ap->finish();
   }
   if (auto falls = r.table("falls")) {
     const std::string reset = falls->string_or("reset", "start");

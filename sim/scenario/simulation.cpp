@@ -43,6 +43,13 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   total_steps_ = std::max<long long>(1, std::llround(scenario_.duration_s * scenario_.step_hz));
   last_position_ = body_->state().position;
   laps_ = LapTimer(*track_);
+  if (scenario_.autopilot) {
+    if (track_->centerline.size() < 2)
+      throw InputError(scenario_.file, "autopilot",
+                       "track '" + track_->name + "' has no centerline to follow");
+    autopilot_ =
+        std::make_unique<Autopilot>(*track_, scenario_.autopilot_params, environment_.gravity_mps2);
+  }
 }
 
 Simulation::~Simulation() {
@@ -62,6 +69,11 @@ void Simulation::step() {
          scenario_.inputs[next_input_].t <= t + 0.5 * dt()) {
     apply_input(scenario_.inputs[next_input_], controls_);
     ++next_input_;
+  }
+  if (autopilot_ && !live_) {
+    const double gear = controls_.gear;
+    controls_ = autopilot_->control(body_->state());
+    controls_.gear = gear;
   }
   body_->before_step(controls_, dt());
   world_->step(dt());

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "singletrack/autopilot.hpp"
 #include "singletrack/body.hpp"
 
 namespace singletrack {
@@ -34,6 +35,9 @@ struct Scenario {
   toml::table environment;           // overrides of content/environment.toml
   toml::table params;                // overrides of the vehicle file, by dotted key
   std::vector<InputEntry> inputs;
+  // [autopilot]: ride the track's centerline instead of following `inputs`.
+  bool autopilot = false;
+  AutopilotParams autopilot_params;
 };
 
 // Reads a scenario file and applies `--set KEY=VALUE` assignments before validating.

@@ -84,6 +84,7 @@ class Simulation {
   std::unique_ptr<World> world_;
   std::unique_ptr<Body> body_;
   LapTimer laps_;
+  std::unique_ptr<Autopilot> autopilot_;
   std::vector<LapEvent> lap_events_;  // reused each step
   Controls controls_;
   std::size_t next_input_ = 0;
