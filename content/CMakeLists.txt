@@ -22,3 +22,16 @@ foreach(track IN LISTS generated_tracks)
   list(APPEND track_outputs ${dir}/track.toml)
 endforeach()
 add_custom_target(content ALL DEPENDS ${track_outputs})
+
+# The rider and bike models, into <build>/content/models/.
+set(models_dir ${SINGLETRACK_BUILD_CONTENT_DIR}/models)
+add_custom_command(
+  OUTPUT ${models_dir}/rider.glb ${models_dir}/bicycle.glb ${models_dir}/motocross.glb
+  COMMAND make_models --config ${CMAKE_CURRENT_SOURCE_DIR}/generators/models.toml
+          --vehicles ${CMAKE_CURRENT_SOURCE_DIR}/vehicles --out ${models_dir}
+  DEPENDS make_models ${CMAKE_CURRENT_SOURCE_DIR}/generators/models.toml
+          ${CMAKE_CURRENT_SOURCE_DIR}/vehicles/bicycle.toml ${CMAKE_CURRENT_SOURCE_DIR}/vehicles/motocross.toml
+  COMMENT "Writing the rider and bike models"
+  VERBATIM)
+add_custom_target(models ALL DEPENDS ${models_dir}/rider.glb)
+add_dependencies(content models)

@@ -39,8 +39,9 @@ singletrack_test(unit_tests
 # The content pipeline: heightmap_bake's core and the track generators.
 singletrack_test(content_tests
   content/bake_test.cpp
+  content/models_test.cpp
   content/tracks_test.cpp)
-target_link_libraries(content_tests PRIVATE singletrack_bake singletrack_tools)
+target_link_libraries(content_tests PRIVATE singletrack_bake singletrack_tools assimp::assimp)
 add_dependencies(content_tests content)  # the generated tracks are measured
 
 # Play: input mapping and IK without a display; the real window under Xvfb.

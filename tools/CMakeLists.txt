@@ -46,3 +46,8 @@ singletrack_warnings(make_track)
 add_executable(track_preview track_preview/main.cpp)
 target_link_libraries(track_preview PRIVATE singletrack_tools PkgConfig::CLI11)
 singletrack_warnings(track_preview)
+
+# make_models: the rider (skinned) and the bikes (named rigid parts) as glTF.
+add_executable(make_models make_models/main.cpp)
+target_link_libraries(make_models PRIVATE singletrack_tools PkgConfig::CLI11)
+singletrack_warnings(make_models)

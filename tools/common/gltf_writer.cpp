@@ -28,6 +28,10 @@ int GltfDocument::add_node(GltfNode node) {
   nodes_.push_back(std::move(node));
   return int(nodes_.size()) - 1;
 }
+int GltfDocument::add_skin(GltfSkin skin) {
+  skins_.push_back(std::move(skin));
+  return int(skins_.size()) - 1;
+}
 std::size_t GltfDocument::triangle_count() const {
   std::size_t n = 0;
   for (const GltfNode& node : nodes_)
@@ -59,7 +63,7 @@ class BinaryBuffer {
 };
 
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-constexpr int kFloat = 5126, kUnsignedInt = 5125;
+constexpr int kFloat = 5126, kUnsignedInt = 5125, kUnsignedShort = 5123;
 
 int float_accessor(const std::vector<float>& v, int components, const char* type, bool bounds,
                    BinaryBuffer& bin, json& doc) {
@@ -126,6 +130,16 @@ void GltfDocument::write_glb(const std::filesystem::path& path) const {
           {"NORMAL", float_accessor(to_y_up(p.normals), 3, "VEC3", false, bin, doc)}};
       if (!p.uvs.empty())
         attributes["TEXCOORD_0"] = float_accessor(p.uvs, 2, "VEC2", false, bin, doc);
+      if (!p.joints.empty()) {
+        const int jview =
+            bin.view(p.joints.data(), p.joints.size() * 2, kArrayBuffer, doc["bufferViews"]);
+        doc["accessors"].push_back({{"bufferView", jview},
+                                    {"componentType", kUnsignedShort},
+                                    {"count", p.joints.size() / 4},
+                                    {"type", "VEC4"}});
+        attributes["JOINTS_0"] = doc["accessors"].size() - 1;
+        attributes["WEIGHTS_0"] = float_accessor(p.weights, 4, "VEC4", false, bin, doc);
+      }
       const int iview =
           bin.view(p.indices.data(), p.indices.size() * 4, kElementArrayBuffer, doc["bufferViews"]);
       doc["accessors"].push_back({{"bufferView", iview},
@@ -141,9 +155,11 @@ void GltfDocument::write_glb(const std::filesystem::path& path) const {
 
   json nodes = json::array();
   json roots = json::array();
-  for (const GltfNode& n : nodes_) {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const GltfNode& n = nodes_[i];
     json node = {{"name", n.name}};
     if (n.mesh >= 0) node["mesh"] = n.mesh;
+    if (n.skin >= 0) node["skin"] = n.skin;
     const auto& t = n.translation;
     if (t != std::array<double, 3>{0, 0, 0}) node["translation"] = {t[0], t[2], -t[1]};
     // A turn about z (up) is a turn about glTF's +y by the same angle.
@@ -151,9 +167,36 @@ void GltfDocument::write_glb(const std::filesystem::path& path) const {
       node["rotation"] = {0.0, std::sin(n.yaw_rad / 2), 0.0, std::cos(n.yaw_rad / 2)};
     if (n.scale != std::array<double, 3>{1, 1, 1})
       node["scale"] = {n.scale[0], n.scale[2], n.scale[1]};
+    json children = json::array();
+    for (std::size_t c = 0; c < nodes_.size(); ++c)
+      if (nodes_[c].parent == int(i)) children.push_back(c);
+    if (!children.empty()) node["children"] = children;
     nodes.push_back(node);
-    roots.push_back(nodes.size() - 1);
+    if (n.parent < 0) roots.push_back(i);
   }
+  // Skins: each joint's inverse bind matrix undoes its bind position (joints translate only),
+  // in glTF's y-up frame, column-major.
+  json skins = json::array();
+  for (const GltfSkin& sk : skins_) {
+    std::vector<float> ibm;
+    for (int j : sk.joints) {
+      std::array<double, 3> p{0, 0, 0};
+      for (int k = j; k >= 0; k = nodes_[std::size_t(k)].parent)
+        for (int a = 0; a < 3; ++a)
+          p[std::size_t(a)] += nodes_[std::size_t(k)].translation[std::size_t(a)];
+      const float y_up[3] = {float(p[0]), float(p[2]), float(-p[1])};
+      ibm.insert(ibm.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -y_up[0], -y_up[1], -y_up[2], 1});
+    }
+    const int view = bin.view(ibm.data(), ibm.size() * sizeof(float), 0, doc["bufferViews"]);
+    doc["accessors"].push_back({{"bufferView", view},
+                                {"componentType", kFloat},
+                                {"count", sk.joints.size()},
+                                {"type", "MAT4"}});
+    skins.push_back({{"name", sk.name},
+                     {"joints", sk.joints},
+                     {"inverseBindMatrices", doc["accessors"].size() - 1}});
+  }
+  if (!skins.empty()) doc["skins"] = skins;
   doc["nodes"] = nodes;
   doc["scenes"] = {{{"nodes", roots}}};
   doc["scene"] = 0;

@@ -27,6 +27,10 @@ struct GltfPrimitive {
   std::vector<float> uvs;        // u, v per vertex (empty: none)
   std::vector<std::uint32_t> indices;
   int material = -1;
+  // Skinning (optional): four joint indices (into the skin's joint list) and four weights per
+  // vertex, the weights summing to 1.
+  std::vector<std::uint16_t> joints;
+  std::vector<float> weights;
 };
 
 struct GltfMesh {
@@ -40,6 +44,15 @@ struct GltfNode {
   std::array<double, 3> translation{0, 0, 0};  // z-up frame, m
   double yaw_rad = 0;                          // about z
   std::array<double, 3> scale{1, 1, 1};
+  int parent = -1;  // -1: a root of the scene
+  int skin = -1;    // a skinned mesh's skin
+};
+
+// A skeleton: its joints are nodes (translation only in the bind pose, so the inverse bind
+// matrices follow from their positions).
+struct GltfSkin {
+  std::string name;
+  std::vector<int> joints;  // node indices; a vertex's joint index j means joints[j]
 };
 
 class GltfDocument {
@@ -47,6 +60,7 @@ class GltfDocument {
   int add_material(GltfMaterial material);
   int add_mesh(GltfMesh mesh);
   int add_node(GltfNode node);
+  int add_skin(GltfSkin skin);
   std::size_t triangle_count() const;
   // Writes the .glb file. Throws std::runtime_error on I/O failure.
   void write_glb(const std::filesystem::path& path) const;
@@ -55,6 +69,7 @@ class GltfDocument {
   std::vector<GltfMaterial> materials_;
   std::vector<GltfMesh> meshes_;
   std::vector<GltfNode> nodes_;
+  std::vector<GltfSkin> skins_;
 };
 
 // Per-vertex normals from the area-weighted face normals.
