@@ -11,6 +11,7 @@ add_library(singletrack_render STATIC
   gl/shader.cpp
   scene/bike_model.cpp
   scene/renderer.cpp
+  scene/rider_model.cpp
   scene/track_scene.cpp
   ui/camera.cpp
   ui/debug_overlay.cpp

@@ -27,6 +27,7 @@
 #include "gl/gl.hpp"
 #include "input/controls_mapping.hpp"
 #include "scene/renderer.hpp"
+#include "scene/rider_model.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/scenario.hpp"
@@ -50,6 +51,7 @@ constexpr int kPlayStepHz = 240;             // physics rate of play (the scenar
 
 struct Options {
   std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
+  std::string camera = "chase";
   int frames = 0, bench_frames = 0, width = 1280, height = 720;
   bool menu = true, hide_bike = false, hide_hud = false, debug = false, tuning = false;
 };
@@ -58,6 +60,7 @@ struct Options {
 struct Session {
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<TrackScene> scene;
+  std::unique_ptr<RiderModel> rider;
   std::unique_ptr<BikeModel> bike;
   std::unique_ptr<ControlsMapper> mapper;
   BodyPose previous, current;
@@ -95,7 +98,12 @@ Session start_session(const Options& o) {
   const fs::path folder = fs::is_directory(t.source) ? fs::path(t.source) : fs::path();
   s.scene = std::make_unique<TrackScene>(t, folder);
   s.vehicle = scenario.vehicle;
-  s.bike = std::make_unique<BikeModel>(scenario.vehicle.find("motocross") != std::string::npos);
+  // The rider model from content/models (built by make_models, or an artist's replacement);
+  // without one the rider is drawn from procedural parts.
+  if (const auto rider = find_content("models/rider.glb"))
+    s.rider = std::make_unique<RiderModel>(*rider);
+  s.bike = std::make_unique<BikeModel>(scenario.vehicle.find("motocross") != std::string::npos,
+                                       s.rider.get());
   std::filesystem::path config;
   bool written = false;
   s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));
@@ -239,6 +247,8 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   app.add_option("--width", o.width, "window width")->check(CLI::Range(320, 7680));
   app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 4320));
+  app.add_option("--camera", o.camera, "the first camera: chase, first or orbit")
+      ->check(CLI::IsMember({"chase", "first", "orbit"}));
   app.add_flag("--hide-bike", o.hide_bike, "draw the track only (for comparing renders)");
   app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
   app.add_flag("--debug-overlay", o.debug, "start with the debug overlay on (Shift+D / F3)");
@@ -284,6 +294,9 @@ int run(int argc, char** argv) {
   {
     Renderer renderer;
     Camera camera;
+    camera.set_mode(o.camera == "orbit"   ? CameraMode::orbit
+                    : o.camera == "first" ? CameraMode::first_person
+                                          : CameraMode::chase);
     std::optional<Session> session;
     if (!o.menu) session = start_session(o);
     const std::vector<std::string> tracks = list_tracks();

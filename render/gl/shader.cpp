@@ -65,6 +65,10 @@ void Shader::set(const char* n, const glm::vec4& v) {
 void Shader::set(const char* n, float v) {
   glUniform1f(location(n), v);
 }
+void Shader::set_array(const char* n, const std::vector<glm::mat4>& m) {
+  if (!m.empty())
+    glUniformMatrix4fv(location(n), GLsizei(m.size()), GL_FALSE, glm::value_ptr(m[0]));
+}
 void Shader::set(const char* n, int v) {
   glUniform1i(location(n), v);
 }

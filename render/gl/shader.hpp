@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "gl/gl.hpp"
 
@@ -24,6 +25,7 @@ class Shader {
   void set(const char* name, const glm::vec4& v);
   void set(const char* name, float v);
   void set(const char* name, int v);
+  void set_array(const char* name, const std::vector<glm::mat4>& m);
 
  private:
   GLint location(const char* name);

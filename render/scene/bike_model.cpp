@@ -1,8 +1,11 @@
 #include "scene/bike_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+
+#include "scene/rider_model.hpp"
 
 namespace singletrack::render {
 
@@ -68,7 +71,8 @@ glm::vec3 two_bone_joint(glm::vec3 root, glm::vec3 target, float a, float b, glm
   return root + dir * along + side * off;
 }
 
-BikeModel::BikeModel(bool motocross) : motocross_(motocross) {
+BikeModel::BikeModel(bool motocross, const RiderModel* rider)
+    : motocross_(motocross), rider_model_(rider) {
   tube_ = std::make_unique<GpuMesh>(cylinder_mesh(1.0f, 1.0f, 10, glm::vec3(1)));
   tyre_ =
       std::make_unique<GpuMesh>(torus_mesh(1.0f, motocross ? 0.16f : 0.05f, 36, 8, glm::vec3(1)));
@@ -193,7 +197,7 @@ void BikeModel::draw(Shader& shader, const BodyPose& pose, DrawStats& stats) con
   limb(shader, bb, pedal_r, 0.012f, metal, stats);
 
   // The rider: torso on the rider body, head, arms to the grips, legs to the pedals by IK.
-  if (!pose.has_rider) return;
+  if (!pose.has_rider || rider_model_) return;
   const glm::mat4 rider = to_mat(pose.rider);
   const glm::vec4 jersey =
       motocross_ ? glm::vec4(0.1f, 0.1f, 0.12f, 1) : glm::vec4(0.85f, 0.1f, 0.1f, 1);
@@ -222,6 +226,81 @@ void BikeModel::draw(Shader& shader, const BodyPose& pose, DrawStats& stats) con
     limb(shader, h, knee, 0.07f, shorts, stats);
     limb(shader, knee, knee + glm::normalize(pedal - knee) * kShin, 0.05f, skin, stats);
   }
+}
+
+}  // namespace singletrack::render
+
+namespace singletrack::render {
+
+namespace {
+// The rotation taking unit vector a onto unit vector b (the shortest way).
+glm::mat4 rotate_between(glm::vec3 a, glm::vec3 b) {
+  const float c = glm::dot(a, b);
+  if (c > 0.99999f) return glm::mat4(1);
+  glm::vec3 axis = glm::cross(a, b);
+  if (glm::length(axis) < 1e-6f)
+    axis = std::fabs(a.x) < 0.9f ? glm::cross(a, glm::vec3(1, 0, 0))
+                                 : glm::cross(a, glm::vec3(0, 1, 0));
+  return glm::rotate(glm::mat4(1), std::acos(std::clamp(c, -1.0f, 1.0f)), glm::normalize(axis));
+}
+// How far the seated rider's torso leans forward from upright, towards the bars (rad).
+constexpr float kTorsoLean = 0.75f;
+}  // namespace
+
+std::vector<glm::mat4> BikeModel::rider_bones(const BodyPose& pose) const {
+  const RiderModel& m = *rider_model_;
+  std::vector<glm::mat4> out(m.bone_count(), glm::mat4(1));
+  if (pose.wheels.size() < 2) return out;
+  const glm::mat4 frame = to_mat(pose.frame), rider = to_mat(pose.rider);
+  const Layout l = layout(pose);
+  const auto world = [&](glm::vec3 p) { return glm::vec3(frame * glm::vec4(p, 1)); };
+  const auto bind = [&](const char* n) {
+    const int b = m.bone(n);
+    return b >= 0 ? m.bind_position(b) : glm::vec3(0);
+  };
+  // The torso: a rigid chain turned by the rider body and leant forwards, its pelvis on the seat.
+  const glm::vec3 pelvis_bind = bind("pelvis");
+  const glm::vec3 seat = pose.falling ? glm::vec3(rider * glm::vec4(0, 0, -0.3f, 1)) : world(l.hip);
+  glm::mat4 torso = glm::translate(glm::mat4(1), seat) * glm::mat4(glm::mat3(rider)) *
+                    glm::rotate(glm::mat4(1), kTorsoLean, glm::vec3(0, 1, 0)) *
+                    glm::translate(glm::mat4(1), -pelvis_bind);
+  for (const char* n : {"pelvis", "spine", "chest", "neck", "head"})
+    if (const int b = m.bone(n); b >= 0)
+      out[std::size_t(b)] = torso * glm::translate(glm::mat4(1), m.bind_position(b));
+  // A limb of two bones from `root` (posed by the torso) to `target`, bending towards `bend`.
+  const auto limb2 = [&](const char* upper, const char* lower, const char* end, glm::vec3 target,
+                         glm::vec3 bend) {
+    const int u = m.bone(upper), lo = m.bone(lower), e = m.bone(end);
+    if (u < 0 || lo < 0 || e < 0) return;
+    const glm::vec3 pu = bind(upper), pl = bind(lower), pe = bind(end);
+    const float a = glm::distance(pu, pl), b = glm::distance(pl, pe);
+    const glm::vec3 root = glm::vec3(torso * glm::vec4(pu, 1));
+    const glm::vec3 joint = two_bone_joint(root, target, a, b, bend);
+    const glm::vec3 tip = joint + glm::normalize(target - joint) * b;
+    out[std::size_t(u)] = glm::translate(glm::mat4(1), root) *
+                          rotate_between(glm::normalize(pl - pu), glm::normalize(joint - root));
+    out[std::size_t(lo)] = glm::translate(glm::mat4(1), joint) *
+                           rotate_between(glm::normalize(pe - pl), glm::normalize(tip - joint));
+    out[std::size_t(e)] = glm::translate(glm::mat4(1), tip) * glm::mat4(glm::mat3(frame));
+  };
+  glm::vec3 pedal_l, pedal_r;
+  pedal_positions(pose, pedal_l, pedal_r);
+  const glm::vec3 fwd = glm::vec3(frame * glm::vec4(1, 0, 0, 0)),
+                  up = glm::vec3(rider * glm::vec4(0, 0, 1, 0));
+  limb2("thigh_l", "shin_l", "foot_l", pedal_l, fwd);
+  limb2("thigh_r", "shin_r", "foot_r", pedal_r, fwd);
+  const float steer = -float(pose.steer_rad);
+  const glm::vec3 head_axis = glm::normalize(l.head_top - l.head_bottom);
+  const glm::mat4 steer_m = glm::translate(glm::mat4(1), l.head_bottom) *
+                            glm::rotate(glm::mat4(1), steer, head_axis) *
+                            glm::translate(glm::mat4(1), -l.head_bottom);
+  const glm::vec3 grip_l =
+      world(glm::vec3(steer_m * glm::vec4(l.bars + glm::vec3(0, 0.22f, 0), 1)));
+  const glm::vec3 grip_r =
+      world(glm::vec3(steer_m * glm::vec4(l.bars + glm::vec3(0, -0.22f, 0), 1)));
+  limb2("upper_arm_l", "forearm_l", "hand_l", grip_l, -up);
+  limb2("upper_arm_r", "forearm_r", "hand_r", grip_r, -up);
+  return out;
 }
 
 }  // namespace singletrack::render

@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "scene/rider_model.hpp"
+
 namespace singletrack::render {
 
 namespace {
@@ -110,6 +112,8 @@ Renderer::Renderer() {
   lit_ = std::make_unique<Shader>(kLitVs, kLitFs, "lit");
   depth_ = std::make_unique<Shader>(kDepthVs, kDepthFs, "depth");
   sky_ = std::make_unique<Shader>(kSkyVs, kSkyFs, "sky");
+  skinned_lit_ = std::make_unique<Shader>(kSkinnedLitVs, kLitFs, "skinned lit");
+  skinned_depth_ = std::make_unique<Shader>(kSkinnedDepthVs, kDepthFs, "skinned depth");
   glGenVertexArrays(1, &sky_vao_);
   glGenTextures(1, &shadow_map_);
   glBindTexture(GL_TEXTURE_2D, shadow_map_);
@@ -152,6 +156,14 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
   depth_->set("u_light_vp", light_vp);
   track.draw_depth(*depth_, view.target, stats);
   if (bike && pose) bike->draw(*depth_, *pose, stats);
+  std::vector<glm::mat4> bones;
+  if (bike && pose && bike->rider_model() && pose->has_rider) {
+    bones = bike->rider_bones(*pose);
+    skinned_depth_->use();
+    skinned_depth_->set("u_light_vp", light_vp);
+    bike->rider_model()->draw(*skinned_depth_, bones);
+    ++stats.draw_calls;
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
   glViewport(0, 0, view.width, view.height);
@@ -190,6 +202,23 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
   glActiveTexture(GL_TEXTURE0);
   track.draw(*lit_, view.eye, stats);
   if (bike && pose) bike->draw(*lit_, *pose, stats);
+  if (!bones.empty()) {
+    Shader& sk = *skinned_lit_;
+    sk.use();
+    sk.set("u_view_proj", vp);
+    sk.set("u_light_vp", light_vp);
+    sk.set("u_sun_dir", kSunDirection);
+    sk.set("u_sun_colour", kSunColour);
+    sk.set("u_ambient", kAmbient);
+    sk.set("u_fog_colour", kSkyHorizon);
+    sk.set("u_fog_density", kFogDensity);
+    sk.set("u_eye", view.eye);
+    sk.set("u_texture", 0);
+    sk.set("u_shadow", 1);
+    bike->rider_model()->draw(sk, bones);
+    ++stats.draw_calls;
+    stats.triangles += bike->rider_model()->triangles();
+  }
   glBindVertexArray(0);
   return stats;
 }

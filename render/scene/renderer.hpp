@@ -29,7 +29,7 @@ class Renderer {
                  const BodyPose* pose);
 
  private:
-  std::unique_ptr<Shader> lit_, depth_, sky_;
+  std::unique_ptr<Shader> lit_, depth_, sky_, skinned_lit_, skinned_depth_;
   GLuint shadow_fbo_ = 0, shadow_map_ = 0, sky_vao_ = 0;
 };
 

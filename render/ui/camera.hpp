@@ -12,6 +12,7 @@ enum class CameraMode { chase, first_person, orbit };
 class Camera {
  public:
   void cycle() { mode_ = CameraMode((int(mode_) + 1) % 3); }
+  void set_mode(CameraMode m) { mode_ = m; }
   CameraMode mode() const { return mode_; }
   void orbit_by(float yaw_rad, float pitch_rad);
   // The view for this frame; `dt` eases the chase camera.
