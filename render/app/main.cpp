@@ -421,8 +421,8 @@ int run(int argc, char** argv) {
 
         const auto t_draw = Clock::now();
         View view = camera.view(pose, fb_w, fb_h, dt);
-        const DrawStats stats =
-            renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(), &pose);
+        const DrawStats stats = renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(),
+                                              &pose, s.rider.get());
         totals.draw_calls += stats.draw_calls;
         totals.triangles += stats.triangles;
         {

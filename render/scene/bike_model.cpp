@@ -71,7 +71,7 @@ glm::vec3 two_bone_joint(glm::vec3 root, glm::vec3 target, float a, float b, glm
   return root + dir * along + side * off;
 }
 
-BikeModel::BikeModel(bool motocross, const RiderModel* rider)
+BikeModel::BikeModel(bool motocross, const RiderSkeleton* rider)
     : motocross_(motocross), rider_model_(rider) {
   tube_ = std::make_unique<GpuMesh>(cylinder_mesh(1.0f, 1.0f, 10, glm::vec3(1)));
   tyre_ =
@@ -247,8 +247,7 @@ glm::mat4 rotate_between(glm::vec3 a, glm::vec3 b) {
 constexpr float kTorsoLean = 0.75f;
 }  // namespace
 
-std::vector<glm::mat4> BikeModel::rider_bones(const BodyPose& pose) const {
-  const RiderModel& m = *rider_model_;
+std::vector<glm::mat4> rider_bones(const RiderSkeleton& m, const BodyPose& pose) {
   std::vector<glm::mat4> out(m.bone_count(), glm::mat4(1));
   if (pose.wheels.size() < 2) return out;
   const glm::mat4 frame = to_mat(pose.frame), rider = to_mat(pose.rider);
@@ -284,7 +283,7 @@ std::vector<glm::mat4> BikeModel::rider_bones(const BodyPose& pose) const {
     out[std::size_t(e)] = glm::translate(glm::mat4(1), tip) * glm::mat4(glm::mat3(frame));
   };
   glm::vec3 pedal_l, pedal_r;
-  pedal_positions(pose, pedal_l, pedal_r);
+  BikeModel::pedal_positions(pose, pedal_l, pedal_r);
   const glm::vec3 fwd = glm::vec3(frame * glm::vec4(1, 0, 0, 0)),
                   up = glm::vec3(rider * glm::vec4(0, 0, 1, 0));
   limb2("thigh_l", "shin_l", "foot_l", pedal_l, fwd);

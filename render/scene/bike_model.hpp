@@ -20,18 +20,25 @@ namespace singletrack::render {
 // straight towards them.
 glm::vec3 two_bone_joint(glm::vec3 root, glm::vec3 target, float a, float b, glm::vec3 bend);
 
-class RiderModel;
+class RiderSkeleton;
+
+// The rider's bones posed for `pose`: world transform per bone (bind orientation turned onto the
+// posed segment), the legs by two-bone IK onto the pedals with the skeleton's own bone lengths,
+// the hands on the grips, the torso on the rider body leant towards the bars.
+std::vector<glm::mat4> rider_bones(const RiderSkeleton& skeleton, const BodyPose& pose);
 
 class BikeModel {
  public:
   // With a rider model the rider is drawn skinned (by the renderer, from rider_bones()); without
   // one, from procedural parts.
-  explicit BikeModel(bool motocross, const RiderModel* rider = nullptr);
-  const RiderModel* rider_model() const { return rider_model_; }
+  explicit BikeModel(bool motocross, const RiderSkeleton* rider = nullptr);
+  const RiderSkeleton* rider_skeleton() const { return rider_model_; }
   // The rider model's bones posed for `pose`: world transform per bone (bind orientation turned
   // onto the posed segment), the legs by two-bone IK onto the pedals with the model's own bone
   // lengths, the hands on the grips.
-  std::vector<glm::mat4> rider_bones(const BodyPose& pose) const;
+  std::vector<glm::mat4> rider_bones(const BodyPose& pose) const {
+    return render::rider_bones(*rider_model_, pose);
+  }
   // Draws the body at `pose`; `lit` false draws depth only.
   void draw(Shader& shader, const BodyPose& pose, DrawStats& stats) const;
   // Where the pedals are for a pose (world), for the IK tests.
@@ -45,7 +52,7 @@ class BikeModel {
   void limb(Shader& shader, glm::vec3 a, glm::vec3 b, float radius, const glm::vec4& colour,
             DrawStats& stats) const;
   bool motocross_;
-  const RiderModel* rider_model_ = nullptr;
+  const RiderSkeleton* rider_model_ = nullptr;
   std::unique_ptr<GpuMesh> tube_, tyre_, box_, ball_;
 };
 

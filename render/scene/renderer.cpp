@@ -139,7 +139,7 @@ Renderer::~Renderer() {
 }
 
 DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeModel* bike,
-                         const BodyPose* pose) {
+                         const BodyPose* pose, const RiderModel* rider) {
   DrawStats stats;
   // The sun's view: an orthographic box around the target, looking down the sun's direction.
   const glm::mat4 light_view =
@@ -157,11 +157,11 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
   track.draw_depth(*depth_, view.target, stats);
   if (bike && pose) bike->draw(*depth_, *pose, stats);
   std::vector<glm::mat4> bones;
-  if (bike && pose && bike->rider_model() && pose->has_rider) {
+  if (bike && pose && rider && bike->rider_skeleton() && pose->has_rider) {
     bones = bike->rider_bones(*pose);
     skinned_depth_->use();
     skinned_depth_->set("u_light_vp", light_vp);
-    bike->rider_model()->draw(*skinned_depth_, bones);
+    rider->draw(*skinned_depth_, bones);
     ++stats.draw_calls;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -215,9 +215,9 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
     sk.set("u_eye", view.eye);
     sk.set("u_texture", 0);
     sk.set("u_shadow", 1);
-    bike->rider_model()->draw(sk, bones);
+    rider->draw(sk, bones);
     ++stats.draw_calls;
-    stats.triangles += bike->rider_model()->triangles();
+    stats.triangles += rider->triangles();
   }
   glBindVertexArray(0);
   return stats;

@@ -20,13 +20,15 @@ struct View {
 // The camera's projection times view, as the renderer draws with it.
 glm::mat4 view_projection(const View& view);
 
+class RiderModel;
+
 class Renderer {
  public:
   Renderer();
   ~Renderer();
   // Draws the scene; bike may be null (nothing to draw on the track).
   DrawStats draw(const View& view, const TrackScene& track, const BikeModel* bike,
-                 const BodyPose* pose);
+                 const BodyPose* pose, const RiderModel* rider = nullptr);
 
  private:
   std::unique_ptr<Shader> lit_, depth_, sky_, skinned_lit_, skinned_depth_;

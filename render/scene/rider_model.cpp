@@ -56,7 +56,27 @@ glm::vec3 z_up(const aiVector3D& v) {
 }
 }  // namespace
 
-RiderModel::RiderModel(const std::filesystem::path& file) {
+RiderSkeleton::RiderSkeleton(const std::filesystem::path& file) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
+  if (!scene) throw std::runtime_error(file.string() + ": " + importer.GetErrorString());
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (!mesh->HasBones()) continue;
+    if (mesh->mNumBones > unsigned(kMaxBones))
+      throw std::runtime_error(file.string() + ": more than 32 bones");
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      index_[mesh->mBones[b]->mName.C_Str()] = int(b);
+      aiMatrix4x4 bind = mesh->mBones[b]->mOffsetMatrix;
+      bind.Inverse();
+      bind_.push_back(z_up(aiVector3D(bind.a4, bind.b4, bind.c4)));
+    }
+    return;
+  }
+  throw std::runtime_error(file.string() + ": no skinned mesh");
+}
+
+RiderModel::RiderModel(const std::filesystem::path& file) : RiderSkeleton(file) {
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_ValidateDataStructure |
@@ -74,13 +94,9 @@ RiderModel::RiderModel(const std::filesystem::path& file) {
     v[i].position = z_up(mesh->mVertices[i]);
     v[i].normal = mesh->mNormals ? z_up(mesh->mNormals[i]) : glm::vec3(0, 0, 1);
   }
+  // (The skeleton's bones, read above, are in the same order as the mesh's.)
   for (unsigned b = 0; b < mesh->mNumBones; ++b) {
     const aiBone* bone = mesh->mBones[b];
-    index_[bone->mName.C_Str()] = int(b);
-    // The offset matrix undoes the bind pose; its inverse's translation is the joint (y-up).
-    aiMatrix4x4 bind = bone->mOffsetMatrix;
-    bind.Inverse();
-    bind_.push_back(z_up(aiVector3D(bind.a4, bind.b4, bind.c4)));
     for (unsigned w = 0; w < bone->mNumWeights; ++w) {
       const unsigned id = bone->mWeights[w].mVertexId;
       if (id >= v.size() || used[id] >= 4) continue;
@@ -126,7 +142,7 @@ RiderModel::~RiderModel() {
   glDeleteVertexArrays(1, &vao_);
 }
 
-int RiderModel::bone(const std::string& name) const {
+int RiderSkeleton::bone(const std::string& name) const {
   const auto it = index_.find(name);
   return it == index_.end() ? -1 : it->second;
 }

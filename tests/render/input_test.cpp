@@ -9,6 +9,7 @@
 
 #include "input/controls_mapping.hpp"
 #include "scene/bike_model.hpp"
+#include "scene/rider_model.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 
@@ -188,6 +189,33 @@ TEST(RiderIk, FeetStayOnThePedalsOverAFullCrankTurn) {
     BikeModel::pedal_positions(pose, pl, pr);
     BikeModel::foot_positions(pose, fl, fr);
     worst = std::max({worst, double(glm::distance(pl, fl)), double(glm::distance(pr, fr))});
+  }
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(RiderIk, TheModelsFeetStayOnThePedalsOverAFullCrankTurn) {
+  const auto file = find_content("models/rider.glb");
+  ASSERT_TRUE(file) << "the build makes content/models/rider.glb";
+  const RiderSkeleton skeleton(*file);
+  const int foot_l = skeleton.bone("foot_l"), foot_r = skeleton.bone("foot_r");
+  ASSERT_GE(foot_l, 0);
+  ASSERT_GE(foot_r, 0);
+  BodyPose pose;
+  pose.frame.position = {3, 4, 0.0};
+  pose.has_rider = true;
+  pose.rider.position = {3, 4, 1.1};
+  pose.wheels.resize(2);
+  pose.wheels[0].hub = {3.98, 4, 0.335};
+  pose.wheels[1].hub = {3, 4, 0.335};
+  for (WheelPose& w : pose.wheels) w.radius_m = 0.335, w.contact = true;
+  double worst = 0;
+  for (int i = 0; i < 72; ++i) {
+    pose.crank_angle_rad = 2 * std::numbers::pi * i / 72;
+    const std::vector<glm::mat4> bones = rider_bones(skeleton, pose);
+    glm::vec3 pl, pr;
+    BikeModel::pedal_positions(pose, pl, pr);
+    worst = std::max({worst, double(glm::distance(glm::vec3(bones[std::size_t(foot_l)][3]), pl)),
+                      double(glm::distance(glm::vec3(bones[std::size_t(foot_r)][3]), pr))});
   }
   EXPECT_LT(worst, 0.01);
 }
