@@ -66,6 +66,7 @@ struct Session {
   BodyPose previous, current;
   std::vector<std::string> columns;
   double accumulator = 0;
+  int gear = 0;  // the player's choice: 0 automatic, else 1..n (the vehicle caps it)
   bool scripted = false;
   std::string vehicle;
 };
@@ -372,7 +373,7 @@ int run(int argc, char** argv) {
           s.sim->reset_to_checkpoint();
           s.previous = s.current = s.sim->body().pose();
         }
-        static int gear = 0;
+        int& gear = s.gear;
         for (int g = 0; g <= 5; ++g)
           if (pressed(GLFW_KEY_0 + g)) gear = g;
         if (pressed(GLFW_KEY_PAGE_UP)) gear = std::min(gear + 1, 5);
