@@ -30,6 +30,7 @@
 #include "scene/rider_model.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/program.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
 #include "ui/camera.hpp"
@@ -505,13 +506,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const singletrack::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  return singletrack::run_program(run, argc, argv);
 }

@@ -20,6 +20,7 @@
 #include "bake.hpp"
 #include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/program.hpp"
 #include "singletrack/surfaces.hpp"
 
 namespace {
@@ -199,13 +200,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const singletrack::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  return singletrack::run_program(run, argc, argv);
 }

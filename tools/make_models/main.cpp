@@ -11,6 +11,7 @@
 #include "gltf_writer.hpp"
 #include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/program.hpp"
 
 namespace {
 
@@ -259,13 +260,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const singletrack::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  return singletrack::run_program(run, argc, argv);
 }

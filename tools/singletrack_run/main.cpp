@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "singletrack/error.hpp"
+#include "singletrack/program.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
 
@@ -57,13 +58,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const singletrack::InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "internal error: " << e.what() << '\n';
-    return 1;
-  }
+  return singletrack::run_program(run, argc, argv);
 }
