@@ -11,6 +11,7 @@ singletrack_warnings(make_hills)
 # (The tools read their configurations with sim's strict TOML reader: sim/ is on their path.)
 add_library(singletrack_tools STATIC
   common/gltf_writer.cpp
+  make_track/generator_config.cpp
   make_track/layout.cpp
   make_track/mesh_builders.cpp
   make_track/path.cpp)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "generator_config.hpp"
 #include "generators.hpp"
 #include "layout.hpp"
 #include "mesh_builders.hpp"
@@ -46,14 +47,10 @@ std::array<double, 3> fit_plane(const Path& path) {
 void generate_mountain_road(const io::TableReader& config, const std::filesystem::path& dir) {
   const auto seed = std::uint32_t(config.integer("seed", 0, 1 << 30));
   const auto road = config.required_table("road");
-  const double width = road.number("width_m", io::between(1, 30));
-  Corridor corridor;
-  corridor.shoulder = road.number("shoulder_m", io::between(0.5, 20));
-  corridor.blend = road.number("blend_m", io::between(0.5, 200));
-  corridor.sink = road.number("sink_m", io::between(0.001, 1));
-  const double step = road.number("station_step_m", io::between(0.05, 5));
-  const double smoothing = road.number("smoothing_m", io::between(0, 500));
+  const CorridorSettings cs = read_corridor(road);
   road.finish();
+  const double width = cs.width_m, step = cs.station_step_m, smoothing = cs.smoothing_m;
+  const Corridor corridor = cs.corridor;
 
   std::vector<PlanSegment> plan;
   for (const auto& seg : config.array_of_tables("segment")) {
@@ -88,12 +85,9 @@ void generate_mountain_road(const io::TableReader& config, const std::filesystem
   const int octaves = int(terrain.integer("noise_octaves", 1, 8));
   const double rock_nz = std::cos(terrain.number("rock_slope_deg", io::between(1, 89)) * kDeg);
   terrain.finish();
-  const auto layout_cfg = config.required_table("layout");
-  const int checkpoints = int(layout_cfg.integer("checkpoints", 1, 1000));
-  layout_cfg.finish();
-  const auto bake = config.required_table("bake");
-  const double cell = bake.number("cell_m", io::between(0.01, 10));
-  bake.finish();
+  const LayoutSettings layout_settings = read_layout_settings(config);
+  const int checkpoints = layout_settings.checkpoints;
+  const double cell = layout_settings.cell_m;
   config.finish();
 
   Path line = integrate_plan(plan, 0, 0, 0, 0, step);

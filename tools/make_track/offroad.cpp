@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "generator_config.hpp"
 #include "generators.hpp"
 #include "layout.hpp"
 #include "mesh_builders.hpp"
@@ -107,13 +108,9 @@ void generate_offroad(const io::TableReader& config, const std::filesystem::path
   const int octaves = int(terrain.integer("hill_octaves", 1, 8));
   terrain.finish();
   const auto pc = config.required_table("path");
-  const double width = pc.number("width_m", io::between(0.5, 30));
-  Corridor corridor;
-  corridor.shoulder = pc.number("shoulder_m", io::between(0.2, 20));
-  corridor.blend = pc.number("blend_m", io::between(0.5, 200));
-  corridor.sink = pc.number("sink_m", io::between(0.001, 1));
-  const double step = pc.number("station_step_m", io::between(0.05, 5));
-  const double smoothing = pc.number("smoothing_m", io::between(0, 500));
+  const CorridorSettings cs = read_corridor(pc);
+  const double width = cs.width_m, step = cs.station_step_m, smoothing = cs.smoothing_m;
+  const Corridor corridor = cs.corridor;
   std::vector<std::array<double, 2>> control;
   {
     const toml::array* arr = pc.raw()["points"].as_array();
@@ -234,12 +231,9 @@ void generate_offroad(const io::TableReader& config, const std::filesystem::path
   const double stone_clear = stones.number("clearance_m", io::between(0, 100));
   const double stone_sink = stones.number("sink_fraction", io::between(0, 0.9));
   stones.finish();
-  const auto layout_cfg = config.required_table("layout");
-  const int checkpoints = int(layout_cfg.integer("checkpoints", 1, 1000));
-  layout_cfg.finish();
-  const auto bake = config.required_table("bake");
-  const double cell = bake.number("cell_m", io::between(0.01, 10));
-  bake.finish();
+  const LayoutSettings layout_settings = read_layout_settings(config);
+  const int checkpoints = layout_settings.checkpoints;
+  const double cell = layout_settings.cell_m;
   config.finish();
 
   GltfDocument doc;

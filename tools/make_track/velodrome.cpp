@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "generator_config.hpp"
 #include "generators.hpp"
 #include "layout.hpp"
 #include "mesh_builders.hpp"
@@ -57,12 +58,9 @@ VelodromeSpec read_spec(const io::TableReader& c) {
   const auto mesh = c.required_table("mesh");
   s.station_step = mesh.number("station_step_m", io::between(0.05, 5));
   mesh.finish();
-  const auto layout = c.required_table("layout");
-  s.checkpoints = int(layout.integer("checkpoints", 1, 100));
-  layout.finish();
-  const auto bake = c.required_table("bake");
-  s.cell = bake.number("cell_m", io::between(0.01, 10));
-  bake.finish();
+  const LayoutSettings layout = read_layout_settings(c);
+  s.checkpoints = layout.checkpoints;
+  s.cell = layout.cell_m;
   c.finish();
   const double min_width = std::min(s.width_straight, s.width_turn);
   if (s.sprinter + s.line_width >= min_width || s.stayer_min >= min_width ||
