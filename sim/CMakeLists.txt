@@ -1,6 +1,8 @@
 # sim: the simulation library. No OpenGL here: render/ and tools/ build on it.
 add_library(singletrack_sim STATIC
   control/autopilot.cpp
+  control/autopilot_params.cpp
+  control/riding_line.cpp
   io/content_paths.cpp
   io/overrides.cpp
   io/paths.cpp

@@ -10,98 +10,108 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 // How far along the line the nearest-point search looks each call (points; ~2 m apart at most).
 constexpr std::size_t kSearchWindow = 40;
-// The corner-speed look: curvature is taken as the largest over this distance ahead, m.
-constexpr double kCornerLookM = 30.0;
-// Line-keeping gains: curvature asked per metre off the line (1/m^2) and per radian of heading
-// off it (1/m); small enough to converge over a few bike lengths without weaving.
-constexpr double kLateralGain = 0.004;
-constexpr double kHeadingGain = 0.05;
+// Below this speed the velocity's direction is noise (standing, wobbling): the frame's heading
+// stands for it, m/s.
+constexpr double kCourseMinSpeedMps = 1.0;
 }  // namespace
 
 Autopilot::Autopilot(const Track& track, AutopilotParams params, double g)
-    : line_(track.centerline), closed_(track.centerline_closed), p_(params), g_(g) {}
+    : line_(track, params, g), p_(params), g_(g) {}
 
-std::size_t Autopilot::advance(const Vec3d& p) {
-  const std::size_t n = line_.size();
+std::size_t Autopilot::locate(const Vec3d& p) {
+  const auto& pts = line_.points();
   const auto d2 = [&](std::size_t i) {
-    const Vec3d& q = line_[i % n];
+    const Vec3d& q = pts[i].at;
     return (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
   };
-  if (!located_) {  // the first call: the whole line
-    for (std::size_t i = 0; i < n; ++i)
-      if (d2(i) < d2(index_)) index_ = i;
-    located_ = true;
-    return index_;
+  if (located_) {
+    // Forwards from the last place only: a line that doubles back (a hairpin, a spiral) lies
+    // close to itself, and the nearest point overall may be on another part of it.
+    std::size_t best = index_;
+    for (std::size_t k = 1; k < kSearchWindow; ++k) {
+      const std::size_t i = line_.next(index_, k);
+      if (d2(i) < d2(best)) best = i;
+    }
+    index_ = best;
+    if (d2(index_) <= p_.relocate_m * p_.relocate_m) return index_;
   }
-  std::size_t best = index_;
-  for (std::size_t k = 1; k < kSearchWindow; ++k) {
-    const std::size_t i = closed_ ? (index_ + k) % n : std::min(index_ + k, n - 1);
-    if (d2(i) < d2(best)) best = i;
-  }
-  index_ = best;
+  // The first call, or far from where it was (put back after a fall): the whole line.
+  index_ = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (d2(i) < d2(index_)) index_ = i;
+  located_ = true;
   return index_;
 }
 
-Controls Autopilot::control(const BodyState& s) {
+Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
   Controls c;
-  if (line_.size() < 2) return c;
-  const std::size_t n = line_.size();
+  const auto& pts = line_.points();
+  if (pts.size() < 2) return c;
   const double v = std::hypot(s.velocity.x, s.velocity.y);
-  const std::size_t at = advance(s.position);
-  // Where the bike is against the line: lateral error (+ = left of it) and heading error.
-  const std::size_t nxt = closed_ ? (at + 1) % n : std::min(at + 1, n - 1);
-  const std::size_t prv = closed_ ? (at + n - 1) % n : (at == 0 ? 0 : at - 1);
-  const double path_heading = std::atan2(line_[nxt].y - line_[prv].y, line_[nxt].x - line_[prv].x);
-  const double ex = s.position.x - line_[at].x, ey = s.position.y - line_[at].y;
-  const double lateral = -std::sin(path_heading) * ex + std::cos(path_heading) * ey;
-  const double heading_error = std::remainder(path_heading - s.heading_rad, 2 * std::numbers::pi);
-  // The path's own curvature a little ahead (the lean takes time to build: seed 001 sec. 3.4),
-  // from the heading change over a few points there.
-  const double ahead_m = std::max(p_.lookahead_min_m, v * p_.lookahead_s);
-  std::size_t i = at;
-  double travelled = 0;
-  while (travelled < ahead_m) {
-    const std::size_t next = closed_ ? (i + 1) % n : std::min(i + 1, n - 1);
-    if (next == i) break;
-    travelled += std::hypot(line_[next].x - line_[i].x, line_[next].y - line_[i].y);
-    i = next;
-  }
-  const std::size_t i0 = closed_ ? (i + n - 2) % n : (i < 2 ? 0 : i - 2);
-  const std::size_t i1 = closed_ ? (i + 2) % n : std::min(i + 2, n - 1);
-  const double h0 = std::atan2(line_[i].y - line_[i0].y, line_[i].x - line_[i0].x);
-  const double h1 = std::atan2(line_[i1].y - line_[i].y, line_[i1].x - line_[i].x);
-  const double arc = std::hypot(line_[i].x - line_[i0].x, line_[i].y - line_[i0].y) +
-                     std::hypot(line_[i1].x - line_[i].x, line_[i1].y - line_[i].y);
-  const double path_kappa =
-      2.0 * std::remainder(h1 - h0, 2 * std::numbers::pi) / std::max(arc, 1e-3);
-  // Curvature asked: the path's, plus corrections that bring the bike back onto the line
-  // (+ = left): towards it across, and into its direction.
-  const double kappa = path_kappa - kLateralGain * lateral + kHeadingGain * heading_error;
-  const double lean = std::atan(v * v * kappa / g_);  // + = a left turn's lean
-  c.lean_deg = std::clamp(-lean / kDeg, -p_.max_lean_deg, p_.max_lean_deg);  // + = lean right
+  const std::size_t at = locate(s.position);
+  const RidingLine::Point& here = pts[at];
 
-  // The speed the sharpest curve in the next stretch allows: v^2 kappa <= a_lat.
-  double k_max = 0;
-  std::size_t j = at;
-  travelled = 0;
-  while (travelled < kCornerLookM) {
-    const std::size_t a = j, b = closed_ ? (j + 1) % n : std::min(j + 1, n - 1),
-                      cidx = closed_ ? (j + 2) % n : std::min(j + 2, n - 1);
-    if (b == a || cidx == b) break;
-    const double g0 = std::atan2(line_[b].y - line_[a].y, line_[b].x - line_[a].x);
-    const double g1 = std::atan2(line_[cidx].y - line_[b].y, line_[cidx].x - line_[b].x);
-    const double seg = std::hypot(line_[b].x - line_[a].x, line_[b].y - line_[a].y);
-    k_max = std::max(
-        k_max, std::fabs(std::remainder(g1 - g0, 2 * std::numbers::pi)) / std::max(seg, 1e-3));
-    travelled += seg;
-    j = b;
+  // Where the bike is against the line: lateral error (+ = left of it) and heading error.
+  const double ex = s.position.x - here.at.x, ey = s.position.y - here.at.y;
+  const double lateral = -std::sin(here.heading_rad) * ex + std::cos(here.heading_rad) * ey;
+  line_offset_ = lateral;
+  // The direction of travel is the velocity's once it has one: the frame's heading swings with
+  // every steering correction, the path it makes good does not.
+  const double course =
+      v > kCourseMinSpeedMps ? std::atan2(s.velocity.y, s.velocity.x) : s.heading_rad;
+  const double heading_error = std::remainder(here.heading_rad - course, 2 * std::numbers::pi);
+
+  // Curvature asked (+ = left): the path's, averaged over the travel of the next preview_s --
+  // a corner coming is met by a lean that builds over that time, as the lean filter lets it
+  // (seed 001 sec. 3.4) -- plus the corrections of a damped return onto the line over the
+  // settling distance D.
+  const std::size_t preview_end = line_.ahead(at, v * p_.preview_s);
+  double kappa_sum = here.curvature;
+  std::size_t kappa_n = 1;
+  for (std::size_t i = at; i != preview_end;) {
+    i = line_.next(i);
+    kappa_sum += pts[i].curvature;
+    ++kappa_n;
   }
-  const double corner = k_max > 1e-6 ? std::sqrt(p_.lateral_accel_g * g_ / k_max) : p_.speed_mps;
-  target_speed_ = std::min(p_.speed_mps, corner);
+  const RidingLine::Point& preview = pts[line_.ahead(at, 0.5 * v * p_.preview_s)];
+  const double settle_m = std::max(p_.settle_min_m, v * p_.settle_time_s);
+  const double kappa = kappa_sum / double(kappa_n) - lateral / (settle_m * settle_m) +
+                       2.0 * p_.damping * heading_error / settle_m;
+  // The lean that curvature needs, within what the ground holds here: the roll from the
+  // ground's normal at most atan(grip_use mu) (lean danger below grip_use), and the lean limit.
+  // The ground is the one under the wheels where the body feels it, else the line's there.
+  const bool feels_ground = s.mu > 0;
+  const double mu = feels_ground ? s.mu : here.mu;
+  const double ground_roll = feels_ground ? s.ground_roll_rad : here.ground_roll_rad;
+  const double roll = -std::atan(v * v * kappa / g_);  // + = lean right
+  const double grip_roll = std::atan(p_.lean_grip_use * mu);
+  const double max_lean = p_.max_lean_deg * kDeg;
+  const double lo = std::max(-max_lean, ground_roll - grip_roll);
+  const double hi = std::min(max_lean, ground_roll + grip_roll);
+  c.lean_deg = std::clamp(roll, std::min(lo, hi), std::max(lo, hi)) / kDeg;
+
+  // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
+  // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)).
+  target_speed_ = preview.planned_speed_mps;
+  const double roll_room = std::fabs(kappa > 0 ? std::min(lo, hi) : std::max(lo, hi));
+  if (std::fabs(kappa) > 1e-9)
+    target_speed_ = std::min(target_speed_, std::sqrt(g_ * std::tan(roll_room) / std::fabs(kappa)));
   const double error = target_speed_ - v;
-  c.throttle = std::clamp(p_.speed_gain * error, 0.0, 1.0);
-  const double over = -error - p_.brake_margin_mps;
-  c.brake_front = c.brake_rear = std::clamp(0.3 * over, 0.0, 1.0);
+  double throttle = std::clamp(p_.speed_gain * error, 0.0, 1.0);
+  // Pacing: above the fatigue budget the effort falls to what does not tire.
+  if (effort.sustainable_throttle < 1.0) {
+    const double over =
+        p_.fatigue_band > 0
+            ? std::clamp((effort.fatigue - p_.fatigue_budget) / p_.fatigue_band, 0.0, 1.0)
+            : (effort.fatigue > p_.fatigue_budget ? 1.0 : 0.0);
+    throttle = std::min(throttle, 1.0 - over * (1.0 - effort.sustainable_throttle));
+  }
+  c.throttle = throttle;
+  const double excess = -error - p_.brake_margin_mps;
+  const double lean_danger = mu > 0 ? std::fabs(std::tan(s.roll_rad - ground_roll)) / mu : 0.0;
+  const double brake_room = std::sqrt(std::max(0.0, 1.0 - lean_danger * lean_danger));
+  c.brake_front = c.brake_rear = std::clamp(p_.brake_gain * excess, 0.0, 1.0) * brake_room;
+  c.gear = 0;  // automatic shifting
   return c;
 }
 

@@ -113,13 +113,8 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
   }
   if (auto ap = r.table("autopilot")) {
     s.autopilot = true;
-    AutopilotParams& a = s.autopilot_params;
-    a.speed_mps = ap->number("speed_mps", io::between(0.5, 100));
-    a.lookahead_s = ap->number_or("lookahead_s", a.lookahead_s, io::between(0.05, 10));
-    a.lookahead_min_m = ap->number_or("lookahead_min_m", a.lookahead_min_m, io::between(0.5, 100));
-    a.max_lean_deg = ap->number_or("max_lean_deg", a.max_lean_deg, io::between(1, 60));
-    a.lateral_accel_g = ap->number_or("lateral_accel_g", a.lateral_accel_g, io::between(0.05, 2));
-    ap->finish();
+    s.autopilot_params = load_autopilot_params(ap->raw(), file);
+    for (const auto& [k, v] : ap->raw()) ap->accept(std::string(k.str()));
   }
   if (auto falls = r.table("falls")) {
     const std::string reset = falls->string_or("reset", "start");

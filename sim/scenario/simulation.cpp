@@ -71,16 +71,20 @@ void Simulation::step() {
     ++next_input_;
   }
   if (autopilot_ && !live_) {
+    // A gear the scenario chose holds; otherwise the autopilot's (automatic shifting).
     const double gear = controls_.gear;
-    controls_ = autopilot_->control(body_->state());
-    controls_.gear = gear;
+    controls_ = autopilot_->control(body_->state(), body_->effort());
+    if (gear != 0) controls_.gear = gear;
   }
   body_->before_step(controls_, dt());
   world_->step(dt());
   ++step_;
   body_->after_step(dt());
 
-  for (const std::string& e : body_->take_events()) record_event(e);
+  for (const std::string& e : body_->take_events()) {
+    record_event(e);
+    if (e == "reset" && autopilot_) autopilot_->relocate();
+  }
   const BodyState s = body_->state();
   const long long airborne_steps = std::llround(std::ceil(kAirborneAfterS * scenario_.step_hz));
   steps_without_contact_ = s.ground_contact ? 0 : steps_without_contact_ + 1;
@@ -113,6 +117,7 @@ void Simulation::set_live_controls(const Controls& controls) {
 void Simulation::reset_to_checkpoint() {
   body_->reset_to_checkpoint();
   for (const std::string& e : body_->take_events()) record_event(e);
+  if (autopilot_) autopilot_->relocate();
 }
 
 std::vector<std::string> Simulation::columns() const {
@@ -122,6 +127,8 @@ std::vector<std::string> Simulation::columns() const {
   body_->telemetry_columns(numeric, text);
   // Lap timing (0 until there is a value).
   numeric.insert(numeric.end(), {"laps", "lap_time_s", "last_lap_s", "best_lap_s", "split_s"});
+  // The autopilot's plan against what the body does (0 without one).
+  numeric.insert(numeric.end(), {"target_speed_mps", "line_offset_m"});
   numeric.insert(numeric.end(), text.begin(), text.end());
   numeric.push_back("event");
   return numeric;
@@ -148,6 +155,8 @@ TelemetryRow Simulation::row() {
   r.values.insert(r.values.end(),
                   {double(lap.laps), time_s() - lap.lap_start_s, or_zero(lap.last_lap_s),
                    or_zero(lap.best_lap_s), or_zero(lap.last_split_s)});
+  r.values.insert(r.values.end(), {autopilot_ ? autopilot_->target_speed_mps() : 0.0,
+                                   autopilot_ ? autopilot_->line_offset_m() : 0.0});
   for (; events_reported_ < events_.size(); ++events_reported_) {
     if (!r.events.empty()) r.events += ';';
     r.events += events_[events_reported_].type;

@@ -414,8 +414,13 @@ void SingleTrackBody::pre_step(double dt) {
   const double ground_pitch = std::atan2(
       hm.height(front_ground.x(), front_ground.y()) - hm.height(rear_ground.x(), rear_ground.y()),
       std::max(run, 1e-6));
-  const double pitch_target =
-      ground_pitch - controls_.rider_lean * params_.stabiliser.rider_lean_pitch_deg * kDeg;
+  // In the air the ground under the bike is no guide (a table's lip, the gap of a double): the
+  // bike is held along its flight path instead, as a rider flies a jump, so that it leaves the
+  // ramp without a kick and meets a landing slope that matches its descent.
+  const bool airborne = !state_.front.contact && !state_.rear.contact;
+  const double path_pitch = std::atan2(double(v.z()), std::max(horizontal_speed, 1e-6));
+  const double pitch_target = (airborne ? path_pitch : ground_pitch) -
+                              controls_.rider_lean * params_.stabiliser.rider_lean_pitch_deg * kDeg;
   // With both wheels on the ground the ground sets the pitch, and any torque here would only
   // shift load between the wheels (and move the wheelie and pitch-over limits): the pitch axis
   // works once a wheel is off the ground -- in a wheelie, a stoppie, in the air.
@@ -435,6 +440,12 @@ void SingleTrackBody::pre_step(double dt) {
       pose.pitch_rad < -params_.crash.pitch_over_deg * kDeg) {
     state_.over_the_bars = true;
     pending_events_.push_back("over_the_bars");
+    start_fall();
+  }
+  // Off the edge of the terrain there is nothing to ride on: a fall, and the reset after it.
+  const btVector3 origin = body_point(0, 0, 0);
+  if (!crash_.falling && !world_.track().heightmap.contains(origin.x(), origin.y())) {
+    pending_events_.push_back("left_terrain");
     start_fall();
   }
   // Checkpoints passed, for resets.
@@ -770,6 +781,11 @@ bool SingleTrackBody::set_tunable(const std::string& key, double value) {
   return false;
 }
 
+RiderEffort SingleTrackBody::effort() const {
+  if (!pedalling_) return {};
+  return {pedalling_->fatigue(), params_.pedalling->easy_fraction};
+}
+
 void SingleTrackBody::reset_to_checkpoint() {
   // Asked for, not a fall: to the checkpoint whatever the scenario's reset rule says.
   const bool rule = start_.reset_to_checkpoint;
@@ -798,6 +814,8 @@ BodyState SingleTrackBody::state() const {
     s.roll_rad = std::atan2(-double(up.dot(left_h)), double(up.dot(vertical)));
   }
   s.ground_contact = state_.front.contact || state_.rear.contact;
+  s.ground_roll_rad = state_.bank_rad;
+  s.mu = state_.mu;
   return s;
 }
 

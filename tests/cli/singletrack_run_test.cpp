@@ -31,7 +31,7 @@ TEST(SingletrackRun, WritesTelemetryAndSummary) {
   const std::string csv = test::read_file(dir / "t.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "t,x,y,z,vx,vy,vz,speed_mps,heading_deg,roll_deg,pitch_deg,laps,lap_time_s,last_lap_s,"
-            "best_lap_s,split_s,event");
+            "best_lap_s,split_s,target_speed_mps,line_offset_m,event");
   // 3 s at 100 Hz: rows at t = 0, 0.01, ..., 3.0.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 301);
   const auto j = nlohmann::json::parse(test::read_file(dir / "s.json"));

@@ -1,6 +1,11 @@
-// The autopilot rides the velodrome's measurement line lap after lap on the bicycle without a
-// crash, at over 40 km/h on average (the autopilot issue's figure).
+// The autopilot (sim/control/): laps and open tracks without a crash, the speed plan, fatigue
+// pacing, finding the line again after a reset, and its bad input.
+#include "singletrack/autopilot.hpp"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "singletrack/error.hpp"
 #include "singletrack/simulation.hpp"
@@ -9,32 +14,131 @@
 namespace singletrack {
 namespace {
 
-TEST(Autopilot, LapsTheVelodromeOnTheBicycleWithoutACrashAbove40KmH) {
+std::string ride(const std::string& track, const std::string& vehicle, double duration_s,
+                 const std::string& autopilot) {
+  return "track = \"" + track + "\"\nvehicle = \"" + vehicle +
+         "\"\nduration_s = " + std::to_string(duration_s) + "\noutput_hz = 10\n[autopilot]\n" +
+         autopilot;
+}
+
+int count(const RunSummary& s, const std::string& type) {
+  return int(std::count_if(s.events.begin(), s.events.end(),
+                           [&](const Event& e) { return e.type == type; }));
+}
+
+// A flying lap on fresh legs, the pacing letting fatigue reach 0.3: over 40 km/h (the issue's
+// figure), no fall.
+TEST(Autopilot, FlyingLapOfTheVelodromeOnTheBicycleAbove40KmH) {
   const test::Run r = test::run_text(
-      "track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = 80.0\noutput_hz = 10\n"
-      "[start]\nspeed_mps = 8.0\n[autopilot]\nspeed_mps = 13.0\nlateral_accel_g = 0.65\n");
-  int laps = 0;
-  for (const Event& e : r.summary.events) {
-    EXPECT_NE(e.type, "fall_start") << "at t = " << e.t;
-    laps += e.type == "lap";
-  }
-  EXPECT_GE(laps, 2);
-  ASSERT_FALSE(r.summary.lap_times_s.empty());
+      ride("velodrome", "bicycle", 80.0, "speed_mps = 14.0\nfatigue_budget = 0.3\n") +
+      "[start]\nspeed_mps = 8.0\n");
+  EXPECT_EQ(count(r.summary, "fall_start"), 0);
+  ASSERT_GE(r.summary.lap_times_s.size(), 2u);
   const double best = r.summary.best_lap_s;
   std::printf("measured: velodrome laps %zu, best %.2f s = %.1f km/h\n",
               r.summary.lap_times_s.size(), best, r.summary.lap_length_m / best * 3.6);
   EXPECT_GT(r.summary.lap_length_m / best * 3.6, 40.0);
+  // It keeps to the measurement line.
+  for (double offset : r.telemetry.column("line_offset_m")) EXPECT_LT(std::fabs(offset), 2.5);
 }
 
-TEST(Autopilot, NeedsACenterline) {
-  EXPECT_THROW(Simulation(parse_scenario_text("track = \"flat\"\nvehicle = \"bicycle\"\nduration_s "
-                                              "= 1.0\n[autopilot]\nspeed_mps = 5.0\n",
-                                              "t")),
+// Default pacing: fatigue held near its budget (seed 001 sec. 2.7: above easy_fraction of the
+// available power the rider tires); with no budget the same ride tires far more.
+TEST(Autopilot, PacesTheRidersFatigue) {
+  const auto peak_fatigue = [](const std::string& extra) {
+    const test::Run r =
+        test::run_text(ride("velodrome", "bicycle", 120.0, "speed_mps = 14.0\n" + extra));
+    const auto f = r.telemetry.column("fatigue");
+    return *std::max_element(f.begin(), f.end());
+  };
+  const double paced = peak_fatigue(""), unpaced = peak_fatigue("fatigue_budget = 1.0\n");
+  std::printf("measured: peak fatigue paced %.3f, unpaced %.3f\n", paced, unpaced);
+  EXPECT_LT(paced, 0.05 + 0.05 + 0.02);  // content/autopilot.toml: budget + band
+  EXPECT_GT(unpaced, 0.5);
+}
+
+// An open track end to end: the mountain road on the bicycle climbs to the finish, no fall,
+// and stops there (the plan ends at rest).
+TEST(Autopilot, RidesTheMountainRoadToTheFinishOnTheBicycle) {
+  const test::Run r = test::run_text(ride("mountain_road", "bicycle", 320.0, "speed_mps = 12.0\n"));
+  EXPECT_EQ(count(r.summary, "fall_start"), 0);
+  ASSERT_EQ(count(r.summary, "finish"), 1);
+  EXPECT_LT(r.telemetry.column("speed_mps").back(), 1.0);
+}
+
+TEST(Autopilot, RidesTheMountainRoadToTheFinishOnTheMotocrossBike) {
+  const test::Run r =
+      test::run_text(ride("mountain_road", "motocross", 240.0, "speed_mps = 8.0\n"));
+  EXPECT_EQ(count(r.summary, "fall_start"), 0);
+  EXPECT_EQ(count(r.summary, "finish"), 1);
+}
+
+// The speed plan: no faster than the cruising speed, slower in the velodrome's bends than on
+// its straights, and the lean it asks stays within the grip it allows.
+TEST(Autopilot, PlansSlowerForTighterCornersAndBrakesToAStopAtAnOpenEnd) {
+  const Simulation sim(
+      parse_scenario_text(ride("mountain_road", "bicycle", 1.0, "speed_mps = 15.0\n"), "t"));
+  AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 15.0}}, "t");
+  const RidingLine line(sim.track(), p, 9.81);
+  double straight = 0, tightest = 1e9, kappa_max = 0;
+  for (const auto& pt : line.points()) {
+    EXPECT_LE(pt.planned_speed_mps, 15.0 + 1e-9);
+    if (std::fabs(pt.curvature) < 1e-4) straight = std::max(straight, pt.planned_speed_mps);
+    if (std::fabs(pt.curvature) > kappa_max)
+      kappa_max = std::fabs(pt.curvature), tightest = pt.planned_speed_mps;
+  }
+  EXPECT_DOUBLE_EQ(straight, 15.0);
+  // The tightest bend at no more than the grip_use share of flat-ground grip (small banking).
+  EXPECT_LT(tightest, std::sqrt(p.grip_use * 0.85 * 9.81 / kappa_max) * 1.2);
+  EXPECT_LT(tightest, 12.0);
+  EXPECT_EQ(line.points().back().planned_speed_mps, 0.0);
+  // Braking in time: between neighbours the plan never falls faster than the planned braking.
+  const auto& pts = line.points();
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double ds = pts[i + 1].s_m - pts[i].s_m;
+    const double v0 = pts[i].planned_speed_mps, v1 = pts[i + 1].planned_speed_mps;
+    EXPECT_LE(v0 * v0 - v1 * v1, 2.0 * p.brake_decel_g * 9.81 * ds + 1e-6) << "at " << i;
+  }
+}
+
+// After a reset the bike is somewhere else: the autopilot finds the line there and goes on.
+TEST(Autopilot, FindsTheLineAgainAfterAReset) {
+  Simulation sim(
+      parse_scenario_text(ride("velodrome", "bicycle", 60.0, "speed_mps = 12.0\n"), "t"));
+  while (sim.time_s() < 25.0) sim.step();
+  ASSERT_FALSE(sim.track().checkpoints.empty());
+  sim.reset_to_checkpoint();
+  const auto cols = sim.columns();
+  const std::size_t offset_col =
+      std::size_t(std::find(cols.begin(), cols.end(), "line_offset_m") - cols.begin());
+  double worst = 0;
+  while (!sim.done()) {
+    sim.step();
+    if (sim.time_s() > 35.0) worst = std::max(worst, std::fabs(sim.row().values.at(offset_col)));
+  }
+  for (const Event& e : sim.events()) EXPECT_NE(e.type, "fall_start") << "at " << e.t;
+  EXPECT_LT(worst, 2.5);
+  EXPECT_GT(sim.summary().distance_m, 300.0);
+}
+
+TEST(Autopilot, NeedsACenterlineAndValidSettings) {
+  EXPECT_THROW(
+      Simulation(parse_scenario_text(ride("flat", "bicycle", 1.0, "speed_mps = 5.0\n"), "t")),
+      InputError);
+  EXPECT_THROW(parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = -5.0\n"), "t"),
                InputError);
-  EXPECT_THROW(parse_scenario_text("track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = "
-                                   "1.0\n[autopilot]\nspeed_mps = -5.0\n",
-                                   "t"),
-               InputError);
+  EXPECT_THROW(parse_scenario_text(ride("velodrome", "bicycle", 1.0, ""), "t"), InputError);
+  try {
+    parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 5.0\ngrip_use = 2.0\n"),
+                        "s.toml");
+    FAIL() << "grip_use 2 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "s.toml");
+    EXPECT_EQ(e.key(), "autopilot.grip_use");
+  }
+  EXPECT_THROW(
+      parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 5.0\nno_such = 1\n"), "t"),
+      InputError);
 }
 
 }  // namespace

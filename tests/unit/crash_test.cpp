@@ -2,6 +2,7 @@
 // and ledges, the safe speed range on a banking, falls and resets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -199,6 +200,28 @@ TEST(Falls, AFallResetsTheBikeUprightAtTheStartAfterThreeSeconds) {
     if (t[i] > reset->t && t[i] < reset->t + 0.3) {
       EXPECT_LT(std::fabs(roll[i]), 2.0);
     }
+}
+
+// Riding off the edge of the terrain: nothing to ride on beyond it, so a fall, and the reset
+// brings the bike back (it does not fall forever).
+TEST(Falls, LeavingTheTerrainIsAFallAndAReset) {
+  for (const char* vehicle : {"bicycle", "motocross"}) {
+    const test::Run r =
+        test::run_text(std::string("track = \"flat:size_m=40\"\nvehicle = \"") + vehicle +
+                       "\"\nduration_s = 8.0\n[start]\nx = 14.0\ny = 0.0\n"
+                       "heading_deg = 0.0\nspeed_mps = 6.0\n");
+    std::vector<std::string> types;
+    for (const Event& e : r.summary.events) types.push_back(e.type);
+    // The front wheel going over the edge first pitches the bike over (over the bars); beyond
+    // the edge in any case the fall is called (left_terrain).
+    const auto at = std::find(types.begin(), types.end(), "fall_start");
+    ASSERT_NE(at, types.end()) << vehicle;
+    ASSERT_NE(at, types.begin());
+    EXPECT_TRUE(*(at - 1) == "left_terrain" || *(at - 1) == "over_the_bars") << *(at - 1);
+    EXPECT_NE(std::find(at, types.end(), "reset"), types.end()) << vehicle;
+    const auto z = r.telemetry.column("z");
+    EXPECT_GT(*std::min_element(z.begin(), z.end()), -50.0) << vehicle;
+  }
 }
 
 TEST(Falls, CanResetAtTheLastCheckpointPassed) {

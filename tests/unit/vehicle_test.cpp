@@ -427,10 +427,12 @@ TEST(Jump, RiderLeanPitchesTheBikeInTheAir) {
                      std::to_string(lean) + "\n"));
     return run.telemetry.column("pitch_deg").back();
   };
-  const double back = pitch_mid_flight(-1.0), forward = pitch_mid_flight(1.0);
+  // In the air the bike is held along its flight path; the rider's lean pitches it off that.
+  const double back = pitch_mid_flight(-1.0), neutral = pitch_mid_flight(0.0),
+               forward = pitch_mid_flight(1.0);
   EXPECT_GT(back - forward, 15.0) << "back " << back << " forward " << forward;
-  EXPECT_GT(back, 5.0);      // nose up leaning back
-  EXPECT_LT(forward, -5.0);  // nose down leaning forward
+  EXPECT_GT(back, neutral + 5.0);     // nose up leaning back
+  EXPECT_LT(forward, neutral - 5.0);  // nose down leaning forward
 }
 
 // --- Why the stabiliser exists (seed 000 sec. 3.3)

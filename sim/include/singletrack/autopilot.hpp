@@ -1,9 +1,16 @@
-// The autopilot: a rider controller that follows a track's centerline (pure pursuit on the
-// path ahead: the lean for the curvature it asks, phi = atan(v^2 kappa / g), seed 001 sec. 2.3)
-// at a cruising speed the curvature and grip allow, by throttle and brakes; gears shift
-// automatically. Selected in a scenario by an [autopilot] table.
+// The autopilot: a rider controller that follows a track's centerline. It asks for the lean of
+// the curvature it wants, phi = atan(v^2 kappa / g) (seed 001 sec. 2.3): the path's own a little
+// ahead plus corrections back onto the line; throttle and brakes keep a speed plan that the
+// line's curvature, banking and surface friction allow (the safe speeds of seed 001 sec. 2.4.1),
+// braking in time for what comes; a pedalling rider is paced so that fatigue stays in budget
+// (sec. 2.7); gears shift automatically. Selected in a scenario by an [autopilot] table; its
+// tunables and their defaults are content/autopilot.toml.
 #pragma once
 
+#include <toml++/toml.h>
+
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "singletrack/body.hpp"
@@ -12,31 +19,80 @@
 namespace singletrack {
 
 struct AutopilotParams {
-  double speed_mps = 10;         // cruising speed where the track allows it
-  double lookahead_s = 0.9;      // pure pursuit looks this far ahead in time ...
-  double lookahead_min_m = 4;    // ... but at least this far, m
-  double max_lean_deg = 40;      // never asks for more lean, deg
-  double lateral_accel_g = 0.5;  // corner speed limit: v^2 kappa at most this many g
-  double speed_gain = 0.5;       // throttle per m/s of speed shortfall
-  double brake_margin_mps = 1;   // brakes once this much over the target speed
+  double speed_mps = 0;  // cruising speed where the track allows it
+  double preview_s = 0;  // the path's curvature is read this far ahead, s
+  double settle_time_s = 0;
+  double settle_min_m = 0;  // line keeping settles over max(settle_min_m, v settle_time_s)
+  double damping = 0;       // zeta of line keeping
+  double relocate_m = 0;    // farther than this from the line: find the place anew
+  double max_lean_deg = 0;
+  double grip_use = 0;       // share of the surface's friction the plan's corners use
+  double lean_grip_use = 0;  // share the lean may use
+  double bank_probe_m = 0;
+  double min_speed_margin = 0;
+  double brake_decel_g = 0;
+  double speed_gain = 0;
+  double brake_gain = 0;
+  double brake_margin_mps = 0;
+  double fatigue_budget = 0;
+  double fatigue_band = 0;
+};
+
+// content/autopilot.toml with a scenario's [autopilot] table over it; errors name `file` for
+// keys that came from the overrides. Throws InputError.
+AutopilotParams load_autopilot_params(const toml::table& overrides, const std::string& file);
+
+// The line the autopilot rides, with what it needs along it: the track's centerline, the
+// curvature, the ground's cross slope and grip, and the speed plan. Constant once built.
+class RidingLine {
+ public:
+  RidingLine(const Track& track, const AutopilotParams& params, double gravity_mps2);
+
+  struct Point {
+    Vec3d at;                    // m
+    double s_m = 0;              // distance along the line from its first point
+    double heading_rad = 0;      // direction of travel, counter-clockwise from +x
+    double curvature = 0;        // 1/m, + = turning left
+    double ground_roll_rad = 0;  // the ground's cross slope as a roll (+ = its normal leans right)
+    double mu = 0;               // the least friction across the riding width
+    double planned_speed_mps = 0;
+  };
+  const std::vector<Point>& points() const { return points_; }
+  bool closed() const { return closed_; }
+  double length_m() const { return length_m_; }
+  // Index of the point `steps` on from i (wrapping on a loop, stopping at the end otherwise).
+  std::size_t next(std::size_t i, std::size_t steps = 1) const;
+  std::size_t previous(std::size_t i) const;
+  // The point at distance `ahead_m` along the line from point i (the nearest point at or
+  // beyond it).
+  std::size_t ahead(std::size_t i, double ahead_m) const;
+
+ private:
+  std::vector<Point> points_;
+  bool closed_ = false;
+  double length_m_ = 0;
 };
 
 class Autopilot {
  public:
   Autopilot(const Track& track, AutopilotParams params, double gravity_mps2);
-  // The controls for this instant from the body's state.
-  Controls control(const BodyState& state);
+  // The controls for this instant from the body's state and the rider's effort.
+  Controls control(const BodyState& state, const RiderEffort& effort = {});
+  // After the body was put somewhere else (a reset): find the place on the line anew.
+  void relocate() { located_ = false; }
   double target_speed_mps() const { return target_speed_; }
+  double line_offset_m() const { return line_offset_; }  // + = left of the line
+  const RidingLine& line() const { return line_; }
 
  private:
-  std::size_t advance(const Vec3d& p);  // the nearest centerline point, searched forwards
-  const std::vector<Vec3d>& line_;
-  bool closed_;
+  std::size_t locate(const Vec3d& p);  // the nearest line point, searched forwards
+  RidingLine line_;
   AutopilotParams p_;
   double g_;
   std::size_t index_ = 0;
   bool located_ = false;
   double target_speed_ = 0;
+  double line_offset_ = 0;
 };
 
 }  // namespace singletrack

@@ -41,6 +41,10 @@ struct BodyState {
   double roll_rad = 0.0;     // lean from the world vertical, + = right (seen from behind)
   double pitch_rad = 0.0;    // + = nose up
   bool ground_contact = false;
+  // What a rider feels of the ground under the wheels (0 where a body does not measure it):
+  // its cross slope as a roll (+ = its normal leans right) and the tyre friction there.
+  double ground_roll_rad = 0.0;
+  double mu = 0.0;
 };
 
 // Where a rigid part of a body is, for drawing: position and unit quaternion (world frame).
@@ -78,6 +82,13 @@ struct BodyPose {
   std::vector<ProbePose> probes;  // the last step's height probes
 };
 
+// How tired a rider is and the effort that tires no further (the pedalling rider, seed 001
+// sec. 2.7); an engine never tires: fatigue 0, every throttle sustainable.
+struct RiderEffort {
+  double fatigue = 0.0;               // F, 0..1
+  double sustainable_throttle = 1.0;  // the share of the available power that does not tire
+};
+
 // A parameter a player may tune live (play's tuning panel): its vehicle-file key (dotted, with
 // [i] for an array element), value, sane range and unit.
 struct Tunable {
@@ -109,6 +120,7 @@ class Body {
   virtual std::vector<std::string> take_events() { return {}; }
   // The pose for drawing.
   virtual BodyPose pose() const = 0;
+  virtual RiderEffort effort() const { return {}; }
   // Puts the body back at the last checkpoint passed (or the start), at rest, upright.
   virtual void reset_to_checkpoint() {}
   // The parameters play's tuning panel offers, and setting one (false: not a tunable key or

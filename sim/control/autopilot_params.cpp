@@ -1,0 +1,60 @@
+// The autopilot's tunables: content/autopilot.toml, a scenario's [autopilot] table over it.
+#include "io/overrides.hpp"
+#include "io/toml_reader.hpp"
+#include "singletrack/autopilot.hpp"
+#include "singletrack/content_paths.hpp"
+#include "singletrack/error.hpp"
+
+namespace singletrack {
+
+namespace {
+
+AutopilotParams read_autopilot_params(const toml::table& doc, const std::string& file) {
+  io::TableReader r(doc, file);
+  AutopilotParams p;
+  p.preview_s = r.number("preview_s", io::between(0.0, 5.0));
+  p.settle_time_s = r.number("settle_time_s", io::between(0.05, 10.0));
+  p.settle_min_m = r.number("settle_min_m", io::between(0.5, 100.0));
+  p.damping = r.number("damping", io::between(0.1, 5.0));
+  p.relocate_m = r.number("relocate_m", io::between(1.0, 1000.0));
+  p.max_lean_deg = r.number("max_lean_deg", io::between(1.0, 60.0));
+  p.grip_use = r.number("grip_use", {0.0, 1.0, true});
+  p.lean_grip_use = r.number("lean_grip_use", {0.0, 1.0, true});
+  p.bank_probe_m = r.number("bank_probe_m", io::between(0.05, 10.0));
+  p.min_speed_margin = r.number("min_speed_margin", io::between(1.0, 3.0));
+  p.brake_decel_g = r.number("brake_decel_g", {0.0, 2.0, true});
+  p.speed_gain = r.number("speed_gain", io::positive());
+  p.brake_gain = r.number("brake_gain", io::positive());
+  p.brake_margin_mps = r.number("brake_margin_mps", io::between(0.0, 20.0));
+  p.fatigue_budget = r.number("fatigue_budget", io::between(0.0, 1.0));
+  p.fatigue_band = r.number("fatigue_band", {0.0, 1.0, true});
+  r.finish();
+  return p;
+}
+
+}  // namespace
+
+AutopilotParams load_autopilot_params(const toml::table& overrides, const std::string& file) {
+  // The cruising speed is the scenario's own: the content file holds no default for it.
+  io::TableReader scenario(overrides, file, "autopilot");
+  const double speed_mps = scenario.number("speed_mps", io::between(0.5, 100.0));
+  toml::table rest = overrides;
+  rest.erase("speed_mps");
+
+  const auto path = find_content("autopilot.toml");
+  if (!path) throw InputError("autopilot.toml", "file", "not found on the content search path");
+  toml::table doc = io::parse_toml_file(*path);
+  io::apply_dotted_overrides(doc, rest, file, "autopilot");
+  AutopilotParams p;
+  try {
+    p = read_autopilot_params(doc, path->string());
+  } catch (const InputError& err) {
+    // A bad value that came from the scenario is reported against the scenario.
+    if (rest.contains(err.key())) throw InputError(file, "autopilot." + err.key(), err.reason());
+    throw;
+  }
+  p.speed_mps = speed_mps;
+  return p;
+}
+
+}  // namespace singletrack

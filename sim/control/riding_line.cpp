@@ -1,0 +1,132 @@
+// The autopilot's riding line: the track's centerline with its curvature, the ground's cross
+// slope and grip along it, and the speed plan those allow.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "probe/crash_rules.hpp"
+#include "singletrack/autopilot.hpp"
+#include "singletrack/surfaces.hpp"
+
+namespace singletrack {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Curvature is measured over this much line either side of a point (m): centerline points lie
+// up to 2 m apart, and a heading change over one short segment is noise, not a corner.
+constexpr double kCurvatureSpanM = 3.0;
+}  // namespace
+
+std::size_t RidingLine::next(std::size_t i, std::size_t steps) const {
+  const std::size_t n = points_.size();
+  return closed_ ? (i + steps) % n : std::min(i + steps, n - 1);
+}
+
+std::size_t RidingLine::previous(std::size_t i) const {
+  const std::size_t n = points_.size();
+  return closed_ ? (i + n - 1) % n : (i == 0 ? 0 : i - 1);
+}
+
+std::size_t RidingLine::ahead(std::size_t i, double ahead_m) const {
+  double travelled = 0;
+  while (travelled < ahead_m) {
+    const std::size_t j = next(i);
+    if (j == i) break;
+    const Vec3d &a = points_[i].at, &b = points_[j].at;
+    travelled += std::hypot(b.x - a.x, b.y - a.y);
+    i = j;
+  }
+  return i;
+}
+
+RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
+    : closed_(track.centerline_closed) {
+  const std::vector<Vec3d>& line = track.centerline;
+  const std::size_t n = line.size();
+  points_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    points_[i].at = line[i];
+    if (i > 0)
+      points_[i].s_m =
+          points_[i - 1].s_m + std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+  }
+  if (n < 2) return;
+  length_m_ = points_.back().s_m;
+  if (closed_) length_m_ += std::hypot(line[0].x - line[n - 1].x, line[0].y - line[n - 1].y);
+
+  // The line walked back and forth from i until kCurvatureSpanM.
+  const auto back = [&](std::size_t i) {
+    double d = 0;
+    while (d < kCurvatureSpanM) {
+      const std::size_t j = previous(i);
+      if (j == i) break;
+      d += std::hypot(line[i].x - line[j].x, line[i].y - line[j].y);
+      i = j;
+    }
+    return i;
+  };
+  const Heightmap& hm = track.heightmap;
+  const SurfaceTable& surfaces = SurfaceTable::standard();
+  for (std::size_t i = 0; i < n; ++i) {
+    Point& pt = points_[i];
+    const std::size_t a = back(i), b = ahead(i, kCurvatureSpanM);
+    const Vec3d &pa = line[a], &pi = line[i], &pb = line[b];
+    const double h_in = std::atan2(pi.y - pa.y, pi.x - pa.x);
+    const double h_out = std::atan2(pb.y - pi.y, pb.x - pi.x);
+    const double arc = std::hypot(pi.x - pa.x, pi.y - pa.y) + std::hypot(pb.x - pi.x, pb.y - pi.y);
+    pt.heading_rad = std::atan2(pb.y - pa.y, pb.x - pa.x);
+    // The heading turns between the two chords' middles, half the arc apart (the very ends of
+    // an open line have one chord: straight).
+    pt.curvature = (a == i || b == i) ? 0.0
+                                      : 2.0 * std::remainder(h_out - h_in, 2 * std::numbers::pi) /
+                                            std::max(arc, 1e-6);
+    // The ground across the line: its cross slope as a roll, the same reading as the bike's
+    // banking probes (left higher -> the ground's normal leans right, + roll).
+    const double lx = -std::sin(pt.heading_rad), ly = std::cos(pt.heading_rad);
+    const double b_m = p.bank_probe_m;
+    const double z_left = hm.height(pi.x + lx * b_m, pi.y + ly * b_m);
+    const double z_right = hm.height(pi.x - lx * b_m, pi.y - ly * b_m);
+    pt.ground_roll_rad = std::atan2(z_left - z_right, 2.0 * b_m);
+    pt.mu = std::min({surfaces.by_id(hm.surface_at(pi.x, pi.y)).mu,
+                      surfaces.by_id(hm.surface_at(pi.x + lx * b_m, pi.y + ly * b_m)).mu,
+                      surfaces.by_id(hm.surface_at(pi.x - lx * b_m, pi.y - ly * b_m)).mu});
+  }
+
+  // The speed each point allows on its own: the cruising speed, the lean limit
+  // (v^2 kappa <= g tan(max lean)) and the grip limit of the banked turn (seed 001 sec. 2.4.1's
+  // v_max with grip_use of the friction); on a bank steeper than the friction holds, at least
+  // the slowest safe speed with a margin.
+  const double tan_max_lean = std::tan(p.max_lean_deg * kDeg);
+  for (Point& pt : points_) {
+    double v = p.speed_mps;
+    const double k = std::fabs(pt.curvature);
+    if (k > 1e-9) {
+      const double r = 1.0 / k;
+      const double bank_for_turn = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
+      v = std::min(v, std::sqrt(g * tan_max_lean * r));
+      v = std::min(v, safe_speeds(bank_for_turn, r, p.grip_use * pt.mu, g).v_max_mps);
+      const double v_min = safe_speeds(bank_for_turn, r, pt.mu, g).v_min_mps;
+      if (std::isfinite(v_min)) v = std::max(v, std::min(p.speed_mps, p.min_speed_margin * v_min));
+    }
+    pt.planned_speed_mps = v;
+  }
+  // An open line ends at rest.
+  if (!closed_) points_.back().planned_speed_mps = 0.0;
+  // Braking in time: walking back from each point, v^2 <= v_next^2 + 2 a ds, the deceleration
+  // what the plan allows and the surface holds. Twice round a loop carries a corner over the
+  // start.
+  const std::size_t passes = closed_ ? 2 * n : n - 1;
+  std::size_t j = n - 1;
+  for (std::size_t k = 0; k < passes; ++k) {
+    const std::size_t i = previous(j);
+    const double ds = std::hypot(line[j].x - line[i].x, line[j].y - line[i].y);
+    const double decel = std::min(p.brake_decel_g, p.grip_use * points_[i].mu) * g;
+    const double reach =
+        std::sqrt(points_[j].planned_speed_mps * points_[j].planned_speed_mps + 2.0 * decel * ds);
+    points_[i].planned_speed_mps = std::min(points_[i].planned_speed_mps, reach);
+    j = i;
+  }
+}
+
+}  // namespace singletrack
