@@ -3,6 +3,8 @@ add_library(singletrack_sim STATIC
   control/autopilot.cpp
   control/autopilot_params.cpp
   control/riding_line.cpp
+  replay/replay.cpp
+  batch/batch.cpp
   io/content_paths.cpp
   io/overrides.cpp
   io/paths.cpp
@@ -42,10 +44,12 @@ add_library(singletrack_sim STATIC
   scenario/telemetry.cpp
 )
 add_library(singletrack::sim ALIAS singletrack_sim)
+find_package(Threads REQUIRED)
 target_include_directories(singletrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singletrack_sim PUBLIC PkgConfig::BULLET PkgConfig::TOMLPP
-                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json embree assimp::assimp)
+                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json embree assimp::assimp
+                                              Threads::Threads)
 target_compile_definitions(singletrack_sim PRIVATE
   SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
   SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}"

@@ -22,6 +22,8 @@ endfunction()
 
 singletrack_test(unit_tests
   unit/autopilot_test.cpp
+  unit/batch_test.cpp
+  unit/replay_test.cpp
   unit/crash_test.cpp
   unit/play_api_test.cpp
   unit/drivetrain_test.cpp

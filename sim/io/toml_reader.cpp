@@ -33,21 +33,25 @@ toml::table parse_with_errors(std::string_view text, const std::string& name) {
 }
 }  // namespace
 
-toml::table parse_toml_file(const std::filesystem::path& file) {
+std::string read_text_file(const std::filesystem::path& file, std::uintmax_t max_bytes) {
   const std::string name = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError(name, "file", "not found or not a regular file");
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) throw InputError(name, "file", "cannot read size: " + ec.message());
-  if (size > limits::kMaxTextFileBytes)
-    throw InputError(name, "file",
-                     "larger than " + std::to_string(limits::kMaxTextFileBytes) + " bytes");
+  if (size > max_bytes)
+    throw InputError(name, "file", "larger than " + std::to_string(max_bytes) + " bytes");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name, "file", "cannot open");
   std::ostringstream buf;
   buf << in.rdbuf();
-  return parse_with_errors(buf.str(), name);
+  if (!in && !in.eof()) throw InputError(name, "file", "read failed");
+  return buf.str();
+}
+
+toml::table parse_toml_file(const std::filesystem::path& file) {
+  return parse_with_errors(read_text_file(file), file.string());
 }
 
 toml::table parse_toml_text(const std::string& text, const std::string& name) {

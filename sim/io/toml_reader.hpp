@@ -11,8 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "singletrack/limits.hpp"
+
 namespace singletrack::io {
 
+// Reads a whole text file of at most max_bytes. Throws InputError(file, "file", why).
+std::string read_text_file(const std::filesystem::path& file,
+                           std::uintmax_t max_bytes = limits::kMaxTextFileBytes);
 // Reads and parses a TOML file (size-limited). Throws InputError(file, "line L, column C", why).
 toml::table parse_toml_file(const std::filesystem::path& file);
 // Parses TOML text that came from somewhere other than a file (name is used in errors).

@@ -161,14 +161,16 @@ Scenario parse_with_sets(toml::table doc, const std::string& file, const fs::pat
 }  // namespace
 
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& assignments) {
-  toml::table doc = io::parse_toml_file(file);
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  return parse_with_sets(std::move(doc), file.string(), dir, assignments);
+  return parse_scenario_text(io::read_text_file(file), file.string(), dir, assignments);
 }
 
 Scenario parse_scenario_text(const std::string& text, const std::string& name, const fs::path& dir,
                              const std::vector<std::string>& assignments) {
-  return parse_with_sets(io::parse_toml_text(text, name), name, dir, assignments);
+  Scenario s = parse_with_sets(io::parse_toml_text(text, name), name, dir, assignments);
+  s.text = text;
+  s.assignments = assignments;
+  return s;
 }
 
 }  // namespace singletrack

@@ -4,7 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include <btBulletDynamicsCommon.h>
+
 #include "singletrack/error.hpp"
+#include "singletrack/replay.hpp"
 
 namespace singletrack {
 
@@ -70,11 +73,15 @@ void Simulation::step() {
     apply_input(scenario_.inputs[next_input_], controls_);
     ++next_input_;
   }
-  if (autopilot_ && !live_) {
-    // A gear the scenario chose holds; otherwise the autopilot's (automatic shifting).
-    const double gear = controls_.gear;
-    controls_ = autopilot_->control(body_->state(), body_->effort());
-    if (gear != 0) controls_.gear = gear;
+  if (autopilot_) {
+    // Driven live (play, a replay) the autopilot still reads the line, for its telemetry
+    // columns, but the controls given are the ones that act.
+    Controls asked = autopilot_->control(body_->state(), body_->effort());
+    if (!live_) {
+      // A gear the scenario chose holds; otherwise the autopilot's (automatic shifting).
+      if (controls_.gear != 0) asked.gear = controls_.gear;
+      controls_ = asked;
+    }
   }
   body_->before_step(controls_, dt());
   world_->step(dt());
@@ -118,6 +125,34 @@ void Simulation::reset_to_checkpoint() {
   body_->reset_to_checkpoint();
   for (const std::string& e : body_->take_events()) record_event(e);
   if (autopilot_) autopilot_->relocate();
+}
+
+std::uint64_t Simulation::state_hash() const {
+  // FNV-1a over the bytes of everything that carries the run on: every rigid body's pose and
+  // velocities in the Bullet world, and the body's own state as its telemetry shows it
+  // (filters, fatigue, engine, crash timers), with the step count.
+  std::uint64_t h = 14695981039346656037ull;
+  const auto mix = [&h](const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  mix(&step_, sizeof step_);
+  const btCollisionObjectArray& objects = world_->dynamics().getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    const btRigidBody* rb = btRigidBody::upcast(objects[i]);
+    if (!rb) continue;
+    const btTransform& tf = rb->getWorldTransform();
+    for (int r = 0; r < 3; ++r) mix(&tf.getBasis()[r], sizeof(btScalar) * 3);
+    mix(&tf.getOrigin(), sizeof(btScalar) * 3);
+    mix(&rb->getLinearVelocity(), sizeof(btScalar) * 3);
+    mix(&rb->getAngularVelocity(), sizeof(btScalar) * 3);
+  }
+  std::vector<double> values;
+  std::vector<std::string> texts;
+  body_->telemetry_values(values, texts);
+  mix(values.data(), values.size() * sizeof(double));
+  for (const std::string& t : texts) mix(t.data(), t.size());
+  return h;
 }
 
 std::vector<std::string> Simulation::columns() const {
@@ -189,9 +224,10 @@ RunSummary Simulation::summary() const {
   return out;
 }
 
-RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink) {
+RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink, ReplayRecorder* recorder) {
   const auto wall_start = std::chrono::steady_clock::now();
   Simulation sim(scenario);
+  if (recorder) recorder->begin(sim);
   if (sink) {
     sink->begin(sim.columns());
     sink->row(sim.row());
@@ -199,6 +235,7 @@ RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink) {
   long long next_row = 1;
   while (!sim.done()) {
     sim.step();
+    if (recorder) recorder->after_step(sim);
     // Row k is due at the first step at or after k / output_hz (integer arithmetic, no drift).
     if (sim.step_index() * scenario.output_hz >= next_row * scenario.step_hz) {
       if (sink) sink->row(sim.row());

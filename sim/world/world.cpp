@@ -3,6 +3,8 @@
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
+#include <mutex>
+
 #include "singletrack/surfaces.hpp"
 #include "world/internal_edges.hpp"
 
@@ -54,7 +56,10 @@ void world_pre_tick(btDynamicsWorld* dynamics, btScalar dt) {
 
 World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
     : track_(std::move(track)), settings_(settings) {
-  gContactAddedCallback = &on_ground_contact;
+  // Bullet's contact callback is one global for every world: set once, so that worlds built
+  // on several threads at once (batch runs) do not race on it.
+  static std::once_flag callback_set;
+  std::call_once(callback_set, [] { gContactAddedCallback = &on_ground_contact; });
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();

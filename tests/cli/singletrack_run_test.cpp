@@ -136,3 +136,95 @@ TEST(SingletrackRun, DefaultScenarioRuns) {
 
 }  // namespace
 }  // namespace singletrack
+
+namespace singletrack {
+namespace {
+
+const char* kLapScenario =
+    "track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = 5.0\noutput_hz = 20\n"
+    "[autopilot]\nspeed_mps = 11.0\n";
+
+TEST(SingletrackRunReplay, RecordThenReplayGivesTheSameTelemetry) {
+  test::TempDir dir;
+  test::write_file(dir / "lap.toml", kLapScenario);
+  const auto rec =
+      test::run_process({kRunner, (dir / "lap.toml").string(), "--record",
+                         (dir / "lap.replay").string(), "--out", (dir / "rec.csv").string(), "-q"});
+  ASSERT_EQ(rec.exit_code, 0) << rec.err;
+  const auto rep = test::run_process({kRunner, "--replay", (dir / "lap.replay").string(), "--out",
+                                      (dir / "rep.csv").string(), "-q"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  EXPECT_NE(rep.err.find("5 state hashes checked, 0 differ"), std::string::npos) << rep.err;
+  EXPECT_EQ(test::read_file(dir / "rec.csv"), test::read_file(dir / "rep.csv"));
+}
+
+TEST(SingletrackRunReplay, AMismatchedHeaderIsRefusedAndForceFlagsIt) {
+  test::TempDir dir;
+  test::write_file(dir / "lap.toml", kLapScenario);
+  ASSERT_EQ(test::run_process({kRunner, (dir / "lap.toml").string(), "--record",
+                               (dir / "lap.replay").string(), "-q"})
+                .exit_code,
+            0);
+  std::string text = test::read_file(dir / "lap.replay");
+  text.replace(text.find("physics_version ") + 16, 0, "old-");
+  test::write_file(dir / "old.replay", text);
+  const auto refused =
+      test::run_process({kRunner, "--replay", (dir / "old.replay").string(), "-q"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("physics version"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  const auto forced =
+      test::run_process({kRunner, "--replay", (dir / "old.replay").string(), "--force", "-q"});
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(forced.err.find("warning:"), std::string::npos);
+  EXPECT_NE(forced.err.find("(forced)"), std::string::npos);
+  // Not a replay at all: exit 2 naming the file and the line.
+  test::write_file(dir / "junk.replay", "hello\n");
+  const auto junk = test::run_process({kRunner, "--replay", (dir / "junk.replay").string()});
+  EXPECT_EQ(junk.exit_code, 2);
+  EXPECT_NE(junk.err.find("junk.replay: line 1"), std::string::npos) << junk.err;
+}
+
+TEST(SingletrackRunBatch, JobsWriteEachRunsFilesAsOneAtATimeDoes) {
+  test::TempDir dir;
+  test::write_file(dir / "a.toml", kScenario);
+  test::write_file(dir / "b.toml", kLapScenario);
+  const auto two = test::run_process({kRunner, "--jobs", "2", "--out-dir", (dir / "two").string(),
+                                      (dir / "a.toml").string(), (dir / "b.toml").string(), "-q"});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  for (const char* name : {"a", "b"}) {
+    const auto one = test::run_process({kRunner, (dir / (std::string(name) + ".toml")).string(),
+                                        "--out", (dir / "one.csv").string(), "-q"});
+    ASSERT_EQ(one.exit_code, 0);
+    EXPECT_EQ(test::read_file(dir / "two" / (std::string(name) + ".csv")),
+              test::read_file(dir / "one.csv"))
+        << name;
+    EXPECT_TRUE(std::filesystem::exists(dir / "two" / (std::string(name) + ".json")));
+  }
+  // A bad one among them: the others still run, the exit says bad input, naming it.
+  test::write_file(dir / "c.toml", "track = \"flat\"\n");
+  const auto mixed = test::run_process({kRunner, "--jobs", "2", "--out-dir", (dir / "m").string(),
+                                        (dir / "a.toml").string(), (dir / "c.toml").string()});
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_NE(mixed.err.find("c.toml"), std::string::npos) << mixed.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "m" / "a.csv"));
+}
+
+TEST(SingletrackRunBatch, SweepWritesOneResultsRowPerGridPoint) {
+  test::TempDir dir;
+  test::write_file(dir / "s.toml", kScenario);
+  const auto r = test::run_process({kRunner, (dir / "s.toml").string(), "--sweep",
+                                    "start.speed_mps=0:2:3", "--sweep", "duration_s=1:2:2",
+                                    "--jobs", "2", "--results", (dir / "r.csv").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string table = test::read_file(dir / "r.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 1 + 6);
+  EXPECT_EQ(table.rfind("run,start.speed_mps,duration_s,exit_code,", 0), 0u);
+  EXPECT_NE(table.find("\ns_5,2,2,0,2,480,"), std::string::npos) << table;
+  const auto bad = test::run_process({kRunner, (dir / "s.toml").string(), "--sweep", "x=1:2"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--sweep"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace singletrack

@@ -1,58 +1,206 @@
-// singletrack-run: runs a scenario headless and writes its telemetry and summary.
+// singletrack-run: runs scenarios headless and writes their telemetry and summaries.
 //
-//   singletrack-run SCENARIO.toml [--out telemetry.csv] [--summary summary.json] [--set
-//   KEY=VALUE]...
+//   singletrack-run SCENARIO.toml [--out telemetry.csv] [--summary summary.json]
+//                   [--set KEY=VALUE]... [--record run.replay]
+//   singletrack-run --replay run.replay [--force] [--out telemetry.csv] [--summary s.json]
+//   singletrack-run --jobs N --out-dir DIR A.toml B.toml ...       (DIR/A.csv, DIR/A.json, ...)
+//   singletrack-run SCENARIO.toml --sweep KEY=a:b:n [--sweep ...] [--jobs N]
+//                   [--results results.csv] [--out-dir DIR]
 //
 // Exit status: 0 success, 2 bad input ("error: FILE: KEY: reason" on stderr), 1 internal failure.
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 
+#include "singletrack/batch.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/program.hpp"
+#include "singletrack/replay.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
 
 namespace {
 
+namespace fs = std::filesystem;
+using namespace singletrack;
+
+struct Options {
+  std::vector<std::string> scenarios;
+  std::string out_path, summary_path, record_path, replay_path, out_dir, results_path;
+  std::vector<std::string> sets, sweeps;
+  int jobs = 1;
+  bool quiet = false, force = false;
+};
+
+void write_json(const std::string& path, const std::string& json) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << json;
+  if (!out) throw InputError(path, "--summary", "cannot write");
+}
+
+int run_one(const Options& o) {
+  const Scenario scenario = load_scenario(o.scenarios.front(), o.sets);
+  std::ofstream csv;
+  std::unique_ptr<CsvTelemetry> sink;
+  if (!o.out_path.empty()) {
+    csv.open(o.out_path, std::ios::binary | std::ios::trunc);
+    if (!csv) throw InputError(o.out_path, "--out", "cannot open for writing");
+    sink = std::make_unique<CsvTelemetry>(csv);
+  }
+  ReplayRecorder recorder;
+  const RunSummary summary =
+      run_scenario(scenario, sink.get(), o.record_path.empty() ? nullptr : &recorder);
+  if (sink) {
+    csv.flush();
+    if (!csv) throw InputError(o.out_path, "--out", "write failed");
+  }
+  if (!o.record_path.empty()) save_replay(recorder.replay(), o.record_path);
+  const std::string json = summary_json(summary);
+  if (!o.summary_path.empty()) write_json(o.summary_path, json);
+  if (!o.quiet) std::cout << json;
+  return 0;
+}
+
+int run_replay_file(const Options& o) {
+  const Replay replay = load_replay(o.replay_path);
+  std::ofstream csv;
+  std::unique_ptr<CsvTelemetry> sink;
+  if (!o.out_path.empty()) {
+    csv.open(o.out_path, std::ios::binary | std::ios::trunc);
+    if (!csv) throw InputError(o.out_path, "--out", "cannot open for writing");
+    sink = std::make_unique<CsvTelemetry>(csv);
+  }
+  const ReplayOutcome r = run_replay(replay, o.replay_path, sink.get(), o.force);
+  if (sink) {
+    csv.flush();
+    if (!csv) throw InputError(o.out_path, "--out", "write failed");
+  }
+  for (const std::string& m : r.mismatches)
+    std::cerr << "warning: " << o.replay_path << ": forced past a mismatch: " << m << "\n";
+  const std::string json = summary_json(r.summary);
+  if (!o.summary_path.empty()) write_json(o.summary_path, json);
+  if (!o.quiet) std::cout << json;
+  std::cerr << o.replay_path << ": " << r.hashes_checked << " state hashes checked, "
+            << r.hashes_differing << " differ" << (r.mismatches.empty() ? "" : " (forced)") << "\n";
+  if (r.hashes_differing > 0 && r.mismatches.empty()) {
+    std::cerr << "error: " << o.replay_path << ": the run diverged from its recording at step "
+              << r.first_divergence_step
+              << " (t = " << double(r.first_divergence_step) / replay.header.step_hz << " s)\n";
+    return 1;
+  }
+  return 0;
+}
+
+int report(const std::vector<BatchResult>& results, const std::vector<std::string>& names) {
+  int code = 0;
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (results[i].exit_code != 0) {
+      std::cerr << "error: " << names[i] << ": " << results[i].error << "\n";
+      code = std::max(code, results[i].exit_code);
+    }
+  return code;
+}
+
+int run_many(const Options& o) {
+  if (o.out_dir.empty())
+    throw InputError("--out-dir", "--out-dir", "several scenarios need --out-dir");
+  fs::create_directories(o.out_dir);
+  std::vector<BatchJob> jobs;
+  std::vector<std::string> names;
+  for (const std::string& s : o.scenarios) {
+    const std::string stem = fs::path(s).stem().string();
+    if (std::find(names.begin(), names.end(), stem) != names.end())
+      throw InputError(s, "scenario",
+                       "two scenarios named '" + stem + "' would write the same files");
+    names.push_back(stem);
+    jobs.push_back(
+        {s, o.sets, fs::path(o.out_dir) / (stem + ".csv"), fs::path(o.out_dir) / (stem + ".json")});
+  }
+  const auto results = run_batch(jobs, o.jobs);
+  if (!o.quiet)
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i].exit_code == 0) std::cout << names[i] << ": ok\n";
+  return report(results, names);
+}
+
+int run_sweep(const Options& o) {
+  if (o.scenarios.size() != 1)
+    throw InputError("--sweep", "scenario", "a sweep takes one scenario");
+  std::vector<SweepAxis> axes;
+  for (const std::string& s : o.sweeps) axes.push_back(parse_sweep(s));
+  const auto grid = sweep_grid(axes);
+  const fs::path scenario = o.scenarios.front();
+  if (!o.out_dir.empty()) fs::create_directories(o.out_dir);
+  std::vector<BatchJob> jobs;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    std::vector<std::string> sets = o.sets;
+    for (const std::string& a : sweep_assignments(axes, grid[i])) sets.push_back(a);
+    const std::string name = scenario.stem().string() + "_" + std::to_string(i);
+    names.push_back(name);
+    BatchJob job{scenario, sets, {}, {}};
+    if (!o.out_dir.empty()) {
+      job.csv = fs::path(o.out_dir) / (name + ".csv");
+      job.json = fs::path(o.out_dir) / (name + ".json");
+    }
+    jobs.push_back(std::move(job));
+  }
+  const auto results = run_batch(jobs, o.jobs);
+  const std::string table = !o.results_path.empty() ? o.results_path
+                            : !o.out_dir.empty()    ? (fs::path(o.out_dir) / "results.csv").string()
+                                                    : "";
+  if (table.empty()) {
+    write_results_table(std::cout, axes, grid, names, results);
+  } else {
+    std::ofstream out(table, std::ios::binary | std::ios::trunc);
+    write_results_table(out, axes, grid, names, results);
+    if (!out) throw InputError(table, "--results", "cannot write");
+    if (!o.quiet) std::cout << table << ": " << results.size() << " runs\n";
+  }
+  return report(results, names);
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"Singletrack headless scenario runner"};
-  std::string scenario_path, out_path, summary_path;
-  std::vector<std::string> sets;
-  bool quiet = false;
-  app.add_option("scenario", scenario_path, "scenario file (TOML)")->required();
-  app.add_option("--out", out_path, "telemetry CSV to write");
-  app.add_option("--summary", summary_path, "summary JSON to write");
-  app.add_option("--set", sets, "override a scenario key: KEY=VALUE (repeatable)");
-  app.add_flag("-q,--quiet", quiet, "do not print the summary");
+  Options o;
+  app.add_option("scenario", o.scenarios, "scenario files (TOML)");
+  app.add_option("--out", o.out_path, "telemetry CSV to write (one scenario)");
+  app.add_option("--summary", o.summary_path, "summary JSON to write (one scenario)");
+  app.add_option("--set", o.sets, "override a scenario key: KEY=VALUE (repeatable)");
+  app.add_option("--record", o.record_path, "record the run's replay to this file");
+  app.add_option("--replay", o.replay_path, "re-simulate a replay file");
+  app.add_flag("--force", o.force, "replay even if the header does not match the content");
+  app.add_option("--jobs", o.jobs, "scenarios run at once (threads)")->check(CLI::Range(1, 1024));
+  app.add_option("--out-dir", o.out_dir, "folder for each run's CSV and JSON (several scenarios)");
+  app.add_option("--sweep", o.sweeps, "parameter grid axis KEY=FROM:TO:COUNT (repeatable)");
+  app.add_option("--results", o.results_path, "the sweep's results table (CSV)");
+  app.add_flag("-q,--quiet", o.quiet, "do not print the summary");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-
-  const singletrack::Scenario scenario = singletrack::load_scenario(scenario_path, sets);
-  std::ofstream csv;
-  std::unique_ptr<singletrack::CsvTelemetry> sink;
-  if (!out_path.empty()) {
-    csv.open(out_path, std::ios::binary | std::ios::trunc);
-    if (!csv) throw singletrack::InputError(out_path, "--out", "cannot open for writing");
-    sink = std::make_unique<singletrack::CsvTelemetry>(csv);
+  const bool single_out = !o.out_path.empty() || !o.summary_path.empty();
+  if (!o.replay_path.empty()) {
+    if (!o.scenarios.empty() || !o.sweeps.empty() || !o.record_path.empty())
+      throw InputError("--replay", "--replay", "takes no scenario, --sweep or --record");
+    return run_replay_file(o);
   }
-  const singletrack::RunSummary summary = singletrack::run_scenario(scenario, sink.get());
-  if (sink) {
-    csv.flush();
-    if (!csv) throw singletrack::InputError(out_path, "--out", "write failed");
+  if (o.scenarios.empty()) throw InputError("singletrack-run", "scenario", "no scenario given");
+  if (!o.sweeps.empty()) {
+    if (single_out || !o.record_path.empty())
+      throw InputError("--sweep", "--sweep", "writes a results table: use --results/--out-dir");
+    return run_sweep(o);
   }
-  const std::string json = singletrack::summary_json(summary);
-  if (!summary_path.empty()) {
-    std::ofstream out(summary_path, std::ios::binary | std::ios::trunc);
-    out << json;
-    if (!out) throw singletrack::InputError(summary_path, "--summary", "cannot write");
+  if (o.scenarios.size() > 1 || !o.out_dir.empty()) {
+    if (single_out || !o.record_path.empty())
+      throw InputError(
+          "--out-dir", "--out-dir",
+          "several scenarios write DIR/NAME.csv and .json: no --out/--summary/--record");
+    return run_many(o);
   }
-  if (!quiet) std::cout << json;
-  return 0;
+  return run_one(o);
 }
 
 }  // namespace

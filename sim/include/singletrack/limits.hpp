@@ -37,5 +37,13 @@ inline constexpr std::size_t kMaxObstacles = 100000;
 inline constexpr std::size_t kMaxCenterlinePoints = 1000000;
 // Centerline points may be at most this far apart (m): laps and the autopilot follow them.
 inline constexpr double kMaxCenterlineSpacingM = 2.0;
+// Replay files: a day at 240 Hz with new controls every step is some 2 GB; a replay file
+// beyond this is not one (bytes).
+inline constexpr std::uintmax_t kMaxReplayFileBytes = std::uintmax_t{1} << 30;
+// Sweeps: values along one axis, and runs in a whole grid.
+inline constexpr int kMaxSweepValues = 10000;
+inline constexpr std::size_t kMaxSweepRuns = 1000000;
+// Files of a track folder hashed for a replay's header, at most.
+inline constexpr std::size_t kMaxHashedFiles = 10000;
 
 }  // namespace singletrack::limits

@@ -24,8 +24,10 @@ struct InputEntry {
 struct Scenario {
   std::string file;           // where it was read from (errors, summary)
   std::filesystem::path dir;  // relative track/vehicle paths resolve here first
-  std::string track;          // content name, path or procedural spec
-  std::string vehicle;        // content name or path
+  std::string text;           // the TOML it was read from, and the --set assignments over it
+  std::vector<std::string> assignments;  // (a replay carries both)
+  std::string track;                     // content name, path or procedural spec
+  std::string vehicle;                   // content name or path
   double duration_s = 0.0;
   int step_hz = 240;
   int output_hz = 100;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -69,6 +70,10 @@ class Simulation {
   const std::vector<Event>& events() const { return events_; }
   const LapTimer& laps() const { return laps_; }
 
+  // A hash of the full state (every rigid body, the body's own state): equal states, equal
+  // hashes; replays compare it each simulated second.
+  std::uint64_t state_hash() const;
+
   std::vector<std::string> columns() const;
   TelemetryRow row();  // the current state; takes the events since the previous row
   RunSummary summary() const;
@@ -101,8 +106,12 @@ class Simulation {
   Vec3d last_position_;
 };
 
-// Runs a scenario to its end, writing rows at output_hz (the first at t = 0) into `sink`.
-RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink);
+class ReplayRecorder;
+
+// Runs a scenario to its end, writing rows at output_hz (the first at t = 0) into `sink` and,
+// given a recorder, recording the run's replay.
+RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink,
+                        ReplayRecorder* recorder = nullptr);
 
 // The summary as JSON text.
 std::string summary_json(const RunSummary& summary);

@@ -1,0 +1,173 @@
+#include "singletrack/batch.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <ostream>
+#include <thread>
+
+#include "singletrack/error.hpp"
+#include "singletrack/limits.hpp"
+
+namespace singletrack {
+
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+BatchResult run_job(const BatchJob& job) {
+  BatchResult out;
+  try {
+    const Scenario scenario = load_scenario(job.scenario, job.assignments);
+    std::ofstream csv;
+    std::unique_ptr<CsvTelemetry> sink;
+    if (!job.csv.empty()) {
+      csv.open(job.csv, std::ios::binary | std::ios::trunc);
+      if (!csv) throw InputError(job.csv.string(), "--out-dir", "cannot open for writing");
+      sink = std::make_unique<CsvTelemetry>(csv);
+    }
+    out.summary = run_scenario(scenario, sink.get());
+    if (sink) {
+      csv.flush();
+      if (!csv) throw InputError(job.csv.string(), "--out-dir", "write failed");
+    }
+    if (!job.json.empty()) {
+      std::ofstream json(job.json, std::ios::binary | std::ios::trunc);
+      json << summary_json(out.summary);
+      if (!json) throw InputError(job.json.string(), "--out-dir", "cannot write");
+    }
+  } catch (const InputError& e) {
+    out.exit_code = 2;
+    out.error = e.what();
+  } catch (const std::exception& e) {
+    out.exit_code = 1;
+    out.error = e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<BatchResult> run_batch(const std::vector<BatchJob>& jobs, int threads) {
+  std::vector<BatchResult> results(jobs.size());
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) results[i] = run_job(jobs[i]);
+  };
+  const int n = std::max(1, std::min<int>(threads, int(jobs.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return results;
+}
+
+double SweepAxis::value(int i) const {
+  if (count == 1) return from;
+  // Both ends exact: a + (b - a) i / (n - 1) reaches b only up to rounding.
+  if (i == count - 1) return to;
+  return from + (to - from) * double(i) / double(count - 1);
+}
+
+SweepAxis parse_sweep(const std::string& spec) {
+  const auto fail = [&](const std::string& why) -> SweepAxis {
+    throw InputError("--sweep", spec, why + " (expected KEY=FROM:TO:COUNT)");
+  };
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0) return fail("no KEY=");
+  SweepAxis a;
+  a.key = spec.substr(0, eq);
+  const std::string range = spec.substr(eq + 1);
+  const auto c1 = range.find(':'), c2 = c1 == std::string::npos ? c1 : range.find(':', c1 + 1);
+  if (c2 == std::string::npos || range.find(':', c2 + 1) != std::string::npos)
+    return fail("the range needs two ':'");
+  const auto read = [&](const std::string& s, double& v) {
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
+  };
+  double count = 0;
+  if (!read(range.substr(0, c1), a.from) || !read(range.substr(c1 + 1, c2 - c1 - 1), a.to))
+    return fail("FROM and TO must be finite numbers");
+  if (!read(range.substr(c2 + 1), count) || count != std::floor(count) || count < 1 ||
+      count > double(limits::kMaxSweepValues))
+    return fail("COUNT must be a whole number from 1 to " +
+                std::to_string(limits::kMaxSweepValues));
+  a.count = int(count);
+  return a;
+}
+
+std::vector<std::vector<double>> sweep_grid(const std::vector<SweepAxis>& axes) {
+  std::size_t total = 1;
+  for (const SweepAxis& a : axes) {
+    total *= std::size_t(a.count);
+    if (total > limits::kMaxSweepRuns)
+      throw InputError("--sweep", a.key,
+                       "the grid exceeds " + std::to_string(limits::kMaxSweepRuns) + " runs");
+  }
+  std::vector<std::vector<double>> grid;
+  grid.reserve(total);
+  for (std::size_t k = 0; k < total; ++k) {
+    std::vector<double> point(axes.size());
+    std::size_t rest = k;
+    for (std::size_t j = axes.size(); j-- > 0;) {
+      point[j] = axes[j].value(int(rest % std::size_t(axes[j].count)));
+      rest /= std::size_t(axes[j].count);
+    }
+    grid.push_back(std::move(point));
+  }
+  return grid;
+}
+
+std::vector<std::string> sweep_assignments(const std::vector<SweepAxis>& axes,
+                                           const std::vector<double>& point) {
+  std::vector<std::string> out;
+  for (std::size_t j = 0; j < axes.size(); ++j) out.push_back(axes[j].key + "=" + number(point[j]));
+  return out;
+}
+
+void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,
+                         const std::vector<std::vector<double>>& points,
+                         const std::vector<std::string>& names,
+                         const std::vector<BatchResult>& results) {
+  out << "run";
+  for (const SweepAxis& a : axes) out << ',' << a.key;
+  out << ",exit_code,duration_s,steps,distance_m,max_speed_mps,final_x,final_y,final_z,"
+         "final_speed_mps,laps,best_lap_s,lap_length_m,falls,finish_s,error\n";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const BatchResult& r = results[i];
+    const RunSummary& s = r.summary;
+    out << names[i];
+    for (std::size_t j = 0; j < axes.size(); ++j)
+      out << ',' << (i < points.size() ? number(points[i][j]) : "");
+    out << ',' << r.exit_code;
+    if (r.exit_code != 0) {
+      out << ",,,,,,,,,,,,,,";
+      std::string msg = r.error;
+      for (char& ch : msg)
+        if (ch == '"' || ch == '\n' || ch == ',') ch = ch == '"' ? '\'' : ' ';
+      out << '"' << msg << "\"\n";
+      continue;
+    }
+    int falls = 0;
+    double finish = 0;
+    for (const Event& e : s.events) {
+      falls += e.type == "fall_start";
+      if (e.type == "finish") finish = e.time_s;
+    }
+    const Vec3d& p = s.final_state.position;
+    const Vec3d& v = s.final_state.velocity;
+    out << ',' << number(s.duration_s) << ',' << s.steps << ',' << number(s.distance_m) << ','
+        << number(s.max_speed_mps) << ',' << number(p.x) << ',' << number(p.y) << ',' << number(p.z)
+        << ',' << number(std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z)) << ','
+        << s.lap_times_s.size() << ',' << (std::isnan(s.best_lap_s) ? "" : number(s.best_lap_s))
+        << ',' << number(s.lap_length_m) << ',' << falls << ','
+        << (finish > 0 ? number(finish) : "") << ",\n";
+  }
+}
+
+}  // namespace singletrack

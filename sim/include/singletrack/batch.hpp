@@ -1,0 +1,52 @@
+// Batch runs and parameter sweeps: many scenarios, each in its own freshly built world, on a
+// pool of threads; the results do not depend on the thread count or the order of completion.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "singletrack/simulation.hpp"
+
+namespace singletrack {
+
+struct BatchJob {
+  std::filesystem::path scenario;
+  std::vector<std::string> assignments;  // --set KEY=VALUE over it
+  std::filesystem::path csv;             // telemetry to write ("" for none)
+  std::filesystem::path json;            // summary to write ("" for none)
+};
+
+struct BatchResult {
+  int exit_code = 0;  // 0 ran, 2 bad input, 1 internal failure (run_program's convention)
+  std::string error;  // the message, when not 0
+  RunSummary summary;
+};
+
+// Runs every job, `threads` at a time; results in the jobs' order.
+std::vector<BatchResult> run_batch(const std::vector<BatchJob>& jobs, int threads);
+
+// One axis of a sweep, "KEY=a:b:n": n values from a to b, evenly spaced, both ends included.
+struct SweepAxis {
+  std::string key;
+  double from = 0, to = 0;
+  int count = 1;
+  double value(int i) const;
+};
+SweepAxis parse_sweep(const std::string& spec);  // throws InputError("--sweep", spec, why)
+// Every combination of the axes' values (the first axis varying slowest).
+std::vector<std::vector<double>> sweep_grid(const std::vector<SweepAxis>& axes);
+// "KEY=VALUE" for one grid point.
+std::vector<std::string> sweep_assignments(const std::vector<SweepAxis>& axes,
+                                           const std::vector<double>& point);
+
+// The results table: one row per run, the swept values then the summary figures
+// (docs/SCENARIOS.md lists the columns). Numbers in shortest round-trip form.
+void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,
+                         const std::vector<std::vector<double>>& points,
+                         const std::vector<std::string>& names,
+                         const std::vector<BatchResult>& results);
+
+}  // namespace singletrack
