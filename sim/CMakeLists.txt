@@ -42,6 +42,8 @@ add_library(singletrack_sim STATIC
   scenario/scenario.cpp
   scenario/simulation.cpp
   scenario/telemetry.cpp
+  scenario/telemetry_csv.cpp
+  scenario/expectations.cpp
 )
 add_library(singletrack::sim ALIAS singletrack_sim)
 find_package(Threads REQUIRED)

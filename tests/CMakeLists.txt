@@ -11,6 +11,7 @@ function(singletrack_test name)
   target_link_libraries(${name} PRIVATE singletrack_test_support nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     SINGLETRACK_RUN_PATH="$<TARGET_FILE:singletrack-run>"
+    PLOT_TELEMETRY_PATH="$<TARGET_FILE:plot_telemetry>"
     MAKE_HILLS_PATH="$<TARGET_FILE:make_hills>"
     HEIGHTMAP_BAKE_PATH="$<TARGET_FILE:heightmap_bake>"
     MAKE_TRACK_PATH="$<TARGET_FILE:make_track>"
@@ -23,6 +24,7 @@ endfunction()
 singletrack_test(unit_tests
   unit/autopilot_test.cpp
   unit/batch_test.cpp
+  unit/expectations_test.cpp
   unit/replay_test.cpp
   unit/crash_test.cpp
   unit/play_api_test.cpp
@@ -60,7 +62,7 @@ singletrack_test(cli_tests
   cli/make_hills_test.cpp
   cli/make_track_test.cpp
   cli/singletrack_run_test.cpp)
-add_dependencies(cli_tests singletrack-run make_hills heightmap_bake make_track)
+add_dependencies(cli_tests singletrack-run plot_telemetry make_hills heightmap_bake make_track)
 
 # Benchmarks: built with the tests, run by hand (docs/PERFORMANCE.md), never a ctest.
 if(SINGLETRACK_BUILD_BENCHMARKS)
@@ -71,3 +73,4 @@ if(SINGLETRACK_BUILD_BENCHMARKS)
   target_link_libraries(bake_bench PRIVATE singletrack_bake singletrack_tools)
   singletrack_warnings(bake_bench)
 endif()
+add_subdirectory(regression)

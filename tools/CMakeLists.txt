@@ -52,3 +52,9 @@ singletrack_warnings(track_preview)
 add_executable(make_models make_models/main.cpp)
 target_link_libraries(make_models PRIVATE singletrack_tools PkgConfig::CLI11)
 singletrack_warnings(make_models)
+
+# plot_telemetry: telemetry CSVs to PNG plots through gnuplot (the regression suite's failures).
+add_executable(plot_telemetry plot_telemetry/main.cpp)
+target_link_libraries(plot_telemetry PRIVATE singletrack::sim PkgConfig::CLI11)
+singletrack_warnings(plot_telemetry)
+add_dependencies(singletrack-run plot_telemetry)

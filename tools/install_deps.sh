@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format
   xvfb xauth libgl1-mesa-dri mesa-utils  # headless rendering tests
+  gnuplot-nox            # tools/plot_telemetry
 )
 
 missing=()

@@ -9,15 +9,14 @@
 
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
+#include "singletrack/number_format.hpp"
 
 namespace singletrack {
 
 namespace {
 
 std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+  return io::format_double(v);
 }
 
 BatchResult run_job(const BatchJob& job) {

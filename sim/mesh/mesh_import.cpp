@@ -9,7 +9,7 @@
 #include <cmath>
 #include <system_error>
 
-#include "io/number_format.hpp"
+#include "singletrack/number_format.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
 

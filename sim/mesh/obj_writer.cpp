@@ -1,7 +1,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "io/number_format.hpp"
+#include "singletrack/number_format.hpp"
 #include "singletrack/mesh_export.hpp"
 
 namespace singletrack {

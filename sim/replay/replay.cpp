@@ -51,7 +51,8 @@ void hash_file(Fnv& f, const fs::path& file) {
   }
 }
 
-// Shortest round-trip text of a double: read back, it is the same bits.
+// Shortest round-trip text of a double: read back, it is the same bits -- the sign of a zero
+// included (io::format_double prints -0 as 0, and atan2 tells them apart).
 std::string number(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);

@@ -132,6 +132,11 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
     for (const auto& [k, v] : params->raw()) params->accept(std::string(k.str()));
   }
 
+  // A regression case's expectations (sim/scenario/expectations.cpp reads them for --check);
+  // a plain run passes them by.
+  if (auto expect = r.table("expect")) {
+    for (const auto& [k, v] : expect->raw()) expect->accept(std::string(k.str()));
+  }
   const auto inputs = r.array_of_tables("input");
   if (inputs.size() > limits::kMaxInputEntries) r.fail("input", "too many entries");
   double last_t = -1.0;

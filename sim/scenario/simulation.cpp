@@ -1,10 +1,10 @@
 #include "singletrack/simulation.hpp"
 
+#include <btBulletDynamicsCommon.h>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
-
-#include <btBulletDynamicsCommon.h>
 
 #include "singletrack/error.hpp"
 #include "singletrack/replay.hpp"

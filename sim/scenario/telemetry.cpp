@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "io/number_format.hpp"
+#include "singletrack/number_format.hpp"
 
 namespace singletrack {
 

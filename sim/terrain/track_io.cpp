@@ -6,7 +6,7 @@
 #include <numbers>
 #include <set>
 
-#include "io/number_format.hpp"
+#include "singletrack/number_format.hpp"
 #include "io/paths.hpp"
 #include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/number_format.hpp"
+#include "singletrack/number_format.hpp"
 #include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/vehicle.hpp"

@@ -228,3 +228,97 @@ TEST(SingletrackRunBatch, SweepWritesOneResultsRowPerGridPoint) {
 
 }  // namespace
 }  // namespace singletrack
+
+namespace singletrack {
+namespace {
+
+const std::string kPlotter = PLOT_TELEMETRY_PATH;
+
+bool is_png(const std::filesystem::path& p) {
+  const std::string bytes = test::read_file(p);
+  return bytes.size() > 1000 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+TEST(SingletrackRunCheck, PassesFailsWithADiffAndPlotsTheFailure) {
+  test::TempDir dir;
+  test::write_file(dir / "c.toml", std::string(kScenario) +
+                                       "[expect.summary]\nfinal_speed_mps = [2.5, 2.8]\n"
+                                       "[expect.golden]\nfile = \"g.csv\"\ntolerance = 1e-9\n");
+  // No golden yet: the check says so; --update-golden writes it and then it passes.
+  const auto missing = test::run_process({kRunner, "--check", (dir / "c.toml").string()});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.out.find("golden"), std::string::npos) << missing.out;
+  const auto update =
+      test::run_process({kRunner, "--check", (dir / "c.toml").string(), "--update-golden"});
+  ASSERT_EQ(update.exit_code, 0) << update.out << update.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "g.csv"));
+  const auto pass = test::run_process({kRunner, "--check", (dir / "c.toml").string()});
+  EXPECT_EQ(pass.exit_code, 0) << pass.out;
+  EXPECT_NE(pass.out.find("PASS"), std::string::npos);
+  // A change of the scenario moves the trace: exit 1, the moved columns named, plots made.
+  const auto moved =
+      test::run_process({kRunner, "--check", (dir / "c.toml").string(), "--set",
+                         "start.speed_mps=1.5", "--plot-dir", (dir / "plots").string()});
+  EXPECT_EQ(moved.exit_code, 1);
+  EXPECT_NE(moved.out.find("FAIL golden g.csv: column speed_mps moved from t = "),
+            std::string::npos)
+      << moved.out;
+  EXPECT_NE(moved.out.find("FAIL summary.final_speed_mps"), std::string::npos);
+  EXPECT_TRUE(is_png(dir / "plots" / "c" / "speed.png")) << moved.out;
+  // A bad case file is bad input, not a failed check.
+  test::write_file(dir / "bad.toml", std::string(kScenario) + "[expect.summary]\nnope = [0, 1]\n");
+  const auto bad = test::run_process({kRunner, "--check", (dir / "bad.toml").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("expect.summary.nope"), std::string::npos) << bad.err;
+}
+
+TEST(SingletrackRunCheck, DiffSaysWhichColumnsMoved) {
+  test::TempDir dir;
+  test::write_file(dir / "s.toml", kScenario);
+  for (const char* speed : {"1.0", "1.2"})
+    ASSERT_EQ(test::run_process({kRunner, (dir / "s.toml").string(), "--set",
+                                 std::string("start.speed_mps=") + speed, "--out",
+                                 (dir / (std::string(speed) + ".csv")).string(), "-q"})
+                  .exit_code,
+              0);
+  const auto same = test::run_process(
+      {kRunner, "--diff", (dir / "1.0.csv").string(), (dir / "1.0.csv").string()});
+  EXPECT_EQ(same.exit_code, 0);
+  EXPECT_NE(same.out.find("no column moved"), std::string::npos);
+  const auto diff = test::run_process({kRunner, "--diff", (dir / "1.0.csv").string(),
+                                       (dir / "1.2.csv").string(), "--tolerance", "z=10"});
+  EXPECT_EQ(diff.exit_code, 1);
+  EXPECT_NE(diff.out.find("moved speed_mps from t = 0"), std::string::npos) << diff.out;
+  EXPECT_EQ(diff.out.find("moved z "), std::string::npos) << diff.out;
+}
+
+TEST(PlotTelemetry, DrawsEachPlotAndComparesTwoRuns) {
+  test::TempDir dir;
+  test::write_file(dir / "lap.toml",
+                   "track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = 8.0\noutput_hz = "
+                   "10\n[autopilot]\nspeed_mps = 11.0\n");
+  for (const char* speed : {"11", "9"})
+    ASSERT_EQ(test::run_process({kRunner, (dir / "lap.toml").string(), "--set",
+                                 std::string("autopilot.speed_mps=") + speed, "--out",
+                                 (dir / (std::string(speed) + ".csv")).string(), "-q"})
+                  .exit_code,
+              0);
+  const auto r = test::run_process({kPlotter, (dir / "11.csv").string(), (dir / "9.csv").string(),
+                                    "--label", "fast", "--label", "slow", "--track", "velodrome",
+                                    "--out-dir", (dir / "p").string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* png : {"speed.png", "roll.png", "steer.png", "power.png", "path.png"})
+    EXPECT_TRUE(is_png(dir / "p" / png)) << png;
+  const std::string script = test::read_file(dir / "p" / "plots.gp");
+  EXPECT_NE(script.find("'fast'"), std::string::npos);
+  EXPECT_NE(script.find("with image"), std::string::npos);  // the heightmap behind the path
+  // A file that is not telemetry: exit 2 naming it.
+  test::write_file(dir / "junk.csv", "hello\n");
+  const auto bad =
+      test::run_process({kPlotter, (dir / "junk.csv").string(), "--out-dir", (dir / "q").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("junk.csv"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace singletrack

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "io/number_format.hpp"
+#include "singletrack/number_format.hpp"
 
 namespace singletrack::tools {
 

@@ -6,14 +6,21 @@
 //   singletrack-run --jobs N --out-dir DIR A.toml B.toml ...       (DIR/A.csv, DIR/A.json, ...)
 //   singletrack-run SCENARIO.toml --sweep KEY=a:b:n [--sweep ...] [--jobs N]
 //                   [--results results.csv] [--out-dir DIR]
+//   singletrack-run --check CASE.toml [--update-golden] [--plot-dir DIR]   (exit 1: not met)
+//   singletrack-run --diff A.csv B.csv [--tolerance COL=TOL]... [--default-tolerance T]
 //
 // Exit status: 0 success, 2 bad input ("error: FILE: KEY: reason" on stderr), 1 internal failure.
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "singletrack/batch.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/expectations.hpp"
+#include "singletrack/number_format.hpp"
 #include "singletrack/program.hpp"
 #include "singletrack/replay.hpp"
 #include "singletrack/scenario.hpp"
@@ -26,11 +33,111 @@ using namespace singletrack;
 
 struct Options {
   std::vector<std::string> scenarios;
-  std::string out_path, summary_path, record_path, replay_path, out_dir, results_path;
-  std::vector<std::string> sets, sweeps;
+  std::string out_path, summary_path, record_path, replay_path, out_dir, results_path, plot_dir;
+  std::vector<std::string> sets, sweeps, diff, tolerances;
+  double default_tolerance = 0;
   int jobs = 1;
-  bool quiet = false, force = false;
+  bool quiet = false, force = false, check = false, update_golden = false;
 };
+
+// The plot tool beside this program (the build puts them in one folder), else on PATH.
+std::string plot_tool() {
+  if (const char* env = std::getenv("SINGLETRACK_PLOT_TOOL")) return env;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && fs::exists(self.parent_path() / "plot_telemetry", ec))
+    return (self.parent_path() / "plot_telemetry").string();
+  return "plot_telemetry";
+}
+
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+// A failing case's plots: this run against its golden trace where there is one.
+void plot_failure(const Options& o, const CheckCase& c, const std::string& csv) {
+  const char* env = std::getenv("SINGLETRACK_PLOT_DIR");
+  const std::string base = !o.plot_dir.empty() ? o.plot_dir : env ? env : "";
+  if (base.empty()) return;
+  const std::string stem = fs::path(o.scenarios.front()).stem().string();
+  const fs::path dir = fs::path(base) / stem;
+  fs::create_directories(dir);
+  const fs::path run_csv = dir / "run.csv";
+  std::ofstream(run_csv, std::ios::binary) << csv;
+  std::string cmd = shell_quoted(plot_tool()) + " " + shell_quoted(run_csv.string());
+  if (c.expect.golden && fs::exists(c.expect.golden->file))
+    cmd += " " + shell_quoted(c.expect.golden->file.string()) + " --label run --label golden";
+  cmd += " --track " + shell_quoted(c.scenario.track) + " --out-dir " + shell_quoted(dir.string()) +
+         " -q";
+  const int rc = std::system(cmd.c_str());
+  if (rc == 0)
+    std::cout << "plots: " << dir.string() << "/*.png\n";
+  else
+    std::cout << "plots: not made (" << cmd << " exited " << rc << ")\n";
+}
+
+int run_check(const Options& o) {
+  if (o.scenarios.size() != 1)
+    throw InputError("--check", "scenario", "--check takes one case file");
+  const CheckCase c = load_check_case(o.scenarios.front(), o.sets);
+  std::ostringstream csv;
+  CsvTelemetry sink(csv);
+  const RunSummary summary = run_scenario(c.scenario, &sink);
+  if (o.update_golden) {
+    if (!c.expect.golden)
+      throw InputError(o.scenarios.front(), "expect.golden", "--update-golden: the case has none");
+    fs::create_directories(c.expect.golden->file.parent_path());
+    std::ofstream out(c.expect.golden->file, std::ios::binary | std::ios::trunc);
+    out << csv.str();
+    if (!out) throw InputError(c.expect.golden->file.string(), "file", "cannot write");
+    std::cout << "wrote " << c.expect.golden->file.string() << "\n";
+  }
+  const TelemetryTable table = parse_telemetry_csv(csv.str(), o.scenarios.front() + " (this run)");
+  const CheckReport report = check_run(c.expect, summary, table);
+  int failed = 0;
+  for (const std::string& line : report.lines) {
+    failed += line.rfind("FAIL", 0) == 0;
+    if (!o.quiet || line.rfind("FAIL", 0) == 0) std::cout << line << "\n";
+  }
+  if (report.passed) {
+    std::cout << "PASS " << o.scenarios.front() << " (" << report.lines.size()
+              << " expectations)\n";
+    return 0;
+  }
+  std::cout << "FAIL " << o.scenarios.front() << ": " << failed << " of " << report.lines.size()
+            << " expectations not met\n";
+  plot_failure(o, c, csv.str());
+  return 1;
+}
+
+int run_diff(const Options& o) {
+  const TelemetryTable a = read_telemetry_csv(o.diff[0]), b = read_telemetry_csv(o.diff[1]);
+  std::vector<std::pair<std::string, double>> tols;
+  for (const std::string& t : o.tolerances) {
+    const auto eq = t.find('=');
+    double v = -1;
+    if (eq != std::string::npos) {
+      const std::string num = t.substr(eq + 1);
+      const auto r = std::from_chars(num.data(), num.data() + num.size(), v);
+      if (r.ec != std::errc() || r.ptr != num.data() + num.size()) v = -1;
+    }
+    if (!(v >= 0)) throw InputError("--tolerance", t, "expected COLUMN=TOLERANCE (>= 0)");
+    tols.emplace_back(t.substr(0, eq), v);
+  }
+  int moved = 0;
+  for (const ColumnDiff& d : diff_telemetry(a, b, tols, o.default_tolerance)) {
+    if (!d.moved) continue;
+    ++moved;
+    std::cout << "moved " << d.column << " from t = " << io::format_double(d.first_t) << ": "
+              << (d.note.empty() ? "max |diff| " + io::format_double(d.max_abs_diff) : d.note)
+              << " at t = " << io::format_double(d.at_t) << " (tolerance "
+              << io::format_double(d.tolerance) << ")\n";
+  }
+  std::cout << (moved ? std::to_string(moved) + " columns moved" : "no column moved") << "\n";
+  return moved ? 1 : 0;
+}
 
 void write_json(const std::string& path, const std::string& json) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -174,6 +281,13 @@ int run(int argc, char** argv) {
   app.add_option("--out-dir", o.out_dir, "folder for each run's CSV and JSON (several scenarios)");
   app.add_option("--sweep", o.sweeps, "parameter grid axis KEY=FROM:TO:COUNT (repeatable)");
   app.add_option("--results", o.results_path, "the sweep's results table (CSV)");
+  app.add_flag("--check", o.check, "run a regression case and hold it to its [expect] table");
+  app.add_flag("--update-golden", o.update_golden, "with --check: rewrite the case's golden trace");
+  app.add_option("--plot-dir", o.plot_dir, "with --check: plots of a failing case go here");
+  app.add_option("--diff", o.diff, "which columns of telemetry B moved from A")->expected(2);
+  app.add_option("--tolerance", o.tolerances, "with --diff: COLUMN=TOLERANCE (repeatable)");
+  app.add_option("--default-tolerance", o.default_tolerance, "with --diff: for other columns")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("-q,--quiet", o.quiet, "do not print the summary");
   try {
     app.parse(argc, argv);
@@ -182,6 +296,9 @@ int run(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   const bool single_out = !o.out_path.empty() || !o.summary_path.empty();
+  if (!o.diff.empty()) return run_diff(o);
+  if (o.check) return run_check(o);
+  if (o.update_golden) throw InputError("--update-golden", "--update-golden", "goes with --check");
   if (!o.replay_path.empty()) {
     if (!o.scenarios.empty() || !o.sweeps.empty() || !o.record_path.empty())
       throw InputError("--replay", "--replay", "takes no scenario, --sweep or --record");
