@@ -44,6 +44,7 @@ add_library(singletrack_sim STATIC
   scenario/telemetry.cpp
   scenario/telemetry_csv.cpp
   scenario/expectations.cpp
+  scenario/controller_env.cpp
 )
 add_library(singletrack::sim ALIAS singletrack_sim)
 find_package(Threads REQUIRED)

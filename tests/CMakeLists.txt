@@ -12,6 +12,7 @@ function(singletrack_test name)
   target_compile_definitions(${name} PRIVATE
     SINGLETRACK_RUN_PATH="$<TARGET_FILE:singletrack-run>"
     PLOT_TELEMETRY_PATH="$<TARGET_FILE:plot_telemetry>"
+    CONTROLLER_EXAMPLE_PATH="$<TARGET_FILE:controller_example>"
     MAKE_HILLS_PATH="$<TARGET_FILE:make_hills>"
     HEIGHTMAP_BAKE_PATH="$<TARGET_FILE:heightmap_bake>"
     MAKE_TRACK_PATH="$<TARGET_FILE:make_track>"
@@ -24,6 +25,7 @@ endfunction()
 singletrack_test(unit_tests
   unit/autopilot_test.cpp
   unit/batch_test.cpp
+  unit/controller_env_test.cpp
   unit/expectations_test.cpp
   unit/replay_test.cpp
   unit/crash_test.cpp
@@ -62,7 +64,7 @@ singletrack_test(cli_tests
   cli/make_hills_test.cpp
   cli/make_track_test.cpp
   cli/singletrack_run_test.cpp)
-add_dependencies(cli_tests singletrack-run plot_telemetry make_hills heightmap_bake make_track)
+add_dependencies(cli_tests singletrack-run plot_telemetry controller_example make_hills heightmap_bake make_track)
 
 # Benchmarks: built with the tests, run by hand (docs/PERFORMANCE.md), never a ctest.
 if(SINGLETRACK_BUILD_BENCHMARKS)

@@ -58,3 +58,8 @@ add_executable(plot_telemetry plot_telemetry/main.cpp)
 target_link_libraries(plot_telemetry PRIVATE singletrack::sim PkgConfig::CLI11)
 singletrack_warnings(plot_telemetry)
 add_dependencies(singletrack-run plot_telemetry)
+
+# controller_example: the controller API's documented example (docs/CONTROLLERS.md).
+add_executable(controller_example controller_example/main.cpp)
+target_link_libraries(controller_example PRIVATE singletrack::sim PkgConfig::CLI11)
+singletrack_warnings(controller_example)

@@ -22,9 +22,15 @@ double speed_of(const Vec3d& v) {
 }
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
-  track_ = std::make_shared<const Track>(
-      resolve_track(scenario_.track, scenario_.dir, scenario_.file, "track"));
+Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(scenario) {
+  const std::string cache_key = scenario_.track + "\n" + scenario_.dir.string();
+  if (cache && cache->track && cache->key == cache_key) {
+    track_ = cache->track;
+  } else {
+    track_ = std::make_shared<const Track>(
+        resolve_track(scenario_.track, scenario_.dir, scenario_.file, "track"));
+    if (cache) *cache = {cache_key, track_, nullptr};
+  }
   environment_ = load_environment(&scenario_.environment, scenario_.file);
   vehicle_ =
       load_vehicle(scenario_.vehicle, scenario_.dir, scenario_.file, "vehicle", &scenario_.params);
@@ -41,7 +47,8 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
 
   WorldSettings settings;
   settings.gravity_mps2 = environment_.gravity_mps2;
-  world_ = std::make_unique<World>(track_, settings);
+  world_ = std::make_unique<World>(track_, settings, cache ? cache->probes : nullptr);
+  if (cache && !cache->probes) cache->probes = world_->shared_probes();
   body_ = make_body(vehicle_, *world_, environment_, start);
   total_steps_ = std::max<long long>(1, std::llround(scenario_.duration_s * scenario_.step_hz));
   last_position_ = body_->state().position;

@@ -54,8 +54,9 @@ void world_pre_tick(btDynamicsWorld* dynamics, btScalar dt) {
   for (auto& [id, fn] : world->pre_steps_) fn(double(dt));
 }
 
-World::World(std::shared_ptr<const Track> track, const WorldSettings& settings)
-    : track_(std::move(track)), settings_(settings) {
+World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
+             std::shared_ptr<ProbeScene> probes)
+    : track_(std::move(track)), settings_(settings), probes_(std::move(probes)) {
   // Bullet's contact callback is one global for every world: set once, so that worlds built
   // on several threads at once (batch runs) do not race on it.
   static std::once_flag callback_set;
@@ -143,8 +144,12 @@ void World::step(double dt) {
 }
 
 ProbeScene& World::probes() {
-  if (!probes_) probes_ = std::make_unique<ProbeScene>(*track_);
-  return *probes_;
+  return *shared_probes();
+}
+
+std::shared_ptr<ProbeScene> World::shared_probes() {
+  if (!probes_) probes_ = std::make_shared<ProbeScene>(*track_);
+  return probes_;
 }
 
 int World::add_pre_step(std::function<void(double)> fn) {

@@ -322,3 +322,21 @@ TEST(PlotTelemetry, DrawsEachPlotAndComparesTwoRuns) {
 
 }  // namespace
 }  // namespace singletrack
+
+namespace singletrack {
+namespace {
+
+TEST(ControllerExample, RunsEpisodesThroughTheApi) {
+  test::TempDir dir;
+  const auto r = test::run_process(
+      {CONTROLLER_EXAMPLE_PATH, "--episodes", "21", "--csv", (dir / "e.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("21 episodes, 30240 steps"), std::string::npos) << r.out;
+  const std::string csv = test::read_file(dir / "e.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 21);
+  // The straight-ahead episode (the middle one) holds its heading.
+  EXPECT_NE(csv.find("\n10,0,"), std::string::npos) << csv;
+}
+
+}  // namespace
+}  // namespace singletrack

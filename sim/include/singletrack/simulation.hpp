@@ -39,10 +39,20 @@ struct RunSummary {
   double best_lap_s = std::numeric_limits<double>::quiet_NaN();
 };
 
+// What runs on one track can share: the loaded track and its Embree probe scene (constant in
+// what they answer; the probe scene is most of a world's build time). Filled by the first
+// Simulation given it, reused by the next ones on the same track; not for use by two threads.
+struct TrackCache {
+  std::string key;  // the scenario's track value and folder it resolved from
+  std::shared_ptr<const Track> track;
+  std::shared_ptr<ProbeScene> probes;
+};
+
 class Simulation {
  public:
-  // Builds the track, world and body. Throws InputError for bad content.
-  explicit Simulation(const Scenario& scenario);
+  // Builds the track, world and body. Throws InputError for bad content. With a cache, a track
+  // it holds is not loaded again (each Simulation still has its own freshly built Bullet world).
+  explicit Simulation(const Scenario& scenario, TrackCache* cache = nullptr);
   ~Simulation();
 
   double time_s() const { return double(step_) / scenario_.step_hz; }
@@ -66,6 +76,7 @@ class Simulation {
   const Environment& environment() const { return environment_; }
   const Body& body() const { return *body_; }
   World& world() { return *world_; }
+  std::shared_ptr<const Track> shared_track() const { return track_; }
   const Controls& controls() const { return controls_; }
   const std::vector<Event>& events() const { return events_; }
   const LapTimer& laps() const { return laps_; }

@@ -40,7 +40,10 @@ struct WorldSettings {
 
 class World {
  public:
-  World(std::shared_ptr<const Track> track, const WorldSettings& settings);
+  // `probes`: a probe scene of this track to use (built by an earlier world of the same track:
+  // it is constant in what it answers), or null to build one on first use.
+  World(std::shared_ptr<const Track> track, const WorldSettings& settings,
+        std::shared_ptr<ProbeScene> probes = nullptr);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -63,6 +66,7 @@ class World {
 
   // The Embree probe scene of this track, built on first use.
   ProbeScene& probes();
+  std::shared_ptr<ProbeScene> shared_probes();
 
   // World position of the heightfield's local origin: Bullet centres the shape on its grid and
   // at (min + max) / 2 of its height range.
@@ -85,7 +89,7 @@ class World {
   std::vector<std::unique_ptr<GroundTag>> obstacle_tags_;
   btVector3 terrain_origin_;
   std::vector<std::pair<int, std::function<void(double)>>> pre_steps_;
-  std::unique_ptr<ProbeScene> probes_;
+  std::shared_ptr<ProbeScene> probes_;
   int next_pre_step_id_ = 0;
   friend void world_pre_tick(btDynamicsWorld* world, btScalar dt);
 };
