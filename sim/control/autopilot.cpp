@@ -92,10 +92,15 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
 
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
   // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)).
-  target_speed_ = preview.planned_speed_mps;
+  // On a jump's approach the floor here holds up to the lip: the preview may already see past it.
+  target_speed_ = here.jump_approach ? std::max(here.planned_speed_mps, preview.planned_speed_mps)
+                                     : preview.planned_speed_mps;
   const double roll_room = std::fabs(kappa > 0 ? std::min(lo, hi) : std::max(lo, hi));
-  if (std::fabs(kappa) > 1e-9)
-    target_speed_ = std::min(target_speed_, std::sqrt(g_ * std::tan(roll_room) / std::fabs(kappa)));
+  if (std::fabs(kappa) > 1e-9) {
+    const double turnable = std::sqrt(g_ * std::tan(roll_room) / std::fabs(kappa));
+    target_speed_ = std::min(target_speed_,
+                             std::max(turnable, std::min(target_speed_, p_.steer_min_speed_mps)));
+  }
   const double error = target_speed_ - v;
   double throttle = std::clamp(p_.speed_gain * error, 0.0, 1.0);
   // Pacing: above the fatigue budget the effort falls to what does not tire.

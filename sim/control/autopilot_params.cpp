@@ -22,10 +22,18 @@ AutopilotParams read_autopilot_params(const toml::table& doc, const std::string&
   p.lean_grip_use = r.number("lean_grip_use", {0.0, 1.0, true});
   p.bank_probe_m = r.number("bank_probe_m", io::between(0.05, 10.0));
   p.min_speed_margin = r.number("min_speed_margin", io::between(1.0, 3.0));
+  p.steer_min_speed_mps = r.number("steer_min_speed_mps", io::between(0.0, 50.0));
   p.brake_decel_g = r.number("brake_decel_g", {0.0, 2.0, true});
   p.speed_gain = r.number("speed_gain", io::positive());
   p.brake_gain = r.number("brake_gain", io::positive());
   p.brake_margin_mps = r.number("brake_margin_mps", io::between(0.0, 20.0));
+  p.jump_lip_drop_m = r.number("jump_lip_drop_m", {0.0, 100.0, true});
+  p.jump_landing_below_m = r.number("jump_landing_below_m", io::between(0.0, 100.0));
+  p.jump_max_gap_m = r.number("jump_max_gap_m", io::between(0.0, 1000.0));
+  p.jump_clearance_m = r.number("jump_clearance_m", io::between(0.0, 100.0));
+  p.jump_speed_margin = r.number("jump_speed_margin", io::between(1.0, 3.0));
+  p.jump_approach_m = r.number("jump_approach_m", io::between(0.0, 1000.0));
+  p.jump_max_speed_mps = r.number("jump_max_speed_mps", io::between(0.0, 200.0));
   p.fatigue_budget = r.number("fatigue_budget", io::between(0.0, 1.0));
   p.fatigue_band = r.number("fatigue_band", {0.0, 1.0, true});
   r.finish();

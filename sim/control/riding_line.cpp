@@ -40,6 +40,67 @@ std::size_t RidingLine::ahead(std::size_t i, double ahead_m) const {
   return i;
 }
 
+void RidingLine::plan_jumps(const AutopilotParams& p, double g) {
+  const std::size_t n = points_.size();
+  std::vector<std::pair<std::size_t, double>> lips;  // point, speed needed
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t after = next(i);
+    if (after == i) break;
+    const Point& lip = points_[i];
+    if (lip.at.z - points_[after].at.z < p.jump_lip_drop_m) continue;
+    // The landing: the first point back near the lip's height within the longest gap.
+    double gap = 0;
+    std::size_t j = after;
+    bool landed = false;
+    for (std::size_t k = i; gap <= p.jump_max_gap_m;) {
+      const std::size_t m = next(k);
+      if (m == k) break;
+      gap += std::hypot(points_[m].at.x - points_[k].at.x, points_[m].at.y - points_[k].at.y);
+      k = m;
+      if (points_[k].at.z >= lip.at.z - p.jump_landing_below_m) {
+        j = k;
+        landed = true;
+        break;
+      }
+    }
+    if (!landed) continue;
+    // The ramp's angle from the last metres before the lip.
+    std::size_t b = i;
+    for (double d = 0; d < 2.0;) {
+      const std::size_t m = previous(b);
+      if (m == b) break;
+      d += std::hypot(points_[b].at.x - points_[m].at.x, points_[b].at.y - points_[m].at.y);
+      b = m;
+    }
+    const double run = std::hypot(lip.at.x - points_[b].at.x, lip.at.y - points_[b].at.y);
+    const double theta = run > 0 ? std::atan2(lip.at.z - points_[b].at.z, run) : 0.0;
+    const double x = gap + p.jump_clearance_m, h = points_[j].at.z - lip.at.z;
+    // z(x) = x tan(theta) - g x^2 / (2 v^2 cos^2 theta) >= h.
+    const double lift = x * std::tan(theta) - h;
+    if (lift <= 0) continue;  // no speed clears it from this ramp
+    const double c = std::cos(theta);
+    const double need = p.jump_speed_margin * std::sqrt(g * x * x / (2.0 * c * c * lift));
+    if (need > p.jump_max_speed_mps) continue;
+    points_[i].jump_speed_mps = need;
+    lips.emplace_back(i, need);
+  }
+  // The floor over each approach: the bike has to arrive at the lip that fast, and the ramp up
+  // to it takes v^2 = 2 g dz (the climb's kinetic energy) off on the way.
+  for (const auto& [lip, need] : lips) {
+    double d = 0;
+    for (std::size_t k = lip; d <= p.jump_approach_m;) {
+      const double climb = std::max(0.0, points_[lip].at.z - points_[k].at.z);
+      points_[k].planned_speed_mps =
+          std::max(points_[k].planned_speed_mps, std::sqrt(need * need + 2.0 * g * climb));
+      points_[k].jump_approach = true;
+      const std::size_t m = previous(k);
+      if (m == k) break;
+      d += std::hypot(points_[k].at.x - points_[m].at.x, points_[k].at.y - points_[m].at.y);
+      k = m;
+    }
+  }
+}
+
 RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
     : closed_(track.centerline_closed) {
   const std::vector<Vec3d>& line = track.centerline;
@@ -127,6 +188,9 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
     points_[i].planned_speed_mps = std::min(points_[i].planned_speed_mps, reach);
     j = i;
   }
+  // Jumps last: a lip's speed is a floor that the corners beyond the landing do not lower (the
+  // braking for them comes after the landing, not in the air).
+  plan_jumps(p, g);
 }
 
 }  // namespace singletrack

@@ -414,13 +414,19 @@ void SingleTrackBody::pre_step(double dt) {
   const double ground_pitch = std::atan2(
       hm.height(front_ground.x(), front_ground.y()) - hm.height(rear_ground.x(), rear_ground.y()),
       std::max(run, 1e-6));
-  // In the air the ground under the bike is no guide (a table's lip, the gap of a double): the
-  // bike is held along its flight path instead, as a rider flies a jump, so that it leaves the
-  // ramp without a kick and meets a landing slope that matches its descent.
+  // In the air the ground under the bike is no guide at first (a table's lip, the gap of a
+  // double): the bike is held along its flight path, as a rider flies a jump, so that it leaves
+  // the ramp without a kick; coming down it turns to the slope under it, to land on both wheels.
   const bool airborne = !state_.front.contact && !state_.rear.contact;
-  const double path_pitch = std::atan2(double(v.z()), std::max(horizontal_speed, 1e-6));
-  const double pitch_target = (airborne ? path_pitch : ground_pitch) -
-                              controls_.rider_lean * params_.stabiliser.rider_lean_pitch_deg * kDeg;
+  double air_target = ground_pitch;
+  if (airborne) {
+    const double path_pitch = std::atan2(double(v.z()), std::max(horizontal_speed, 1e-6));
+    const double height = double(rear_ground.z()) - hm.height(rear_ground.x(), rear_ground.y());
+    const double w = std::clamp(height / params_.stabiliser.landing_blend_m, 0.0, 1.0);
+    air_target = w * path_pitch + (1.0 - w) * ground_pitch;
+  }
+  const double pitch_target =
+      air_target - controls_.rider_lean * params_.stabiliser.rider_lean_pitch_deg * kDeg;
   // With both wheels on the ground the ground sets the pitch, and any torque here would only
   // shift load between the wheels (and move the wheelie and pitch-over limits): the pitch axis
   // works once a wheel is off the ground -- in a wheelie, a stoppie, in the air.

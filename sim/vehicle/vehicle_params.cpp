@@ -108,6 +108,7 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
     p.stabiliser.pitch = read_axis(t.required_table("pitch"));
     p.stabiliser.rider_lean_pitch_deg = t.number("rider_lean_pitch_deg", io::between(0.0, 90.0));
     p.stabiliser.roll_washout_m = t.number("roll_washout_m", {0.0, 1e6, true});
+    p.stabiliser.landing_blend_m = t.number("landing_blend_m", {0.0, 100.0, true});
     t.finish();
   }
   {

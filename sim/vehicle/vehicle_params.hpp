@@ -59,6 +59,7 @@ struct StabiliserParams {
   StabiliserAxis roll, pitch;
   double rider_lean_pitch_deg = 0;  // pitch target offset at rider_lean = +1 (nose down)
   double roll_washout_m = 0;        // travel over which a standing roll error is forgotten
+  double landing_blend_m = 0;       // in the air: below this height the pitch turns to the ground
 };
 
 struct BodyPart {

@@ -3,9 +3,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "singletrack/number_format.hpp"
 #include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/number_format.hpp"
 #include "singletrack/vehicle.hpp"
 
 namespace singletrack {

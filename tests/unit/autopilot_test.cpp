@@ -101,6 +101,30 @@ TEST(Autopilot, PlansSlowerForTighterCornersAndBrakesToAStopAtAnOpenEnd) {
   }
 }
 
+// A double's gap: the plan takes its lip at the speed whose ballistic arc clears the landing,
+// above the cruising speed; a track without gaps has no such floor.
+TEST(Autopilot, PlansTheSpeedThatClearsAGap) {
+  const AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 10.0}}, "t");
+  const Simulation offroad(
+      parse_scenario_text(ride("offroad", "motocross", 1.0, "speed_mps = 10.0\n"), "t"));
+  const RidingLine line(offroad.track(), p, 9.81);
+  std::vector<double> lips;
+  for (const auto& pt : line.points())
+    if (pt.jump_speed_mps > 0) lips.push_back(pt.jump_speed_mps);
+  ASSERT_EQ(lips.size(), 1u);  // the double (the table-top's ends are ramps, not gaps)
+  // 7 m gap from a 22 deg lip to a landing 0.7 m higher: about 11.5 m/s, with the margin 12.7.
+  EXPECT_GT(lips[0], 11.5);
+  EXPECT_LT(lips[0], 15.0);
+  double approach_max = 0;
+  for (const auto& pt : line.points())
+    if (pt.jump_approach) approach_max = std::max(approach_max, pt.planned_speed_mps);
+  EXPECT_GE(approach_max, lips[0]);  // over the cruising 10 m/s
+  const Simulation velodrome(
+      parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 10.0\n"), "t"));
+  const RidingLine laps(velodrome.track(), p, 9.81);
+  for (const auto& pt : laps.points()) EXPECT_EQ(pt.jump_speed_mps, 0.0);
+}
+
 // After a reset the bike is somewhere else: the autopilot finds the line there and goes on.
 TEST(Autopilot, FindsTheLineAgainAfterAReset) {
   Simulation sim(

@@ -30,10 +30,18 @@ struct AutopilotParams {
   double lean_grip_use = 0;  // share the lean may use
   double bank_probe_m = 0;
   double min_speed_margin = 0;
+  double steer_min_speed_mps = 0;
   double brake_decel_g = 0;
   double speed_gain = 0;
   double brake_gain = 0;
   double brake_margin_mps = 0;
+  double jump_lip_drop_m = 0;  // the jump planning (content/autopilot.toml)
+  double jump_landing_below_m = 0;
+  double jump_max_gap_m = 0;
+  double jump_clearance_m = 0;
+  double jump_speed_margin = 0;
+  double jump_approach_m = 0;
+  double jump_max_speed_mps = 0;
   double fatigue_budget = 0;
   double fatigue_band = 0;
 };
@@ -56,6 +64,8 @@ class RidingLine {
     double ground_roll_rad = 0;  // the ground's cross slope as a roll (+ = its normal leans right)
     double mu = 0;               // the least friction across the riding width
     double planned_speed_mps = 0;
+    double jump_speed_mps = 0;   // at a jump's lip: the speed it needs (0 elsewhere)
+    bool jump_approach = false;  // on the way to a lip: its floor holds here
   };
   const std::vector<Point>& points() const { return points_; }
   bool closed() const { return closed_; }
@@ -68,6 +78,8 @@ class RidingLine {
   std::size_t ahead(std::size_t i, double ahead_m) const;
 
  private:
+  // The speed each jump's lip needs, and the floor it sets over the approach.
+  void plan_jumps(const AutopilotParams& params, double gravity_mps2);
   std::vector<Point> points_;
   bool closed_ = false;
   double length_m_ = 0;
