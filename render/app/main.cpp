@@ -26,6 +26,7 @@
 #include "app/pose_blend.hpp"
 #include "gl/gl.hpp"
 #include "input/controls_mapping.hpp"
+#include "play/run_recording.hpp"
 #include "scene/renderer.hpp"
 #include "scene/rider_model.hpp"
 #include "singletrack/content_paths.hpp"
@@ -49,17 +50,26 @@ constexpr double kFixedFrameS = 1.0 / 60;    // frame time of --frames / --bench
 constexpr double kMaxFrameS = 0.25;          // a stalled frame does not make physics run away
 constexpr double kUnattendedSpeedMps = 8.0;  // the autopilot's speed in --frames runs
 constexpr int kPlayStepHz = 240;             // physics rate of play (the scenarios' default)
+constexpr double kScrubS = 5.0;              // a replay's Left/Right jump, s
+constexpr double kMinReplayRate = 0.125;     // slowest slow motion
+constexpr double kMaxReplayRate = 4.0;       // fastest fast forward
 
 struct Options {
   std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
+  std::string replay;  // watch this replay instead of riding
   std::string camera = "chase";
   int frames = 0, bench_frames = 0, width = 1280, height = 720;
   bool menu = true, hide_bike = false, hide_hud = false, debug = false, tuning = false;
 };
 
-// A run of play: the simulation, its drawing and the input state.
+// A run of play: the simulation, its drawing and the input state; or, watching a replay, the
+// player that re-simulates it.
 struct Session {
-  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<Simulation> own_sim;
+  std::unique_ptr<ReplayPlayer> player;
+  Simulation& sim() { return player ? player->simulation() : *own_sim; }
+  ReplayRecorder recorder;  // every ridden run is recorded
+  GhostRecorder ghost;      // the best lap's poses
   std::unique_ptr<TrackScene> scene;
   std::unique_ptr<RiderModel> rider;
   std::unique_ptr<BikeModel> bike;
@@ -75,7 +85,11 @@ struct Session {
 Session start_session(const Options& o) {
   Session s;
   Scenario scenario;
-  if (!o.script.empty()) {
+  if (!o.replay.empty()) {
+    s.player = std::make_unique<ReplayPlayer>(load_replay(o.replay), o.replay);
+    scenario = s.player->simulation().scenario();
+    s.scripted = true;
+  } else if (!o.script.empty()) {
     std::vector<std::string> sets;
     scenario = load_scenario(o.script, sets);
     s.scripted = true;
@@ -90,13 +104,17 @@ Session start_session(const Options& o) {
       const Track probe = resolve_track(o.track, ".", "play", "--track");
       if (probe.centerline.size() >= 2) {
         scenario.autopilot = true;
-        scenario.autopilot_params.speed_mps = kUnattendedSpeedMps;
+        scenario.autopilot_params =
+            load_autopilot_params(toml::table{{"speed_mps", kUnattendedSpeedMps}}, "play");
         s.scripted = true;
       }
     }
   }
-  s.sim = std::make_unique<Simulation>(scenario);
-  const Track& t = s.sim->track();
+  if (!s.player) {
+    s.own_sim = std::make_unique<Simulation>(scenario);
+    s.recorder.begin(*s.own_sim);
+  }
+  const Track& t = s.sim().track();
   const fs::path folder = fs::is_directory(t.source) ? fs::path(t.source) : fs::path();
   s.scene = std::make_unique<TrackScene>(t, folder);
   s.vehicle = scenario.vehicle;
@@ -110,8 +128,8 @@ Session start_session(const Options& o) {
   bool written = false;
   s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));
   if (written) std::cerr << "singletrack: wrote your input settings to " << config.string() << "\n";
-  s.current = s.previous = s.sim->body().pose();
-  s.columns = s.sim->columns();
+  s.current = s.previous = s.sim().body().pose();
+  s.columns = s.sim().columns();
   return s;
 }
 
@@ -231,14 +249,31 @@ std::vector<std::string> list_tracks() {
   return names;
 }
 
+// A ridden run goes to the replay folder when it ends (the last kReplaysKept kept). Returns a
+// line for the player, or "" when there was nothing to keep.
+std::string keep_run(Session& s) {
+  if (s.player || !s.own_sim || s.own_sim->step_index() == 0) return "";
+  char stamp[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  try {
+    const fs::path file = store_replay(s.recorder.replay(), replay_folder(), stamp);
+    return "replay saved: " + file.string();
+  } catch (const std::exception& e) {
+    return std::string("replay not saved: ") + e.what();
+  }
+}
+
 int run(int argc, char** argv) {
   Options o;
   CLI::App app{"Singletrack: ride a bicycle or a motocross bike over real terrain"};
   auto* track_opt = app.add_option("--track", o.track, "track name or folder (skips the menu)");
   auto* vehicle_opt =
       app.add_option("--vehicle", o.vehicle, "bicycle or motocross (skips the menu)");
-  app.add_option("--input", o.input, "keyboard or gamepad")
-      ->check(CLI::IsMember({"keyboard", "gamepad"}));
+  app.add_option("--input", o.input, "keyboard, gamepad, joystick or wheel")
+      ->check(CLI::IsMember({"keyboard", "gamepad", "joystick", "wheel"}));
+  app.add_option("--replay", o.replay,
+                 "watch a replay (P pause, Left/Right 5 s, [ ] slower/faster, Home restart)");
   app.add_option("--frames", o.frames, "run N frames of 1/60 s, then exit")
       ->check(CLI::Range(1, 1000000));
   app.add_option("--screenshot", o.screenshot, "with --frames: save the last frame here (PNG)");
@@ -261,7 +296,8 @@ int run(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   const bool scripted_frames = o.frames > 0 || o.bench_frames > 0;
-  o.menu = !(track_opt->count() || vehicle_opt->count() || !o.script.empty() || scripted_frames);
+  o.menu = !(track_opt->count() || vehicle_opt->count() || !o.script.empty() || scripted_frames ||
+             !o.replay.empty());
   if (!o.screenshot.empty() && o.frames == 0)
     throw InputError("singletrack", "--screenshot", "needs --frames N");
 
@@ -356,6 +392,8 @@ int run(int argc, char** argv) {
         Session& s = *session;
         if (pressed(GLFW_KEY_ESCAPE)) {
           if (o.menu) {
+            message = keep_run(s);
+            message_until = now + 5;
             session.reset();
             ImGui::EndFrame();
             continue;
@@ -363,6 +401,39 @@ int run(int argc, char** argv) {
           glfwSetWindowShouldClose(window, 1);
         }
         if (pressed(GLFW_KEY_P)) paused = !paused;
+        if (s.player) {
+          // Watching: pause, scrub 5 s, slow motion and fast forward, restart.
+          s.player->paused = paused;
+          if (pressed(GLFW_KEY_LEFT)) s.player->seek(s.player->time_s() - kScrubS);
+          if (pressed(GLFW_KEY_RIGHT)) s.player->seek(s.player->time_s() + kScrubS);
+          if (pressed(GLFW_KEY_HOME)) s.player->seek(0);
+          if (pressed(GLFW_KEY_LEFT_BRACKET))
+            s.player->rate = std::max(kMinReplayRate, s.player->rate / 2);
+          if (pressed(GLFW_KEY_RIGHT_BRACKET))
+            s.player->rate = std::min(kMaxReplayRate, s.player->rate * 2);
+        } else {
+          if (pressed(GLFW_KEY_F5)) {
+            message = keep_run(s);
+            message_until = now + 5;
+          }
+          if (pressed(GLFW_KEY_F6)) {
+            // Watch the last run kept (F5 keeps the one in progress first).
+            if (const auto newest = latest_replay(replay_folder())) {
+              Options watch = o;
+              watch.replay = newest->string();
+              try {
+                session = start_session(watch);
+              } catch (const InputError& e) {
+                message = e.what();
+                message_until = now + 5;
+              }
+              ImGui::EndFrame();
+              continue;
+            }
+            message = "no replay kept yet (F5 keeps this run)";
+            message_until = now + 5;
+          }
+        }
         if (pressed(GLFW_KEY_T)) tuning = !tuning;
         if (pressed(GLFW_KEY_F1)) help = !help;
         // D leans right in WASD: the overlay is Shift+D (or F3).
@@ -370,9 +441,11 @@ int run(int argc, char** argv) {
                            glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
         if ((pressed(GLFW_KEY_D) && shift) || pressed(GLFW_KEY_F3)) debug = !debug;
         if (pressed(GLFW_KEY_C)) camera.cycle();
-        if (pressed(GLFW_KEY_R)) {
-          s.sim->reset_to_checkpoint();
-          s.previous = s.current = s.sim->body().pose();
+        if (pressed(GLFW_KEY_R) && !s.player) {
+          s.sim().reset_to_checkpoint();
+          s.recorder.after_reset(s.sim());
+          s.ghost.restart_lap();
+          s.previous = s.current = s.sim().body().pose();
         }
         int& gear = s.gear;
         for (int g = 0; g <= 5; ++g)
@@ -392,7 +465,9 @@ int run(int argc, char** argv) {
 
         // Physics at its fixed step; the controls sampled once per frame.
         const auto t_sim = Clock::now();
-        if (!paused) {
+        if (s.player) {
+          if (s.player->advance(dt) > 0 || paused) s.previous = s.current = s.sim().body().pose();
+        } else if (!paused) {
           Controls c;
           GamepadState pad;
           std::vector<double> axes;
@@ -408,47 +483,52 @@ int run(int argc, char** argv) {
             c = s.mapper->from_keys(read_keys(window, s.mapper->settings()), dt);
           }
           c.gear = gear;
-          if (!s.scripted) s.sim->set_live_controls(c);
+          if (!s.scripted) s.sim().set_live_controls(c);
           s.accumulator += dt;
-          const double step = s.sim->dt();
+          const double step = s.sim().dt();
           while (s.accumulator >= step) {
             s.previous = s.current;
-            s.sim->step();
-            s.current = s.sim->body().pose();
+            s.sim().step();
+            s.recorder.after_step(s.sim());
+            s.ghost.after_step(s.sim());
+            s.current = s.sim().body().pose();
             s.accumulator -= step;
           }
         }
-        const BodyPose pose = blend(s.previous, s.current, s.accumulator / s.sim->dt());
+        const BodyPose pose =
+            s.player ? s.current : blend(s.previous, s.current, s.accumulator / s.sim().dt());
+        const double lap_time = s.sim().time_s() - s.sim().laps().state().lap_start_s;
+        const std::optional<BodyPose> ghost = s.player ? std::nullopt : s.ghost.pose_at(lap_time);
         sim_cpu += std::chrono::duration<double>(Clock::now() - t_sim).count();
 
         const auto t_draw = Clock::now();
         View view = camera.view(pose, fb_w, fb_h, dt);
         const DrawStats stats = renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(),
-                                              &pose, s.rider.get());
+                                              &pose, s.rider.get(), ghost ? &*ghost : nullptr);
         totals.draw_calls += stats.draw_calls;
         totals.triangles += stats.triangles;
         {
-          const BodyState st = s.sim->body().state();
+          const BodyState st = s.sim().body().state();
           overlay.record(std::hypot(st.velocity.x, st.velocity.y, st.velocity.z), st.roll_rad,
                          pose);
         }
         if (debug) overlay.draw(pose, view);
-        if (tuning) tuning_panel.draw(*s.sim, fb_h);
+        if (tuning) tuning_panel.draw(s.sim(), fb_h);
         if (!o.hide_hud) {
           HudValues hud;
           std::vector<double> numeric;
           std::vector<std::string> text;
-          s.sim->body().telemetry_values(numeric, text);
+          s.sim().body().telemetry_values(numeric, text);
           for (std::size_t i = 0; i < numeric.size() && i + 11 < s.columns.size(); ++i)
             hud.v[s.columns[i + 11]] = numeric[i];
-          const BodyState st = s.sim->body().state();
+          const BodyState st = s.sim().body().state();
           hud.v["speed_mps"] = std::hypot(st.velocity.x, st.velocity.y, st.velocity.z);
           hud.vehicle = s.vehicle;
-          hud.time_s = s.sim->time_s();
-          const LapState& lap = s.sim->laps().state();
-          hud.laps = !s.sim->track().checkpoints.empty();
-          hud.finish_line = !s.sim->laps().closed();
-          hud.lap_s = s.sim->time_s() - lap.lap_start_s;
+          hud.time_s = s.sim().time_s();
+          const LapState& lap = s.sim().laps().state();
+          hud.laps = !s.sim().track().checkpoints.empty();
+          hud.finish_line = !s.sim().laps().closed();
+          hud.lap_s = s.sim().time_s() - lap.lap_start_s;
           hud.laps_done = lap.laps;
           hud.finished = lap.finished;
           const auto or_zero = [](double v) { return std::isnan(v) ? 0.0 : v; };
@@ -461,6 +541,18 @@ int run(int argc, char** argv) {
                        : camera.mode() == CameraMode::first_person ? "first person"
                                                                    : "orbit";
           if (now < message_until) hud.message = message;
+          if (s.player) {
+            char line[160];
+            std::snprintf(line, sizeof line,
+                          "REPLAY %.1f / %.1f s  x%g%s  (P pause, Left/Right 5 s, [ ] speed, Home)",
+                          s.player->time_s(), s.player->duration_s(), s.player->rate,
+                          s.player->paused ? "  paused" : "");
+            hud.message = line;
+          } else if (s.ghost.has_ghost()) {
+            char line[64];
+            std::snprintf(line, sizeof line, "ghost: best lap %.2f s", s.ghost.ghost_lap_s());
+            if (hud.message.empty()) hud.message = line;
+          }
           draw_hud(hud, fb_w, fb_h);
         }
         draw_cpu += std::chrono::duration<double>(Clock::now() - t_draw).count();
@@ -493,6 +585,11 @@ int run(int argc, char** argv) {
         break;
       }
       glfwSwapBuffers(window);
+    }
+    // The run in progress when the window closes is kept too (not a benchmark's).
+    if (session && o.bench_frames == 0) {
+      const std::string kept = keep_run(*session);
+      if (!kept.empty()) std::cerr << "singletrack: " << kept << "\n";
     }
   }
   ImGui_ImplOpenGL3_Shutdown();

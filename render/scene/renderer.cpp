@@ -13,6 +13,8 @@ const glm::vec3 kSunDirection = glm::normalize(glm::vec3(0.45f, -0.3f, 0.85f));
 const glm::vec3 kSunColour(1.0f, 0.95f, 0.85f);
 const glm::vec3 kAmbient(0.32f, 0.36f, 0.42f);
 const glm::vec3 kSkyZenith(0.18f, 0.38f, 0.75f), kSkyHorizon(0.72f, 0.82f, 0.92f);
+// How much of the ghost bike shows over what is behind it.
+constexpr float kGhostAlpha = 0.35f;
 constexpr float kFogDensity = 0.0025f;
 constexpr int kShadowSize = 2048;
 constexpr float kShadowHalfExtent = 45.0f;  // m around the view target
@@ -46,6 +48,7 @@ uniform sampler2D u_texture;
 uniform sampler2DShadow u_shadow;
 uniform vec3 u_sun_dir, u_sun_colour, u_ambient, u_fog_colour, u_eye;
 uniform float u_fog_density;
+uniform float u_alpha;
 out vec4 o_colour;
 void main() {
   vec3 n = normalize(v_normal);
@@ -67,7 +70,7 @@ void main() {
   float d = length(v_world - u_eye);
   float fog = 1.0 - exp(-u_fog_density * d);
   c = mix(c, u_fog_colour, clamp(fog, 0.0, 1.0));
-  o_colour = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
+  o_colour = vec4(pow(c, vec3(1.0 / 2.2)), u_alpha);
 })";
 
 const char* kDepthVs = R"(#version 330 core
@@ -139,7 +142,7 @@ Renderer::~Renderer() {
 }
 
 DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeModel* bike,
-                         const BodyPose* pose, const RiderModel* rider) {
+                         const BodyPose* pose, const RiderModel* rider, const BodyPose* ghost) {
   DrawStats stats;
   // The sun's view: an orthographic box around the target, looking down the sun's direction.
   const glm::mat4 light_view =
@@ -197,6 +200,7 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
   lit_->set("u_eye", view.eye);
   lit_->set("u_texture", 0);
   lit_->set("u_shadow", 1);
+  lit_->set("u_alpha", 1.0f);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, shadow_map_);
   glActiveTexture(GL_TEXTURE0);
@@ -218,6 +222,18 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
     rider->draw(sk, bones);
     ++stats.draw_calls;
     stats.triangles += rider->triangles();
+  }
+  if (bike && ghost) {
+    // The ghost last, translucent over everything drawn, not hiding what is behind it.
+    lit_->use();
+    lit_->set("u_alpha", kGhostAlpha);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    bike->draw(*lit_, *ghost, stats);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    lit_->set("u_alpha", 1.0f);
   }
   glBindVertexArray(0);
   return stats;

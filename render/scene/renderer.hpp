@@ -27,8 +27,10 @@ class Renderer {
   Renderer();
   ~Renderer();
   // Draws the scene; bike may be null (nothing to draw on the track).
+  // `ghost`: a second pose of the bike drawn translucent (the best lap's ghost), or null.
   DrawStats draw(const View& view, const TrackScene& track, const BikeModel* bike,
-                 const BodyPose* pose, const RiderModel* rider = nullptr);
+                 const BodyPose* pose, const RiderModel* rider = nullptr,
+                 const BodyPose* ghost = nullptr);
 
  private:
   std::unique_ptr<Shader> lit_, depth_, sky_, skinned_lit_, skinned_depth_;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace singletrack {
 
@@ -15,8 +17,28 @@ constexpr std::size_t kSearchWindow = 40;
 constexpr double kCourseMinSpeedMps = 1.0;
 }  // namespace
 
+namespace {
+// Parameters built by hand rather than read by load_autopilot_params must still make sense: a
+// zero settling distance or grip share would put NaN into the controls.
+const AutopilotParams& checked(const AutopilotParams& p) {
+  const std::pair<const char*, double> positive[] = {
+      {"speed_mps", p.speed_mps},        {"settle_time_s", p.settle_time_s},
+      {"settle_min_m", p.settle_min_m},  {"damping", p.damping},
+      {"relocate_m", p.relocate_m},      {"max_lean_deg", p.max_lean_deg},
+      {"grip_use", p.grip_use},          {"lean_grip_use", p.lean_grip_use},
+      {"bank_probe_m", p.bank_probe_m},  {"min_speed_margin", p.min_speed_margin},
+      {"brake_decel_g", p.brake_decel_g}};
+  for (const auto& [name, v] : positive)
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(
+          std::string("AutopilotParams.") + name +
+          " must be > 0 (load_autopilot_params reads content/autopilot.toml)");
+  return p;
+}
+}  // namespace
+
 Autopilot::Autopilot(const Track& track, AutopilotParams params, double g)
-    : line_(track, params, g), p_(params), g_(g) {}
+    : line_(track, checked(params), g), p_(params), g_(g) {}
 
 std::size_t Autopilot::locate(const Vec3d& p) {
   const auto& pts = line_.points();

@@ -72,7 +72,30 @@ void Simulation::record_event(const std::string& type, double event_time_s) {
   events_.push_back({time_s(), type, speed_of(s.velocity), s.position, event_time_s});
 }
 
+bool Simulation::state_is_finite() const {
+  const BodyState s = body_->state();
+  for (double v : {s.position.x, s.position.y, s.position.z, s.velocity.x, s.velocity.y,
+                   s.velocity.z, s.heading_rad, s.roll_rad, s.pitch_rad})
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
 void Simulation::step() {
+  // The NaN/Inf guard: a state gone bad (a solver blow-up, a corrupted body) is reported with
+  // the step it was found at and the body is put back at the last checkpoint -- never carried
+  // into the next step, the telemetry or a replay's hash.
+  if (!state_is_finite()) {
+    // Where and how fast mean nothing in a NaN state: the event carries the time only.
+    events_.push_back(
+        {time_s(), "invalid_state", 0.0, {}, std::numeric_limits<double>::quiet_NaN()});
+    bad_states_.push_back(step_);
+    body_->reset_to_checkpoint();
+    for (const std::string& e : body_->take_events()) record_event(e);
+    if (autopilot_) autopilot_->relocate();
+    if (!state_is_finite())
+      throw std::runtime_error("the body's state is not finite at step " + std::to_string(step_) +
+                               " even after a reset");
+  }
   // Inputs take effect from their time on (an entry at t applies at the first step at or after t).
   const double t = time_s();
   while (!live_ && next_input_ < scenario_.inputs.size() &&
@@ -124,6 +147,22 @@ void Simulation::step() {
 }
 
 void Simulation::set_live_controls(const Controls& controls) {
+  // The same ranges a scenario's [[input]] has: a controller's NaN or a wild value is refused
+  // here, naming the control, before it can reach the physics.
+  const std::pair<const char*, double> values[] = {{"throttle", controls.throttle},
+                                                   {"power_w", controls.power_w},
+                                                   {"brake_front", controls.brake_front},
+                                                   {"brake_rear", controls.brake_rear},
+                                                   {"lean_deg", controls.lean_deg},
+                                                   {"rider_lean", controls.rider_lean},
+                                                   {"gear", controls.gear}};
+  for (const auto& [name, v] : values)
+    for (const ControlSpec& spec : control_specs())
+      if (std::string_view(spec.name) == name && !(v >= spec.min && v <= spec.max))
+        throw InputError("controls", name,
+                         std::to_string(v) + " is not a number in " + std::to_string(spec.min) +
+                             ".." + std::to_string(spec.max) + " (step " + std::to_string(step_) +
+                             ")");
   live_ = true;
   controls_ = controls;
 }

@@ -29,7 +29,7 @@ SphereParams SphereParams::read(const io::TableReader& t) {
 }
 
 SphereBody::SphereBody(const SphereParams& params, World& world, const StartState& start)
-    : params_(params), world_(world), heading_rad_(start.heading_rad) {
+    : params_(params), world_(world), start_(start), heading_rad_(start.heading_rad) {
   const Heightmap& hm = world.track().heightmap;
   start_surface_ = hm.surface_at(start.x, start.y);
   // Touching the ground: on a plane with unit normal n the centre sits r / n_z above it.
@@ -63,6 +63,29 @@ SphereBody::SphereBody(const SphereParams& params, World& world, const StartStat
   body_->setCcdMotionThreshold(btScalar(params.radius_m * 0.5));
   body_->setCcdSweptSphereRadius(btScalar(params.radius_m * 0.9));
   world.dynamics().addRigidBody(body_.get());
+}
+
+void SphereBody::reset_to_checkpoint() {
+  // The sphere knows no checkpoints: back to its start, as it was placed.
+  const Heightmap& hm = world_.track().heightmap;
+  const Vec3d n = hm.facet_normal(start_.x, start_.y);
+  const double z = hm.height(start_.x, start_.y) + params_.radius_m / n.z;
+  const btVector3 normal(btScalar(n.x), btScalar(n.y), btScalar(n.z));
+  btVector3 dir(btScalar(std::cos(start_.heading_rad)), btScalar(std::sin(start_.heading_rad)), 0);
+  dir = (dir - normal * dir.dot(normal)).normalized();
+  const btVector3 v = dir * btScalar(start_.speed_mps);
+  const btTransform xf(btQuaternion::getIdentity(),
+                       btVector3(btScalar(start_.x), btScalar(start_.y), btScalar(z)));
+  body_->setWorldTransform(xf);
+  body_->setInterpolationWorldTransform(xf);
+  motion_->setWorldTransform(xf);
+  body_->setLinearVelocity(v);
+  body_->setAngularVelocity(normal.cross(v) / btScalar(params_.radius_m));
+  body_->setInterpolationLinearVelocity(v);
+  body_->setInterpolationAngularVelocity(body_->getAngularVelocity());
+  body_->clearForces();
+  body_->activate(true);
+  heading_rad_ = start_.heading_rad;
 }
 
 SphereBody::~SphereBody() {

@@ -36,6 +36,7 @@ class SphereBody : public Body {
   BodyState state() const override;
   BodyPose pose() const override;
   void effective_params(ParamList& out) const override;
+  void reset_to_checkpoint() override;
 
   const btRigidBody& rigid_body() const { return *body_; }
 
@@ -45,6 +46,7 @@ class SphereBody : public Body {
   std::unique_ptr<btSphereShape> shape_;
   std::unique_ptr<btDefaultMotionState> motion_;
   std::unique_ptr<btRigidBody> body_;
+  StartState start_;          // where it was placed (a reset puts it back there)
   double heading_rad_ = 0.0;  // direction of travel, kept while at rest
   bool contact_ = false;
   std::uint8_t start_surface_ = 0;

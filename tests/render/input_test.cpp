@@ -3,15 +3,18 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 
 #include "input/controls_mapping.hpp"
+#include "play/run_recording.hpp"
 #include "scene/bike_model.hpp"
 #include "scene/rider_model.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "test_support.hpp"
 
 namespace singletrack::render {
 namespace {
@@ -226,6 +229,102 @@ TEST(RiderIk, TwoBoneJointKeepsBothLengths) {
   EXPECT_NEAR(glm::distance(root, knee), 0.45, 1e-5);
   EXPECT_NEAR(glm::distance(knee, target), 0.45, 1e-5);
   EXPECT_GT(knee.x, 0.15f);  // bent forwards
+}
+
+}  // namespace
+}  // namespace singletrack::render
+
+// --- Play's recordings (render/play/run_recording): kept runs, watching, the ghost ---------
+
+namespace singletrack::render {
+namespace {
+
+Replay record_laps(double duration_s, Simulation** out = nullptr) {
+  static std::unique_ptr<Simulation> sim;
+  sim = std::make_unique<Simulation>(parse_scenario_text(
+      "track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = " + std::to_string(duration_s) +
+          "\n[start]\nspeed_mps = 10.0\n[autopilot]\nspeed_mps = 14.0\nfatigue_budget = 0.3\n",
+      "play"));
+  ReplayRecorder rec;
+  rec.begin(*sim);
+  while (!sim->done()) {
+    sim->step();
+    rec.after_step(*sim);
+  }
+  if (out) *out = sim.get();
+  return rec.replay();
+}
+
+TEST(RunRecording, KeepsTheLastRunsAndFindsTheNewest) {
+  test::TempDir dir;
+  const Replay r = record_laps(0.5);
+  for (int i = 0; i < 5; ++i)
+    store_replay(r, dir.path(), "2026121" + std::to_string(i) + "-000000", 3);
+  const auto again = store_replay(r, dir.path(), "20261214-000000", 3);  // same stamp: a number
+  EXPECT_EQ(again.filename().string(), "run-20261214-000000-2.replay");
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"run-20261213-000000.replay", "run-20261214-000000-2.replay",
+                                      "run-20261214-000000.replay"}));
+  ASSERT_TRUE(latest_replay(dir.path()));
+  EXPECT_EQ(latest_replay(dir.path())->filename().string(), "run-20261214-000000.replay");
+  EXPECT_FALSE(latest_replay(dir / "none"));
+  EXPECT_EQ(load_replay(again).steps, r.steps);
+}
+
+// Watching: any time reached by playing, by scrubbing forwards or back, at any rate, is the
+// recorded state there (the state hash is the same).
+TEST(RunRecording, WatchingReachesTheRecordedStateAtAnyTime) {
+  Simulation* recorded = nullptr;
+  const Replay r = record_laps(6.0, &recorded);
+  const std::uint64_t end_hash = recorded->state_hash();
+  ReplayPlayer player(r, "watch.replay");
+  EXPECT_TRUE(player.mismatches().empty());
+  EXPECT_DOUBLE_EQ(player.duration_s(), 6.0);
+  player.rate = 0.5;
+  for (int i = 0; i < 60; ++i) player.advance(1.0 / 60);  // 1 s of slow motion: 0.5 s
+  EXPECT_NEAR(player.time_s(), 0.5, 1.0 / 240);
+  player.paused = true;
+  EXPECT_EQ(player.advance(1.0), 0);
+  player.paused = false;
+  player.seek(5.0);
+  const std::uint64_t at5 = player.simulation().state_hash();
+  player.seek(2.0);  // back: a fresh world re-simulated
+  EXPECT_NEAR(player.time_s(), 2.0, 1e-9);
+  player.seek(5.0);
+  EXPECT_EQ(player.simulation().state_hash(), at5);
+  player.rate = 4.0;
+  while (!player.at_end()) player.advance(1.0 / 60);
+  EXPECT_EQ(player.simulation().state_hash(), end_hash);
+  player.seek(100.0);  // clamped to the end
+  EXPECT_TRUE(player.at_end());
+}
+
+// The ghost: after a lap the best lap's poses are there to race, at the lap time asked.
+TEST(RunRecording, TheBestLapBecomesTheGhost) {
+  Simulation sim(parse_scenario_text(
+      "track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = 80.0\n[start]\nspeed_mps = "
+      "10.0\n[autopilot]\nspeed_mps = 14.0\nfatigue_budget = 0.3\n",
+      "play"));
+  GhostRecorder ghost(4);
+  while (!sim.done() && sim.laps().state().laps < 1) {
+    sim.step();
+    ghost.after_step(sim);
+    if (sim.laps().state().laps == 0) {
+      EXPECT_FALSE(ghost.has_ghost());
+    }
+  }
+  ASSERT_TRUE(ghost.has_ghost());
+  EXPECT_DOUBLE_EQ(ghost.ghost_lap_s(), sim.laps().state().best_lap_s);
+  const auto start = ghost.pose_at(0.0), mid = ghost.pose_at(ghost.ghost_lap_s() / 2);
+  ASSERT_TRUE(start && mid);
+  EXPECT_GT(std::hypot(mid->frame.position.x - start->frame.position.x,
+                       mid->frame.position.y - start->frame.position.y),
+            50.0);                                         // half a lap on
+  EXPECT_FALSE(ghost.pose_at(ghost.ghost_lap_s() + 1.0));  // past its lap: none
 }
 
 }  // namespace

@@ -56,6 +56,7 @@ class Render : public ::testing::Test {
   void SetUp() override {
     if (!test::ensure_display()) GTEST_FAIL() << "no display and Xvfb cannot start";
     setenv("XDG_CONFIG_HOME", dir.path().c_str(), 1);  // the player's config copy goes here
+    setenv("XDG_DATA_HOME", dir.path().c_str(), 1);    // and the runs it keeps
 #if defined(__SANITIZE_ADDRESS__)
     // The sanitizer build still checks every access of the player, but not its leaks: once
     // glfwTerminate has unloaded Mesa's driver, LeakSanitizer cannot scan the driver's own
@@ -129,6 +130,26 @@ TEST_F(Render, EveryGeneratedTrackAndAHeightmapOnlyTrackRender) {
     const unsigned char* ground = img.at(img.w / 4, img.h - 5);
     EXPECT_FALSE(ground[2] > ground[0] + 40 && ground[2] > 180) << track;
   }
+}
+
+// Every run is recorded and kept; watching it re-simulates it with the replay line on the HUD,
+// and the frame shows the same ride (the bike where the run had it).
+TEST_F(Render, ARunIsKeptAndWatchedAsAReplay) {
+  const Image ride = render(dir, "ride", {"--track", "velodrome", "--vehicle", "bicycle"}, 90);
+  const auto folder = dir.path() / "singletrack" / "replays";
+  std::vector<std::filesystem::path> kept;
+  for (const auto& e : std::filesystem::directory_iterator(folder)) kept.push_back(e.path());
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].extension(), ".replay");
+  const Image watch = render(dir, "watch", {"--replay", kept[0].string()}, 90);
+  // The same ride at the same time, so the same scene away from the HUD's lines.
+  EXPECT_LT(difference(ride, watch, 0.3, 0.3, 0.7, 0.9), 2.0);
+  // The replay line (top right) differs from the ride's HUD there.
+  EXPECT_GT(difference(ride, watch, 0.4, 0.06, 0.99, 0.11), 3.0);
+  const auto bad = test::run_process(
+      {SINGLETRACK_PATH, "--replay", (dir / "none.replay").string(), "--frames", "1"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("none.replay"), std::string::npos) << bad.err;
 }
 
 TEST_F(Render, BadArgumentsAreClearErrors) {

@@ -1,13 +1,16 @@
 // What play uses of the simulation: the pose it draws (the frame, rider and wheels where the
 // bodies are), live controls that replace the scenario's inputs, and R's reset to the last
 // checkpoint.
+#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
+#include "singletrack/autopilot.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
@@ -154,6 +157,58 @@ TEST(PlayApi, TunedValuesAreWrittenBackKeepingTheComments) {
   }
   EXPECT_THROW(write_vehicle_values(file, {{"steering.nope", 1.0}}), InputError);
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace singletrack
+
+namespace singletrack {
+namespace {
+
+// The NaN/Inf guard: a body corrupted between steps (here by hand, as a solver blow-up would)
+// is reported with its step and put back at the last checkpoint; the run goes on finite.
+TEST(StateGuard, ANonFiniteStateIsReportedAndReset) {
+  for (const char* vehicle : {"bicycle", "motocross", "sphere"}) {
+    Simulation sim(parse_scenario_text(std::string("track = \"flat:size_m=200\"\nvehicle = \"") +
+                                           vehicle +
+                                           "\"\nduration_s = 3.0\n[start]\nspeed_mps = 4.0\n",
+                                       "s"));
+    for (int i = 0; i < 240; ++i) sim.step();
+    btCollisionObjectArray& objects = sim.world().dynamics().getCollisionObjectArray();
+    for (int i = 0; i < objects.size(); ++i)
+      if (btRigidBody* rb = btRigidBody::upcast(objects[i]); rb && rb->getInvMass() > 0)
+        rb->setLinearVelocity(btVector3(std::numeric_limits<btScalar>::quiet_NaN(), 0, 0));
+    while (!sim.done()) sim.step();
+    ASSERT_EQ(sim.invalid_state_steps(), std::vector<long long>{240}) << vehicle;
+    bool reported = false;
+    for (const Event& e : sim.events()) reported = reported || e.type == "invalid_state";
+    EXPECT_TRUE(reported) << vehicle;
+    const BodyState s = sim.body().state();
+    EXPECT_TRUE(std::isfinite(s.position.x) && std::isfinite(s.velocity.x)) << vehicle;
+    EXPECT_NEAR(s.position.x, 4.0 * 2.0, 4.0) << vehicle;  // back at the start, riding on
+  }
+}
+
+// A controller's NaN or out-of-range action is refused, naming the control.
+TEST(StateGuard, LiveControlsAreChecked) {
+  Simulation sim(parse_scenario_text(
+      "track = \"flat:size_m=200\"\nvehicle = \"bicycle\"\nduration_s = 1.0\n", "s"));
+  Controls c;
+  c.lean_deg = std::numeric_limits<double>::quiet_NaN();
+  try {
+    sim.set_live_controls(c);
+    FAIL() << "NaN lean accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "lean_deg");
+  }
+  c.lean_deg = 0;
+  c.throttle = 2.0;
+  EXPECT_THROW(sim.set_live_controls(c), InputError);
+  c.throttle = 1.0;
+  EXPECT_NO_THROW(sim.set_live_controls(c));
+  AutopilotParams bad;
+  bad.speed_mps = 5;
+  EXPECT_THROW(Autopilot(sim.track(), bad, 9.81), std::invalid_argument);
 }
 
 }  // namespace

@@ -80,6 +80,8 @@ class Simulation {
   const Controls& controls() const { return controls_; }
   const std::vector<Event>& events() const { return events_; }
   const LapTimer& laps() const { return laps_; }
+  // Steps at whose start the guard found a non-finite state (and reset the body).
+  const std::vector<long long>& invalid_state_steps() const { return bad_states_; }
 
   // A hash of the full state (every rigid body, the body's own state): equal states, equal
   // hashes; replays compare it each simulated second.
@@ -90,6 +92,7 @@ class Simulation {
   RunSummary summary() const;
 
  private:
+  bool state_is_finite() const;
   void record_event(const std::string& type,
                     double time_s = std::numeric_limits<double>::quiet_NaN());
 
@@ -109,6 +112,7 @@ class Simulation {
   long long total_steps_ = 0;
   std::vector<Event> events_;
   std::size_t events_reported_ = 0;
+  std::vector<long long> bad_states_;
   // Contact state for takeoff/landing events (debounced).
   std::optional<bool> airborne_;
   long long steps_without_contact_ = 0;
