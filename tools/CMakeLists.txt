@@ -63,3 +63,12 @@ add_dependencies(singletrack-run plot_telemetry)
 add_executable(controller_example controller_example/main.cpp)
 target_link_libraries(controller_example PRIVATE singletrack::sim PkgConfig::CLI11)
 singletrack_warnings(controller_example)
+
+# chaos_runner: random-input episodes that try to break the physics (docs/RELIABILITY.md).
+add_library(singletrack_chaos STATIC chaos/chaos.cpp)
+target_include_directories(singletrack_chaos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/chaos)
+target_link_libraries(singletrack_chaos PUBLIC singletrack::sim)
+singletrack_warnings(singletrack_chaos)
+add_executable(chaos_runner chaos/main.cpp)
+target_link_libraries(chaos_runner PRIVATE singletrack_chaos PkgConfig::CLI11 Threads::Threads)
+singletrack_warnings(chaos_runner)

@@ -219,6 +219,7 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
     sk.set("u_eye", view.eye);
     sk.set("u_texture", 0);
     sk.set("u_shadow", 1);
+    sk.set("u_alpha", 1.0f);
     rider->draw(sk, bones);
     ++stats.draw_calls;
     stats.triangles += rider->triangles();
@@ -231,9 +232,19 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     bike->draw(*lit_, *ghost, stats);
+    lit_->set("u_alpha", 1.0f);
+    if (!bones.empty() && ghost->has_rider) {
+      // The ghost's rider, skinned to the ghost's pose (the shader's other uniforms were set
+      // for the rider above).
+      Shader& sk = *skinned_lit_;
+      sk.use();
+      sk.set("u_alpha", kGhostAlpha);
+      rider->draw(sk, bike->rider_bones(*ghost));
+      ++stats.draw_calls;
+      sk.set("u_alpha", 1.0f);
+    }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    lit_->set("u_alpha", 1.0f);
   }
   glBindVertexArray(0);
   return stats;

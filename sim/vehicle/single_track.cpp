@@ -115,6 +115,15 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
   rider_->setActivationState(DISABLE_DEACTIVATION);
   rider_->setLinearVelocity(velocity);
 
+  // A fast fall or a crash at speed moves a body further in one step than its own thickness:
+  // swept-sphere continuous collision keeps it from passing through the terrain (a thin
+  // heightfield) -- found by the chaos episodes at 40 m/s into a wall.
+  for (auto [body, half] : {std::pair{frame_.get(), params_.frame.half_size_m},
+                            std::pair{rider_.get(), params_.rider.body.half_size_m}}) {
+    const double thinnest = std::min({half.x, half.y, half.z});
+    body->setCcdMotionThreshold(btScalar(0.5 * thinnest));
+    body->setCcdSweptSphereRadius(btScalar(0.9 * thinnest));
+  }
   world.dynamics().addRigidBody(frame_.get());
   world.dynamics().addRigidBody(rider_.get());
 
