@@ -9,6 +9,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
 
+#include "singletrack/error.hpp"
+
 namespace singletrack::render {
 
 const char* const kSkinnedLitVs = R"(#version 330 core
@@ -59,12 +61,12 @@ glm::vec3 z_up(const aiVector3D& v) {
 RiderSkeleton::RiderSkeleton(const std::filesystem::path& file) {
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
-  if (!scene) throw std::runtime_error(file.string() + ": " + importer.GetErrorString());
+  if (!scene) throw InputError(file.string(), "model", importer.GetErrorString());
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
     if (!mesh->HasBones()) continue;
     if (mesh->mNumBones > unsigned(kMaxBones))
-      throw std::runtime_error(file.string() + ": more than 32 bones");
+      throw InputError(file.string(), "model", "more than 32 bones");
     for (unsigned b = 0; b < mesh->mNumBones; ++b) {
       index_[mesh->mBones[b]->mName.C_Str()] = int(b);
       aiMatrix4x4 bind = mesh->mBones[b]->mOffsetMatrix;
@@ -73,7 +75,7 @@ RiderSkeleton::RiderSkeleton(const std::filesystem::path& file) {
     }
     return;
   }
-  throw std::runtime_error(file.string() + ": no skinned mesh");
+  throw InputError(file.string(), "model", "no skinned mesh");
 }
 
 RiderModel::RiderModel(const std::filesystem::path& file) : RiderSkeleton(file) {
@@ -81,13 +83,13 @@ RiderModel::RiderModel(const std::filesystem::path& file) : RiderSkeleton(file) 
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_ValidateDataStructure |
                                            aiProcess_LimitBoneWeights);
-  if (!scene) throw std::runtime_error(file.string() + ": " + importer.GetErrorString());
+  if (!scene) throw InputError(file.string(), "model", importer.GetErrorString());
   const aiMesh* mesh = nullptr;
   for (unsigned m = 0; m < scene->mNumMeshes && !mesh; ++m)
     if (scene->mMeshes[m]->HasBones()) mesh = scene->mMeshes[m];
-  if (!mesh) throw std::runtime_error(file.string() + ": no skinned mesh");
+  if (!mesh) throw InputError(file.string(), "model", "no skinned mesh");
   if (mesh->mNumBones > unsigned(kMaxBones))
-    throw std::runtime_error(file.string() + ": more than 32 bones");
+    throw InputError(file.string(), "model", "more than 32 bones");
   std::vector<SkinnedVertex> v(mesh->mNumVertices);
   std::vector<int> used(mesh->mNumVertices, 0);
   for (unsigned i = 0; i < mesh->mNumVertices; ++i) {

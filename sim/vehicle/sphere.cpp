@@ -30,22 +30,9 @@ SphereParams SphereParams::read(const io::TableReader& t) {
 
 SphereBody::SphereBody(const SphereParams& params, World& world, const StartState& start)
     : params_(params), world_(world), start_(start), heading_rad_(start.heading_rad) {
-  const Heightmap& hm = world.track().heightmap;
-  start_surface_ = hm.surface_at(start.x, start.y);
-  // Touching the ground: on a plane with unit normal n the centre sits r / n_z above it.
-  const Vec3d n = hm.facet_normal(start.x, start.y);
-  const double z = hm.height(start.x, start.y) + params.radius_m / n.z;
-  // Start velocity along the heading, in the ground plane, rolling without slipping:
-  // omega = n x v / r makes the contact point's velocity zero.
-  const btVector3 normal(btScalar(n.x), btScalar(n.y), btScalar(n.z));
-  btVector3 dir(btScalar(std::cos(start.heading_rad)), btScalar(std::sin(start.heading_rad)), 0);
-  dir = (dir - normal * dir.dot(normal)).normalized();
-  const btVector3 v = dir * btScalar(start.speed_mps);
-  const btVector3 omega = normal.cross(v) / btScalar(params.radius_m);
-
+  start_surface_ = world.track().heightmap.surface_at(start.x, start.y);
   shape_ = std::make_unique<btSphereShape>(btScalar(params.radius_m));
-  motion_ = std::make_unique<btDefaultMotionState>(btTransform(
-      btQuaternion::getIdentity(), btVector3(btScalar(start.x), btScalar(start.y), btScalar(z))));
+  motion_ = std::make_unique<btDefaultMotionState>();
   const btScalar inertia = btScalar(params.inertia_kg_m2());
   btRigidBody::btRigidBodyConstructionInfo info(btScalar(params.mass_kg), motion_.get(),
                                                 shape_.get(), btVector3(inertia, inertia, inertia));
@@ -57,8 +44,7 @@ SphereBody::SphereBody(const SphereParams& params, World& world, const StartStat
   info.m_linearSleepingThreshold = kSleepLinearMps;
   info.m_angularSleepingThreshold = kSleepAngularRadps;
   body_ = std::make_unique<btRigidBody>(info);
-  body_->setLinearVelocity(v);
-  body_->setAngularVelocity(omega);
+  place();
   // Drops and fast rolls: sweep the sphere so it cannot tunnel through a thin cell.
   body_->setCcdMotionThreshold(btScalar(params.radius_m * 0.5));
   body_->setCcdSweptSphereRadius(btScalar(params.radius_m * 0.9));
@@ -67,22 +53,28 @@ SphereBody::SphereBody(const SphereParams& params, World& world, const StartStat
 
 void SphereBody::reset_to_checkpoint() {
   // The sphere knows no checkpoints: back to its start, as it was placed.
+  place();
+}
+
+void SphereBody::place() {
   const Heightmap& hm = world_.track().heightmap;
+  // Touching the ground: on a plane with unit normal n the centre sits r / n_z above it.
   const Vec3d n = hm.facet_normal(start_.x, start_.y);
   const double z = hm.height(start_.x, start_.y) + params_.radius_m / n.z;
+  // The start velocity along the heading, in the ground plane, rolling without slipping:
+  // omega = n x v / r makes the contact point's velocity zero.
   const btVector3 normal(btScalar(n.x), btScalar(n.y), btScalar(n.z));
   btVector3 dir(btScalar(std::cos(start_.heading_rad)), btScalar(std::sin(start_.heading_rad)), 0);
   dir = (dir - normal * dir.dot(normal)).normalized();
   const btVector3 v = dir * btScalar(start_.speed_mps);
+  const btVector3 omega = normal.cross(v) / btScalar(params_.radius_m);
   const btTransform xf(btQuaternion::getIdentity(),
                        btVector3(btScalar(start_.x), btScalar(start_.y), btScalar(z)));
   body_->setWorldTransform(xf);
   body_->setInterpolationWorldTransform(xf);
   motion_->setWorldTransform(xf);
   body_->setLinearVelocity(v);
-  body_->setAngularVelocity(normal.cross(v) / btScalar(params_.radius_m));
-  body_->setInterpolationLinearVelocity(v);
-  body_->setInterpolationAngularVelocity(body_->getAngularVelocity());
+  body_->setAngularVelocity(omega);
   body_->clearForces();
   body_->activate(true);
   heading_rad_ = start_.heading_rad;

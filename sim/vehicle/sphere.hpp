@@ -41,6 +41,8 @@ class SphereBody : public Body {
   const btRigidBody& rigid_body() const { return *body_; }
 
  private:
+  void place();  // at the start, touching the ground, rolling at the start speed
+
   SphereParams params_;
   World& world_;
   std::unique_ptr<btSphereShape> shape_;

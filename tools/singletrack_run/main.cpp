@@ -145,22 +145,35 @@ void write_json(const std::string& path, const std::string& json) {
   if (!out) throw InputError(path, "--summary", "cannot write");
 }
 
+// --out: the telemetry file, or no sink without one.
+class CsvOut {
+ public:
+  explicit CsvOut(const std::string& path) : path_(path) {
+    if (path.empty()) return;
+    file_.open(path, std::ios::binary | std::ios::trunc);
+    if (!file_) throw InputError(path, "--out", "cannot open for writing");
+    sink_ = std::make_unique<CsvTelemetry>(file_);
+  }
+  TelemetrySink* sink() { return sink_.get(); }
+  void finish() {
+    if (!sink_) return;
+    file_.flush();
+    if (!file_) throw InputError(path_, "--out", "write failed");
+  }
+
+ private:
+  std::string path_;
+  std::ofstream file_;
+  std::unique_ptr<CsvTelemetry> sink_;
+};
+
 int run_one(const Options& o) {
   const Scenario scenario = load_scenario(o.scenarios.front(), o.sets);
-  std::ofstream csv;
-  std::unique_ptr<CsvTelemetry> sink;
-  if (!o.out_path.empty()) {
-    csv.open(o.out_path, std::ios::binary | std::ios::trunc);
-    if (!csv) throw InputError(o.out_path, "--out", "cannot open for writing");
-    sink = std::make_unique<CsvTelemetry>(csv);
-  }
+  CsvOut csv(o.out_path);
   ReplayRecorder recorder;
   const RunSummary summary =
-      run_scenario(scenario, sink.get(), o.record_path.empty() ? nullptr : &recorder);
-  if (sink) {
-    csv.flush();
-    if (!csv) throw InputError(o.out_path, "--out", "write failed");
-  }
+      run_scenario(scenario, csv.sink(), o.record_path.empty() ? nullptr : &recorder);
+  csv.finish();
   if (!o.record_path.empty()) save_replay(recorder.replay(), o.record_path);
   const std::string json = summary_json(summary);
   if (!o.summary_path.empty()) write_json(o.summary_path, json);
@@ -170,18 +183,9 @@ int run_one(const Options& o) {
 
 int run_replay_file(const Options& o) {
   const Replay replay = load_replay(o.replay_path);
-  std::ofstream csv;
-  std::unique_ptr<CsvTelemetry> sink;
-  if (!o.out_path.empty()) {
-    csv.open(o.out_path, std::ios::binary | std::ios::trunc);
-    if (!csv) throw InputError(o.out_path, "--out", "cannot open for writing");
-    sink = std::make_unique<CsvTelemetry>(csv);
-  }
-  const ReplayOutcome r = run_replay(replay, o.replay_path, sink.get(), o.force);
-  if (sink) {
-    csv.flush();
-    if (!csv) throw InputError(o.out_path, "--out", "write failed");
-  }
+  CsvOut csv(o.out_path);
+  const ReplayOutcome r = run_replay(replay, o.replay_path, csv.sink(), o.force);
+  csv.finish();
   for (const std::string& m : r.mismatches)
     std::cerr << "warning: " << o.replay_path << ": forced past a mismatch: " << m << "\n";
   const std::string json = summary_json(r.summary);
