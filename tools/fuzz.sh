@@ -17,12 +17,14 @@ targets=("$@")
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz --target "${targets[@]/#/fuzz_}"
 status=0
+root=$(pwd)
 for t in "${targets[@]}"; do
   out=build-fuzz/fuzz-out/$t
   rm -rf "$out" && mkdir -p "$out/corpus"
   cp tests/fuzz/corpus/$t/* "$out/corpus/"
   echo "== $t: ${seconds} s"
-  if ! (cd "$out" && ASAN_OPTIONS=detect_leaks=1 ../../fuzz_$t corpus -max_total_time="$seconds" \
+  if ! (cd "$out" && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp \
+          ../../fuzz_$t corpus -max_total_time="$seconds" \
           -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 2>fuzz.log); then
     status=1
     echo "   FAILED: see $out/fuzz.log"
