@@ -80,6 +80,7 @@ if(SINGLETRACK_BUILD_BENCHMARKS)
   singletrack_warnings(bake_bench)
 endif()
 add_subdirectory(regression)
-singletrack_test(reliability_tests reliability/long_run_test.cpp reliability/chaos_test.cpp)
+singletrack_test(reliability_tests reliability/long_run_test.cpp reliability/chaos_test.cpp
+  reliability/fp_traps_test.cpp)
 target_link_libraries(reliability_tests PRIVATE singletrack_chaos)
 add_subdirectory(fuzz)

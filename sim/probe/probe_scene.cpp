@@ -4,12 +4,35 @@
 #include <xmmintrin.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 
 namespace singletrack {
+
+namespace {
+// Embree's vector code computes on lanes it then masks off, where an invalid operation or a
+// division by zero is expected: with floating-point traps on (the physics tests turn them on),
+// they are held off while Embree runs and restored after (glibc's fegetexcept/feenableexcept).
+class EmbreeFpGuard {
+ public:
+  EmbreeFpGuard() : traps_(fegetexcept()) {
+    if (traps_) fedisableexcept(traps_);
+  }
+  ~EmbreeFpGuard() {
+    if (!traps_) return;
+    feclearexcept(FE_ALL_EXCEPT);  // what Embree raised stays Embree's
+    feenableexcept(traps_);
+  }
+  EmbreeFpGuard(const EmbreeFpGuard&) = delete;
+  EmbreeFpGuard& operator=(const EmbreeFpGuard&) = delete;
+
+ private:
+  int traps_;
+};
+}  // namespace
 
 namespace {
 
@@ -66,6 +89,7 @@ struct ProbeScene::Impl {
 };
 
 ProbeScene::ProbeScene(const Track& track) : impl_(std::make_unique<Impl>(track)) {
+  const EmbreeFpGuard fp;
   Impl& m = *impl_;
   m.scene = rtcNewScene(device());
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_LOW);
@@ -110,11 +134,13 @@ ProbeScene::ProbeScene(const Track& track) : impl_(std::make_unique<Impl>(track)
 }
 
 ProbeScene::~ProbeScene() {
+  const EmbreeFpGuard fp;
   if (impl_->scene) rtcReleaseScene(impl_->scene);
   if (impl_->obstacles_only) rtcReleaseScene(impl_->obstacles_only);
 }
 
 void ProbeScene::cover(double x0, double y0, double x1, double y1) {
+  const EmbreeFpGuard fp;
   Impl& m = *impl_;
   const Heightmap& hm = m.track.heightmap;
   auto col = [&](double x) { return int(std::floor((x - hm.origin_x()) / hm.cell_m())); };
@@ -194,6 +220,7 @@ void to_embree(const ProbeRay& r, RTCRayHit& rh) {
 }  // namespace
 
 void ProbeScene::intersect(void* scene_handle, const std::vector<ProbeRay>& rays) {
+  const EmbreeFpGuard fp;
   Impl& m = *impl_;
   const auto scene = static_cast<RTCScene>(scene_handle);
   std::vector<RTCRayHit>& rh = m.scratch;
