@@ -245,6 +245,9 @@ glm::mat4 rotate_between(glm::vec3 a, glm::vec3 b) {
 }
 // How far the seated rider's torso leans forward from upright, towards the bars (rad).
 constexpr float kTorsoLean = 0.75f;
+// The torso's sway with pedalling: it rocks about the bike's long axis towards the pedal going
+// down, once each crank turn, this far either side (rad; about 2 deg).
+constexpr float kPedalSway = 0.035f;
 }  // namespace
 
 std::vector<glm::mat4> rider_bones(const RiderSkeleton& m, const BodyPose& pose) {
@@ -260,7 +263,9 @@ std::vector<glm::mat4> rider_bones(const RiderSkeleton& m, const BodyPose& pose)
   // The torso: a rigid chain turned by the rider body and leant forwards, its pelvis on the seat.
   const glm::vec3 pelvis_bind = bind("pelvis");
   const glm::vec3 seat = pose.falling ? glm::vec3(rider * glm::vec4(0, 0, -0.3f, 1)) : world(l.hip);
+  const float sway = pose.falling ? 0.0f : kPedalSway * std::sin(float(pose.crank_angle_rad));
   glm::mat4 torso = glm::translate(glm::mat4(1), seat) * glm::mat4(glm::mat3(rider)) *
+                    glm::rotate(glm::mat4(1), sway, glm::vec3(1, 0, 0)) *
                     glm::rotate(glm::mat4(1), kTorsoLean, glm::vec3(0, 1, 0)) *
                     glm::translate(glm::mat4(1), -pelvis_bind);
   for (const char* n : {"pelvis", "spine", "chest", "neck", "head"})

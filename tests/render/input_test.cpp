@@ -223,6 +223,33 @@ TEST(RiderIk, TheModelsFeetStayOnThePedalsOverAFullCrankTurn) {
   EXPECT_LT(worst, 0.01);
 }
 
+// The body sways slightly with pedalling: the head rocks sideways once a crank turn (a couple
+// of centimetres either side), the hips stay on the saddle, the feet on the pedals.
+TEST(RiderIk, TheBodySwaysWithPedalling) {
+  const auto file = find_content("models/rider.glb");
+  ASSERT_TRUE(file);
+  const RiderSkeleton skeleton(*file);
+  const int head = skeleton.bone("head"), pelvis = skeleton.bone("pelvis");
+  ASSERT_GE(head, 0);
+  ASSERT_GE(pelvis, 0);
+  BodyPose pose;
+  pose.has_rider = true;
+  pose.rider.position = {0, 0, 1.1};
+  pose.wheels.resize(2);
+  pose.wheels[0].hub = {0.98, 0, 0.335};
+  pose.wheels[1].hub = {0, 0, 0.335};
+  for (WheelPose& w : pose.wheels) w.radius_m = 0.335, w.contact = true;
+  const auto at = [&](double crank, int bone) {
+    pose.crank_angle_rad = crank;
+    return glm::vec3(rider_bones(skeleton, pose)[std::size_t(bone)][3]);
+  };
+  const double sway = at(std::numbers::pi / 2, head).y - at(3 * std::numbers::pi / 2, head).y;
+  EXPECT_GT(std::fabs(sway), 0.02);                                // swaying ...
+  EXPECT_LT(std::fabs(sway), 0.12);                                // ... slightly
+  EXPECT_NEAR(at(0, head).y, at(std::numbers::pi, head).y, 1e-4);  // level at the dead centres
+  EXPECT_NEAR(at(std::numbers::pi / 2, pelvis).y, at(3 * std::numbers::pi / 2, pelvis).y, 1e-4);
+}
+
 TEST(RiderIk, TwoBoneJointKeepsBothLengths) {
   const glm::vec3 root(0, 0, 1), target(0.3f, 0.1f, 0.2f);
   const glm::vec3 knee = two_bone_joint(root, target, 0.45f, 0.45f, glm::vec3(1, 0, 0));
