@@ -33,8 +33,14 @@ bool on_ground_contact(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, 
   if (tag->is_terrain) {
     const btVector3& p = ground_is_b ? cp.m_positionWorldOnB : cp.m_positionWorldOnA;
     surface_id = tag->heightmap->surface_at(p.x(), p.y());
+    // Only for bodies that roll on the terrain (a sphere): the bump at an internal edge is what
+    // knocks them off line. A box (a fallen frame or rider) has corners and flat faces; the
+    // straightened contact, taken at its deepest point along a neighbouring triangle's plane,
+    // let a tumbling box sink into the ground (found by the chaos episodes).
+    const int body_shape = body->getCollisionShape()->getShapeType();
     if (tag->internal_edge_fix &&
-        ground->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE)
+        ground->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE &&
+        (body_shape == SPHERE_SHAPE_PROXYTYPE || body_shape == CAPSULE_SHAPE_PROXYTYPE))
       straighten_terrain_contact(cp, ground, ground_is_b ? w0 : w1, ground_is_b, *tag->heightmap);
   }
   const Surface& surface = SurfaceTable::standard().by_id(surface_id);
