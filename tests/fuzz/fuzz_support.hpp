@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -18,6 +19,13 @@ inline const std::filesystem::path& work_dir() {
     auto d =
         std::filesystem::temp_directory_path() / ("singletrack-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
+    // Gone when the process ends normally (a crash leaves it, with the input that caused it).
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                      ("singletrack-fuzz-" + std::to_string(::getpid())),
+                                  ec);
+    });
     return d;
   }();
   return dir;
