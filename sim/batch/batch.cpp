@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "singletrack/error.hpp"
+#include "singletrack/expectations.hpp"
+#include "singletrack/expectations.hpp"
 #include "singletrack/limits.hpp"
 #include "singletrack/number_format.hpp"
 
@@ -133,39 +135,37 @@ void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,
                          const std::vector<std::vector<double>>& points,
                          const std::vector<std::string>& names,
                          const std::vector<BatchResult>& results) {
+  // The figures are the summary's, as [expect.summary] names them (summary_figures).
+  const std::size_t figure_count = summary_figures(RunSummary{}).size();
   out << "run";
   for (const SweepAxis& a : axes) out << ',' << a.key;
-  out << ",exit_code,duration_s,steps,distance_m,max_speed_mps,final_x,final_y,final_z,"
-         "final_speed_mps,laps,best_lap_s,lap_length_m,falls,finish_s,error\n";
+  out << ",exit_code";
+  for (const auto& [name, value] : summary_figures(RunSummary{})) out << ',' << name;
+  out << ",error\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const BatchResult& r = results[i];
-    const RunSummary& s = r.summary;
     out << names[i];
     for (std::size_t j = 0; j < axes.size(); ++j)
       out << ',' << (i < points.size() ? number(points[i][j]) : "");
     out << ',' << r.exit_code;
     if (r.exit_code != 0) {
-      out << ",,,,,,,,,,,,,,";
+      out << std::string(figure_count, ',');
       std::string msg = r.error;
       for (char& ch : msg)
         if (ch == '"' || ch == '\n' || ch == ',') ch = ch == '"' ? '\'' : ' ';
-      out << '"' << msg << "\"\n";
+      out << ",\"" << msg << "\"\n";
       continue;
     }
-    int falls = 0;
-    double finish = 0;
-    for (const Event& e : s.events) {
-      falls += e.type == "fall_start";
-      if (e.type == "finish") finish = e.time_s;
+    for (const auto& [name, value] : summary_figures(r.summary)) {
+      out << ',';
+      // None (no lap, no finish) is an empty field; counts print as whole numbers.
+      if (std::isnan(value)) continue;
+      if (value == std::floor(value) && std::fabs(value) < 1e15)
+        out << std::llround(value);
+      else
+        out << number(value);
     }
-    const Vec3d& p = s.final_state.position;
-    const Vec3d& v = s.final_state.velocity;
-    out << ',' << number(s.duration_s) << ',' << s.steps << ',' << number(s.distance_m) << ','
-        << number(s.max_speed_mps) << ',' << number(p.x) << ',' << number(p.y) << ',' << number(p.z)
-        << ',' << number(std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z)) << ','
-        << s.lap_times_s.size() << ',' << (std::isnan(s.best_lap_s) ? "" : number(s.best_lap_s))
-        << ',' << number(s.lap_length_m) << ',' << falls << ','
-        << (finish > 0 ? number(finish) : "") << ",\n";
+    out << ",\n";
   }
 }
 
