@@ -10,6 +10,8 @@ add_library(singletrack_render STATIC
   gl/mesh.cpp
   gl/shader.cpp
   scene/bike_model.cpp
+  scene/bike_rig.cpp
+  scene/rider_pose.cpp
   scene/renderer.cpp
   scene/rider_model.cpp
   scene/track_scene.cpp

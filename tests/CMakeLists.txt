@@ -51,9 +51,9 @@ target_link_libraries(content_tests PRIVATE singletrack_bake singletrack_tools a
 add_dependencies(content_tests content)  # the generated tracks are measured
 
 # Play: input mapping and IK without a display; the real window under Xvfb.
-singletrack_test(input_tests render/input_test.cpp)
+singletrack_test(input_tests render/input_test.cpp render/bike_rig_test.cpp)
 target_link_libraries(input_tests PRIVATE singletrack_render)
-add_dependencies(input_tests content)  # the rider model for the IK test
+add_dependencies(input_tests content)  # the rider and bike models for the rig and IK tests
 singletrack_test(render_tests render/render_test.cpp render/display.cpp)
 target_link_libraries(render_tests PRIVATE PkgConfig::STB)
 target_compile_definitions(render_tests PRIVATE SINGLETRACK_PATH="$<TARGET_FILE:singletrack>")

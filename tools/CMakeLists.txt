@@ -49,7 +49,8 @@ target_link_libraries(track_preview PRIVATE singletrack_tools PkgConfig::CLI11)
 singletrack_warnings(track_preview)
 
 # make_models: the rider (skinned) and the bikes (named rigid parts) as glTF.
-add_executable(make_models make_models/main.cpp)
+add_executable(make_models make_models/main.cpp make_models/shapes.cpp make_models/rider_writer.cpp
+                           make_models/bike_writer.cpp)
 target_link_libraries(make_models PRIVATE singletrack_tools PkgConfig::CLI11)
 singletrack_warnings(make_models)
 

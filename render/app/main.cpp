@@ -118,12 +118,22 @@ Session start_session(const Options& o) {
   const fs::path folder = fs::is_directory(t.source) ? fs::path(t.source) : fs::path();
   s.scene = std::make_unique<TrackScene>(t, folder);
   s.vehicle = scenario.vehicle;
-  // The rider model from content/models (built by make_models, or an artist's replacement);
-  // without one the rider is drawn from procedural parts.
-  if (const auto rider = find_content("models/rider.glb"))
+  // The rider and bike models from content/models (built by make_models, or an artist's
+  // replacements with the same bone and node names); the test sphere is drawn as a ball.
+  const bool single_track = s.sim().body().pose().wheels.size() >= 2;
+  if (single_track) {
+    const auto rider = find_content("models/rider.glb");
+    const auto bike = find_bike_model(scenario.vehicle);
+    if (!rider || !bike)
+      throw InputError(scenario.vehicle, "model",
+                       std::string("no ") + (rider ? "bike" : "rider") +
+                           " model in content/models (the build writes them: cmake --build "
+                           "--preset release)");
     s.rider = std::make_unique<RiderModel>(*rider);
-  s.bike = std::make_unique<BikeModel>(scenario.vehicle.find("motocross") != std::string::npos,
-                                       s.rider.get());
+    s.bike = std::make_unique<BikeModel>(std::make_unique<BikeRig>(*bike), s.rider.get());
+  } else {
+    s.bike = std::make_unique<BikeModel>(nullptr, nullptr);
+  }
   std::filesystem::path config;
   bool written = false;
   s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));

@@ -681,6 +681,7 @@ RigidPose rigid_pose(const btRigidBody& b) {
 BodyPose SingleTrackBody::pose() const {
   BodyPose p;
   p.frame = rigid_pose(*frame_);
+  p.frame_com = {params_.frame.com.x, 0, params_.frame.com.z};
   p.has_rider = true;
   p.rider = rigid_pose(*rider_);
   const btVector3 up = frame_->getWorldTransform().getBasis().getColumn(2);

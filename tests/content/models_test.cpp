@@ -65,12 +65,13 @@ TEST(Models, TheRiderHasHisSkeletonAndCleanSkinWeights) {
 }
 
 TEST(Models, TheBikesHaveTheirPartsAndWheelSizes) {
-  for (const auto& [name, radius] :
-       std::vector<std::pair<std::string, double>>{{"bicycle.glb", 0.335}}) {
+  for (const auto& [name, radius] : std::vector<std::pair<std::string, double>>{
+           {"bicycle.glb", 0.335}, {"motocross.glb", 0.36}}) {
     Assimp::Importer importer;
     const aiScene* scene = load(importer, name);
     ASSERT_TRUE(scene) << importer.GetErrorString();
-    for (const char* part : {"frame", "fork", "front_wheel", "rear_wheel", "crank"})
+    for (const char* part :
+         {"frame", "seat", "fork", "front_wheel", "rear_wheel", "grip_l", "grip_r"})
       EXPECT_TRUE(scene->mRootNode->FindNode(part)) << name << " " << part;
     // The front wheel's tyre spans its diameter in its own frame.
     const aiNode* wheel = scene->mRootNode->FindNode("front_wheel");
@@ -81,10 +82,8 @@ TEST(Models, TheBikesHaveTheirPartsAndWheelSizes) {
       for (unsigned v = 0; v < m->mNumVertices; ++v)
         lo = std::min(lo, m->mVertices[v].x), hi = std::max(hi, m->mVertices[v].x);
     }
-    EXPECT_NEAR(0.5 * (hi - lo), radius, 0.03) << name;
+    EXPECT_NEAR(0.5 * (hi - lo), radius, 0.005) << name;
   }
-  Assimp::Importer importer;
-  EXPECT_TRUE(load(importer, "motocross.glb"));
 }
 
 }  // namespace

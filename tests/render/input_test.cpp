@@ -1,5 +1,5 @@
 // Devices to controls without a display: keys ramp into analogue values at the configured
-// rates, gamepad axes map through the dead zone; and the rider's feet reach the pedals by IK.
+// rates, gamepad axes map through the dead zone.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,8 +10,6 @@
 
 #include "input/controls_mapping.hpp"
 #include "play/run_recording.hpp"
-#include "scene/bike_model.hpp"
-#include "scene/rider_model.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 #include "test_support.hpp"
@@ -172,90 +170,6 @@ TEST(Input, BadSettingsFileIsAClearError) {
   expect_error("mode = \"2-axis\"", "mode = \"3-axis\"", "joystick.mode");
   expect_error("deadzone = 0.12", "deadzone = nan", "gamepad.deadzone");
   std::filesystem::remove_all(dir);
-}
-
-TEST(RiderIk, FeetStayOnThePedalsOverAFullCrankTurn) {
-  BodyPose pose;
-  pose.frame.position = {3, 4, 0.5};
-  pose.frame.qz = std::sin(0.3), pose.frame.qw = std::cos(0.3);  // turned 0.6 rad
-  pose.has_rider = true;
-  pose.wheels.resize(2);
-  // Hubs 1 m apart along the frame's forward axis, at hub height.
-  const double h = 0.6;
-  pose.wheels[0].hub = {3 + 0.5 * std::cos(h), 4 + 0.5 * std::sin(h), 0.34};
-  pose.wheels[1].hub = {3 - 0.5 * std::cos(h), 4 - 0.5 * std::sin(h), 0.34};
-  for (WheelPose& w : pose.wheels) w.radius_m = 0.34, w.contact = true;
-  double worst = 0;
-  for (int i = 0; i < 72; ++i) {
-    pose.crank_angle_rad = 2 * std::numbers::pi * i / 72;
-    glm::vec3 pl, pr, fl, fr;
-    BikeModel::pedal_positions(pose, pl, pr);
-    BikeModel::foot_positions(pose, fl, fr);
-    worst = std::max({worst, double(glm::distance(pl, fl)), double(glm::distance(pr, fr))});
-  }
-  EXPECT_LT(worst, 0.01);
-}
-
-TEST(RiderIk, TheModelsFeetStayOnThePedalsOverAFullCrankTurn) {
-  const auto file = find_content("models/rider.glb");
-  ASSERT_TRUE(file) << "the build makes content/models/rider.glb";
-  const RiderSkeleton skeleton(*file);
-  const int foot_l = skeleton.bone("foot_l"), foot_r = skeleton.bone("foot_r");
-  ASSERT_GE(foot_l, 0);
-  ASSERT_GE(foot_r, 0);
-  BodyPose pose;
-  pose.frame.position = {3, 4, 0.0};
-  pose.has_rider = true;
-  pose.rider.position = {3, 4, 1.1};
-  pose.wheels.resize(2);
-  pose.wheels[0].hub = {3.98, 4, 0.335};
-  pose.wheels[1].hub = {3, 4, 0.335};
-  for (WheelPose& w : pose.wheels) w.radius_m = 0.335, w.contact = true;
-  double worst = 0;
-  for (int i = 0; i < 72; ++i) {
-    pose.crank_angle_rad = 2 * std::numbers::pi * i / 72;
-    const std::vector<glm::mat4> bones = rider_bones(skeleton, pose);
-    glm::vec3 pl, pr;
-    BikeModel::pedal_positions(pose, pl, pr);
-    worst = std::max({worst, double(glm::distance(glm::vec3(bones[std::size_t(foot_l)][3]), pl)),
-                      double(glm::distance(glm::vec3(bones[std::size_t(foot_r)][3]), pr))});
-  }
-  EXPECT_LT(worst, 0.01);
-}
-
-// The body sways slightly with pedalling: the head rocks sideways once a crank turn (a couple
-// of centimetres either side), the hips stay on the saddle, the feet on the pedals.
-TEST(RiderIk, TheBodySwaysWithPedalling) {
-  const auto file = find_content("models/rider.glb");
-  ASSERT_TRUE(file);
-  const RiderSkeleton skeleton(*file);
-  const int head = skeleton.bone("head"), pelvis = skeleton.bone("pelvis");
-  ASSERT_GE(head, 0);
-  ASSERT_GE(pelvis, 0);
-  BodyPose pose;
-  pose.has_rider = true;
-  pose.rider.position = {0, 0, 1.1};
-  pose.wheels.resize(2);
-  pose.wheels[0].hub = {0.98, 0, 0.335};
-  pose.wheels[1].hub = {0, 0, 0.335};
-  for (WheelPose& w : pose.wheels) w.radius_m = 0.335, w.contact = true;
-  const auto at = [&](double crank, int bone) {
-    pose.crank_angle_rad = crank;
-    return glm::vec3(rider_bones(skeleton, pose)[std::size_t(bone)][3]);
-  };
-  const double sway = at(std::numbers::pi / 2, head).y - at(3 * std::numbers::pi / 2, head).y;
-  EXPECT_GT(std::fabs(sway), 0.02);                                // swaying ...
-  EXPECT_LT(std::fabs(sway), 0.12);                                // ... slightly
-  EXPECT_NEAR(at(0, head).y, at(std::numbers::pi, head).y, 1e-4);  // level at the dead centres
-  EXPECT_NEAR(at(std::numbers::pi / 2, pelvis).y, at(3 * std::numbers::pi / 2, pelvis).y, 1e-4);
-}
-
-TEST(RiderIk, TwoBoneJointKeepsBothLengths) {
-  const glm::vec3 root(0, 0, 1), target(0.3f, 0.1f, 0.2f);
-  const glm::vec3 knee = two_bone_joint(root, target, 0.45f, 0.45f, glm::vec3(1, 0, 0));
-  EXPECT_NEAR(glm::distance(root, knee), 0.45, 1e-5);
-  EXPECT_NEAR(glm::distance(knee, target), 0.45, 1e-5);
-  EXPECT_GT(knee.x, 0.15f);  // bent forwards
 }
 
 }  // namespace

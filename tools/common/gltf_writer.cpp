@@ -162,9 +162,13 @@ void GltfDocument::write_glb(const std::filesystem::path& path) const {
     if (n.skin >= 0) node["skin"] = n.skin;
     const auto& t = n.translation;
     if (t != std::array<double, 3>{0, 0, 0}) node["translation"] = {t[0], t[2], -t[1]};
-    // A turn about z (up) is a turn about glTF's +y by the same angle.
-    if (n.yaw_rad != 0)
-      node["rotation"] = {0.0, std::sin(n.yaw_rad / 2), 0.0, std::cos(n.yaw_rad / 2)};
+    // The rotation Rz(yaw) Ry(pitch) as a quaternion in the z-up frame, its vector part then
+    // taken to glTF's y-up axes like any vector: (x, y, z) -> (x, z, -y).
+    if (n.yaw_rad != 0 || n.pitch_rad != 0) {
+      const double sz = std::sin(n.yaw_rad / 2), cz = std::cos(n.yaw_rad / 2);
+      const double sy = std::sin(n.pitch_rad / 2), cy = std::cos(n.pitch_rad / 2);
+      node["rotation"] = {-sz * sy, cy * sz, -cz * sy, cz * cy};
+    }
     if (n.scale != std::array<double, 3>{1, 1, 1})
       node["scale"] = {n.scale[0], n.scale[2], n.scale[1]};
     json children = json::array();

@@ -44,8 +44,9 @@ struct GltfNode {
   std::array<double, 3> translation{0, 0, 0};  // z-up frame, m
   double yaw_rad = 0;                          // about z
   std::array<double, 3> scale{1, 1, 1};
-  int parent = -1;  // -1: a root of the scene
-  int skin = -1;    // a skinned mesh's skin
+  int parent = -1;       // -1: a root of the scene
+  int skin = -1;         // a skinned mesh's skin
+  double pitch_rad = 0;  // about y, after the yaw (the node's z tilts towards +x)
 };
 
 // A skeleton: its joints are nodes (translation only in the bind pose, so the inverse bind

@@ -72,6 +72,9 @@ struct ProbePose {
 // Everything a renderer needs to draw a body at one instant; it only reads this.
 struct BodyPose {
   RigidPose frame;  // the main body (the sphere; the bike's frame)
+  // The frame body's centre of mass in the vehicle's body frame (x forward of the rear tyre's
+  // ground contact at rest, z up), m: where a bike model's origin is relative to `frame`.
+  Vec3d frame_com;
   bool has_rider = false;
   RigidPose rider;                // the rider's body
   std::vector<WheelPose> wheels;  // front first
