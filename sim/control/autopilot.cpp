@@ -105,7 +105,11 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
   const bool feels_ground = s.mu > 0;
   const double mu = feels_ground ? s.mu : here.mu;
   const double ground_roll = feels_ground ? s.ground_roll_rad : here.ground_roll_rad;
-  const double roll = -std::atan(v * v * kappa / g_);  // + = lean right
+  // Over a jump the rider holds the bike square to the ground it lands on: in the air nothing
+  // turns it, and landing leant over for the line beyond while flying straight slid both tyres
+  // out (the offroad track's double).
+  const double roll =
+      here.jump_flight ? ground_roll : -std::atan(v * v * kappa / g_);  // + = lean right
   const double grip_roll = std::atan(p_.lean_grip_use * mu);
   const double max_lean = p_.max_lean_deg * kDeg;
   const double lo = std::max(-max_lean, ground_roll - grip_roll);

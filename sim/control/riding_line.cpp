@@ -83,6 +83,15 @@ void RidingLine::plan_jumps(const AutopilotParams& p, double g) {
     if (need > p.jump_max_speed_mps) continue;
     points_[i].jump_speed_mps = need;
     lips.emplace_back(i, need);
+    // The flight: from the lip over the gap to the landing and the clearance past its edge.
+    double flown = 0;
+    for (std::size_t k = i; flown <= x;) {
+      points_[k].jump_flight = true;
+      const std::size_t m = next(k);
+      if (m == k) break;
+      flown += std::hypot(points_[m].at.x - points_[k].at.x, points_[m].at.y - points_[k].at.y);
+      k = m;
+    }
   }
   // The floor over each approach: the bike has to arrive at the lip that fast, and the ramp up
   // to it takes v^2 = 2 g dz (the climb's kinetic energy) off on the way.

@@ -25,6 +25,8 @@ SafeSpeeds safe_speeds(double bank, double r, double mu, double g) {
     s.v_min_mps = std::isinf(r) ? inf : std::sqrt(r * g * (t - mu) / (1.0 + mu * t));
   if (mu * t >= 1.0)
     s.v_max_mps = inf;
+  else if (t + mu <= 0.0)
+    s.v_max_mps = 0.0;  // cambered away steeper than the friction holds: no speed keeps the turn
   else
     s.v_max_mps = std::isinf(r) ? inf : std::sqrt(r * g * (t + mu) / (1.0 - mu * t));
   return s;

@@ -325,12 +325,21 @@ void SingleTrackBody::pre_step(double dt) {
 
   // Rider input -> gradual leaning (seed 001 sec. 3.4) -> steering law (seed 000 eq. 3).
   state_.lean_target_rad = lean_filter_.update(controls_.lean_deg * kDeg, dt);
+  // Ay of eq. 3: the frame's heading against the velocity of "the bike" (seed 000 sec. 4.5),
+  // frame and rider together. The light frame's own velocity swings by tenths of a radian with
+  // one step's front tyre impulse at walking pace, and eq. 3 answering each swing chattered the
+  // bars at half the step rate (chaos episodes gained energy coasting at 1 m/s).
+  const btVector3 bike_velocity = com_velocity();
   const double yaw_slip =
-      horizontal_speed > kYawSlipMinSpeedMps
-          ? wrap_angle(pose.heading_rad - std::atan2(double(v.y()), double(v.x())))
+      std::hypot(double(bike_velocity.x()), double(bike_velocity.y())) > kYawSlipMinSpeedMps
+          ? wrap_angle(pose.heading_rad -
+                       std::atan2(double(bike_velocity.y()), double(bike_velocity.x())))
           : 0.0;
-  state_.steer_rad =
-      handlebar_angle(params_.steering, pose.roll_rad, state_.lean_target_rad, yaw_slip, speed);
+  const double front_mu = SurfaceTable::standard().by_id(state_.front.surface).mu;
+  const double grip_lock = grip_steer_limit(params_.steering, params_.tyre, front_mu,
+                                            environment_.gravity_mps2, params_.caster_rad(), speed);
+  state_.steer_rad = handlebar_angle(params_.steering, pose.roll_rad, state_.lean_target_rad,
+                                     yaw_slip, speed, grip_lock);
   const double zeta = ground_steer_angle(state_.steer_rad, params_.caster_rad());
   // Bars to the right turn the front wheel's heading clockwise about the frame's up axis.
   const btVector3 front_heading = fwd * btScalar(std::cos(zeta)) - left * btScalar(std::sin(zeta));
@@ -760,6 +769,38 @@ constexpr TunableRange kTunables[] = {
     {"drive.thrust_point_m[1]", -0.5, 1.5, "m"},
 };
 }  // namespace
+
+double SingleTrackBody::stored_energy_j() const {
+  double e = 0;
+  for (const Wheel* w : {&front_, &rear_}) {
+    const WheelParams& p = *w->params;
+    const WheelState& st = *w->state;
+    e += 0.5 * p.spin_inertia_kg_m2 * st.spin_rad_s * st.spin_rad_s;
+    if (!st.contact) continue;
+    // The spring's force (pre_step) integrated over its compression: the preload ramped in
+    // over its first millimetre, the rate, the bump stop beyond the travel.
+    const double c = st.compression_m, ramp = std::min(c, kPreloadRampM);
+    e += p.spring_preload_n * (ramp * ramp / (2 * kPreloadRampM) + (c - ramp)) +
+         0.5 * p.spring_n_per_m * c * c;
+    if (c > p.suspension_travel_m)
+      e += 0.5 * kBumpStopStiffnessFactor * p.spring_n_per_m * (c - p.suspension_travel_m) *
+           (c - p.suspension_travel_m);
+  }
+  // The rider's mount: a spring per axis about its equilibrium (apply_rider_mount_springs and
+  // the rider lean's shift), the rider's offset measured in the frame's axes.
+  const btVector3 offset =
+      frame_->getWorldTransform().invXform(rider_->getWorldTransform().getOrigin()) -
+      rider_rest_in_frame_;
+  const double k[3] = {params_.rider.spring_n_per_m.x, params_.rider.spring_n_per_m.y,
+                       params_.rider.spring_n_per_m.z};
+  const double equilibrium[3] = {controls_.rider_lean * params_.rider.lean_shift_m, 0.0,
+                                 params_.rider.body.mass_kg * environment_.gravity_mps2 / k[2]};
+  for (int i = 0; i < 3; ++i) {
+    const double stretch = double(offset[i]) - equilibrium[i];
+    e += 0.5 * k[i] * stretch * stretch;
+  }
+  return e;
+}
 
 void SingleTrackBody::apply_rider_mount_springs() {
   const double g = environment_.gravity_mps2;

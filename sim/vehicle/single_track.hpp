@@ -83,6 +83,7 @@ class SingleTrackBody : public Body {
   const VehicleParams& params() const { return params_; }
   const VehicleState& vehicle_state() const { return state_; }
   RiderEffort effort() const override;
+  double stored_energy_j() const override;
   const Pedalling* pedalling() const { return pedalling_ ? &*pedalling_ : nullptr; }
   const Engine* engine() const { return engine_ ? &*engine_ : nullptr; }
   const btRigidBody& frame() const { return *frame_; }

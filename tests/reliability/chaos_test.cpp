@@ -4,6 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "singletrack/scenario.hpp"
+#include "singletrack/simulation.hpp"
+
 namespace singletrack::chaos {
 namespace {
 
@@ -27,6 +35,36 @@ TEST(Chaos, RandomInputsDropsAndWallsBreakNoRule) {
   EXPECT_GT(falls, 10);  // the inputs are wild enough to crash
 }
 
+// Coasting at walking pace with the lean held: the bars hold still and nothing gains energy.
+// Eq. 3's Ay read from the light frame's own velocity swung by tenths of a radian with one
+// step's front tyre impulse there, and the bars chattered at half the step rate, pumping in
+// up to 30 J (four chaos campaign episodes); it reads the bike's velocity now, frame and rider.
+TEST(Chaos, CoastingAtWalkingPaceNeitherChattersNorGainsEnergy) {
+  for (const char* vehicle : {"bicycle", "motocross"})
+    for (const auto& [speed, lean] : {std::pair{1.5, 2.0}, {1.5, -5.0}, {2.0, 5.0}}) {
+      Simulation sim(parse_scenario_text(
+          std::string("track = \"flat:size_m=200\"\nvehicle = \"") + vehicle +
+              "\"\nduration_s = 8.0\n[start]\nspeed_mps = " + std::to_string(speed) +
+              "\n[[input]]\nt = 0.0\nlean_deg = " + std::to_string(lean) + "\n",
+          "chaos"));
+      double steer_before = 0, worst_step = 0, start_energy = 0, gain = 0;
+      while (!sim.done()) {
+        sim.step();
+        const double steer = sim.body().pose().steer_rad, t = sim.time_s();
+        if (t > 3.0) worst_step = std::max(worst_step, std::fabs(steer - steer_before));
+        steer_before = steer;
+        if (t <= 3.0)
+          start_energy = total_energy_j(sim);
+        else
+          gain = std::max(gain, total_energy_j(sim) - start_energy);
+      }
+      // (The bicycle's bars jumped 5-34 deg from one step to the next here; now under 1.2.)
+      EXPECT_LT(worst_step, 3.0 * std::numbers::pi / 180)
+          << vehicle << " at " << speed << " m/s, lean " << lean << ": chatter";
+      EXPECT_LT(gain, kCoastingToleranceJ) << vehicle << " lean " << lean;
+    }
+}
+
 TEST(Chaos, TheSameSeedGivesTheSameEpisode) {
   const EpisodeSpec s{"offroad", "motocross", EpisodeKind::random_inputs, 8.0, 42};
   const EpisodeResult a = run_episode(s), b = run_episode(s);
@@ -34,6 +72,34 @@ TEST(Chaos, TheSameSeedGivesTheSameEpisode) {
   EXPECT_EQ(a.falls, b.falls);
   EXPECT_EQ(a.deepest_below_terrain_m, b.deepest_below_terrain_m);
   EXPECT_EQ(a.largest_coasting_gain_j, b.largest_coasting_gain_j);
+}
+
+}  // namespace
+}  // namespace singletrack::chaos
+
+namespace singletrack::chaos {
+namespace {
+
+// What coasting may not increase includes what the rigid bodies do not show: rolling at 8 m/s
+// the bicycle's two wheels (0.09 kg m^2 each, r = 0.335 m, content/vehicles/bicycle.toml) spin
+// with 1/2 I (v/r)^2 each, about 51 J more than at rest; at rest the loaded springs hold some.
+TEST(Chaos, TheBodysStoredEnergyHoldsTheWheelsSpinAndTheSprings) {
+  const auto settled = [](double speed) {
+    Simulation sim(
+        parse_scenario_text("track = \"flat:size_m=200\"\nvehicle = \"bicycle\"\nduration_s = "
+                            "1.0\n[start]\nspeed_mps = " +
+                                std::to_string(speed) + "\n",
+                            "chaos"));
+    while (!sim.done()) sim.step();
+    const Vec3d v = sim.body().state().velocity;
+    return std::pair{sim.body().stored_energy_j(), std::hypot(v.x, v.y)};
+  };
+  const auto [at_rest, v0] = settled(0.0);
+  const auto [rolling, v] = settled(8.0);
+  EXPECT_LT(v0, 0.05);
+  EXPECT_GT(at_rest, 1.0);  // the suspension's springs, loaded by the bike and rider
+  const double spin = 2 * 0.5 * 0.09 * (v / 0.335) * (v / 0.335);
+  EXPECT_NEAR(rolling - at_rest, spin, 0.1 * spin);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <fstream>
 #include <numeric>
 
@@ -14,12 +15,23 @@
 namespace singletrack {
 namespace {
 
-// Resident memory of this process, kB (/proc/self/statm: pages).
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer's runtime (GCC ships no header declaring it).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#endif
+
+// The memory this process holds, kB: resident pages (/proc/self/statm). Under AddressSanitizer
+// the live heap instead: its quarantine keeps freed blocks resident for a while, and the
+// resident size grows with the churn of a long run without anything leaking.
 long resident_kb() {
+#if defined(__SANITIZE_ADDRESS__)
+  return long(__sanitizer_get_current_allocated_bytes() / 1024);
+#else
   std::ifstream statm("/proc/self/statm");
   long size = 0, resident = 0;
   statm >> size >> resident;
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
+#endif
 }
 
 // Counts the rows and checks every number in them: finite, except the columns whose infinity

@@ -119,6 +119,15 @@ TEST(Autopilot, PlansTheSpeedThatClearsAGap) {
   for (const auto& pt : line.points())
     if (pt.jump_approach) approach_max = std::max(approach_max, pt.planned_speed_mps);
   EXPECT_GE(approach_max, lips[0]);  // over the cruising 10 m/s
+  // The flight is marked from the lip over the 7 m gap to the landing and its 1 m clearance;
+  // over it the autopilot asks the bike square to the ground, not the line's lean beyond.
+  double flown = 0;
+  const auto& pts = line.points();
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (pts[i].jump_flight && pts[i - 1].jump_flight)
+      flown += std::hypot(pts[i].at.x - pts[i - 1].at.x, pts[i].at.y - pts[i - 1].at.y);
+  EXPECT_GT(flown, 7.5);
+  EXPECT_LT(flown, 12.0);
   const Simulation velodrome(
       parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 10.0\n"), "t"));
   const RidingLine laps(velodrome.track(), p, 9.81);

@@ -33,6 +33,9 @@ TEST(SafeSpeeds, FollowTheBankedTurnFormulas) {
   // tan(beta) <= mu: no minimum; mu tan(beta) >= 1: no maximum.
   EXPECT_EQ(safe_speeds(30 * kDeg, 15.0, 0.8, g).v_min_mps, 0.0);
   EXPECT_TRUE(std::isinf(safe_speeds(60 * kDeg, 15.0, 0.8, g).v_max_mps));
+  // Cambered away from the turn more steeply than the friction angle: no speed holds it.
+  EXPECT_EQ(safe_speeds(-45 * kDeg, 15.0, 0.8, g).v_max_mps, 0.0);
+  EXPECT_GT(safe_speeds(-30 * kDeg, 15.0, 0.8, g).v_max_mps, 0.0);
   // Riding straight: infinite radius.
   EXPECT_TRUE(
       std::isinf(safe_speeds(0.0, std::numeric_limits<double>::infinity(), 0.8, g).v_max_mps));

@@ -87,6 +87,25 @@ TEST(SteeringLaw, FloorsTheSpeedAndClampsToTheLock) {
   EXPECT_NEAR(ground_steer_angle(0.1, 16 * kDeg), 0.1 * std::cos(16 * kDeg), 1e-15);
 }
 
+// The most bar a rider uses: the tightest turn the grip allows, L mu g / v^2, plus the slip
+// angle where the tyre's force peaks, mu / C, over cos(lambda); eq. 3 is clamped to it.
+TEST(SteeringLaw, ClampsToWhatTheFrontTyreCanUse) {
+  SteeringParams p = steering();
+  p.wheelbase_m = 1.48;
+  TyreParams t;
+  t.cornering_stiffness_per_rad = 10;
+  const double caster = 27 * kDeg, g = 9.81;
+  const double at_12 = grip_steer_limit(p, t, 0.8, g, caster, 12.0);
+  EXPECT_NEAR(at_12, (1.48 * 0.8 * g / 144.0 + 0.08) / std::cos(caster), 1e-12);
+  EXPECT_NEAR(at_12 / kDeg, 10.3, 0.1);
+  // Faster, less; on ice, less; at walking pace (the speed floored) far past the lock.
+  EXPECT_LT(grip_steer_limit(p, t, 0.8, g, caster, 20.0), at_12);
+  EXPECT_LT(grip_steer_limit(p, t, 0.1, g, caster, 12.0), at_12);
+  EXPECT_GT(grip_steer_limit(p, t, 0.8, g, caster, 0.5), 45 * kDeg);
+  EXPECT_DOUBLE_EQ(handlebar_angle(p, -1.0, 0.0, 0.0, 12.0, at_12), -at_12);
+  EXPECT_DOUBLE_EQ(handlebar_angle(p, -1.0, 0.0, 0.0, 3.0, 2.0), -45 * kDeg);  // the lock first
+}
+
 TyreParams tyre() {
   return {12.0, 20.0, 1.0};
 }

@@ -24,7 +24,8 @@ struct Rng {
   bool chance(double p) { return uniform(0, 1) < p; }
 };
 
-// Kinetic (linear and rotational) and potential energy of every moving rigid body, J.
+// Kinetic (linear and rotational) and potential energy of every moving rigid body, J (the body
+// adds what it holds besides: Body::stored_energy_j).
 double mechanical_energy(const btDiscreteDynamicsWorld& world, double g) {
   double e = 0;
   const btCollisionObjectArray& objects = world.getCollisionObjectArray();
@@ -41,6 +42,11 @@ double mechanical_energy(const btDiscreteDynamicsWorld& world, double g) {
 }
 
 }  // namespace
+
+double total_energy_j(Simulation& sim) {
+  return mechanical_energy(sim.world().dynamics(), sim.environment().gravity_mps2) +
+         sim.body().stored_energy_j();
+}
 
 EpisodeResult run_episode(const EpisodeSpec& spec) {
   EpisodeResult out;
@@ -60,7 +66,6 @@ EpisodeResult run_episode(const EpisodeSpec& spec) {
     Simulation sim(parse_scenario_text(text, "chaos"));
     btDiscreteDynamicsWorld& world = sim.world().dynamics();
     const Heightmap& hm = sim.track().heightmap;
-    const double g = sim.environment().gravity_mps2;
     if (spec.kind == EpisodeKind::drop) {
       // Lift everything 20 m and let it fall.
       btCollisionObjectArray& objects = world.getCollisionObjectArray();
@@ -134,9 +139,9 @@ EpisodeResult run_episode(const EpisodeSpec& spec) {
         coast_from = -1;
       } else if (coast_from < 0) {
         coast_from = sim.time_s();
-        coast_energy = mechanical_energy(world, g);
+        coast_energy = total_energy_j(sim);
       } else if (sim.time_s() - coast_from > 0.5) {
-        const double gain = mechanical_energy(world, g) - coast_energy;
+        const double gain = total_energy_j(sim) - coast_energy;
         out.largest_coasting_gain_j = std::max(out.largest_coasting_gain_j, gain);
       }
     }

@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace singletrack {
+class Simulation;
+}
+
 namespace singletrack::chaos {
 
 enum class EpisodeKind { random_inputs, drop, wall };
@@ -38,6 +42,11 @@ inline constexpr double kMaxBelowTerrainM = 0.05;
 inline constexpr double kCoastingToleranceJ = 5.0;
 
 EpisodeResult run_episode(const EpisodeSpec& spec);
+
+// Everything the run's bodies hold, J: the kinetic (linear and rotational) and potential
+// energy of every moving rigid body, and what the body holds besides (Body::stored_energy_j:
+// wheel spin, suspension and rider-mount springs). Coasting may not increase it.
+double total_energy_j(Simulation& sim);
 
 // The episodes of a campaign: `per_pair` of each kind mix per vehicle per track.
 std::vector<EpisodeSpec> campaign(const std::vector<std::string>& tracks,

@@ -2,10 +2,11 @@
 //
 //   chaos_runner [--episodes-per-pair 500] [--duration 60] [--tracks
 //   velodrome,mountain_road,offroad]
-//                [--vehicles bicycle,motocross] [--jobs 2] [--seed 1]
+//                [--vehicles bicycle,motocross] [--jobs 2] [--seed 1] [--only-episodes 7,100]
 //
 // Prints one line per failing episode and the campaign's figures; exit 1 if any rule broke.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <iostream>
@@ -32,12 +33,20 @@ int run(int argc, char** argv) {
   app.add_option("--vehicles", vehicles, "vehicles")->delimiter(',');
   app.add_option("--jobs", jobs, "threads")->check(CLI::Range(1, 256));
   app.add_option("--seed", seed, "campaign seed");
+  std::vector<std::uint64_t> only;
+  app.add_option("--only-episodes", only,
+                 "run only these episodes of the campaign (the seeds its FAIL lines print)")
+      ->delimiter(',');
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  const auto specs = chaos::campaign(tracks, vehicles, per_pair, duration, seed);
+  auto specs = chaos::campaign(tracks, vehicles, per_pair, duration, seed);
+  if (!only.empty())
+    std::erase_if(specs, [&](const chaos::EpisodeSpec& s) {
+      return std::find(only.begin(), only.end(), s.seed) == only.end();
+    });
   std::vector<chaos::EpisodeResult> results(specs.size());
   std::atomic<std::size_t> next{0};
   const auto start = std::chrono::steady_clock::now();

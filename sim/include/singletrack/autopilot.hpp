@@ -66,6 +66,7 @@ class RidingLine {
     double planned_speed_mps = 0;
     double jump_speed_mps = 0;   // at a jump's lip: the speed it needs (0 elsewhere)
     bool jump_approach = false;  // on the way to a lip: its floor holds here
+    bool jump_flight = false;    // over a planned jump's gap, lip to landing (and its clearance)
   };
   const std::vector<Point>& points() const { return points_; }
   bool closed() const { return closed_; }

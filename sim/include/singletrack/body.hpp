@@ -124,6 +124,10 @@ class Body {
   // The pose for drawing.
   virtual BodyPose pose() const = 0;
   virtual RiderEffort effort() const { return {}; }
+  // Energy the body holds that its rigid bodies' motion does not show, J: a bike's wheel spin,
+  // its suspension springs and the rider's mount springs. With the rigid bodies' kinetic and
+  // potential energy it is what coasting may not increase (the chaos campaign's rule).
+  virtual double stored_energy_j() const { return 0.0; }
   // Puts the body back at the last checkpoint passed (or the start), at rest, upright.
   virtual void reset_to_checkpoint() {}
   // The parameters play's tuning panel offers, and setting one (false: not a tunable key or
