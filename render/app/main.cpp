@@ -46,7 +46,10 @@ using namespace singletrack;
 using namespace singletrack::render;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kFixedFrameS = 1.0 / 60;    // frame time of --frames / --bench-frames runs
+constexpr double kFixedFrameS = 1.0 / 60;  // frame time of --frames / --bench-frames runs
+// --bench-frames first draws this many frames unmeasured: the one-time work (the probe scene's
+// BVH, shader compiles, first uploads) is not a frame's cost.
+constexpr int kBenchWarmupFrames = 10;
 constexpr double kMaxFrameS = 0.25;          // a stalled frame does not make physics run away
 constexpr double kUnattendedSpeedMps = 8.0;  // the autopilot's speed in --frames runs
 constexpr int kPlayStepHz = 240;             // physics rate of play (the scenarios' default)
@@ -354,6 +357,7 @@ int run(int argc, char** argv) {
     std::string message;
     double message_until = 0;
     int frame = 0;
+    const auto measuring = [&] { return o.bench_frames == 0 || frame >= kBenchWarmupFrames; };
     double sim_cpu = 0, draw_cpu = 0;
     DrawStats totals;
     bool keys_prev[512] = {};
@@ -509,14 +513,16 @@ int run(int argc, char** argv) {
             s.player ? s.current : blend(s.previous, s.current, s.accumulator / s.sim().dt());
         const double lap_time = s.sim().time_s() - s.sim().laps().state().lap_start_s;
         const std::optional<BodyPose> ghost = s.player ? std::nullopt : s.ghost.pose_at(lap_time);
-        sim_cpu += std::chrono::duration<double>(Clock::now() - t_sim).count();
+        if (measuring()) sim_cpu += std::chrono::duration<double>(Clock::now() - t_sim).count();
 
         const auto t_draw = Clock::now();
         View view = camera.view(pose, fb_w, fb_h, dt);
         const DrawStats stats = renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(),
                                               &pose, s.rider.get(), ghost ? &*ghost : nullptr);
-        totals.draw_calls += stats.draw_calls;
-        totals.triangles += stats.triangles;
+        if (measuring()) {
+          totals.draw_calls += stats.draw_calls;
+          totals.triangles += stats.triangles;
+        }
         {
           const BodyState st = s.sim().body().state();
           overlay.record(std::hypot(st.velocity.x, st.velocity.y, st.velocity.z), st.roll_rad,
@@ -565,7 +571,7 @@ int run(int argc, char** argv) {
           }
           draw_hud(hud, fb_w, fb_h);
         }
-        draw_cpu += std::chrono::duration<double>(Clock::now() - t_draw).count();
+        if (measuring()) draw_cpu += std::chrono::duration<double>(Clock::now() - t_draw).count();
         if (shot) {
           ImGui::Render();
           ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -586,12 +592,14 @@ int run(int argc, char** argv) {
         if (!o.screenshot.empty()) save_screenshot(o.screenshot, fb_w, fb_h);
         break;
       }
-      if (o.bench_frames > 0 && frame >= o.bench_frames) {
-        std::printf("frames: %d at %dx%d\n", frame, fb_w, fb_h);
+      if (o.bench_frames > 0 && frame >= kBenchWarmupFrames + o.bench_frames) {
+        const int n = o.bench_frames;
+        std::printf("frames: %d at %dx%d (after %d unmeasured)\n", n, fb_w, fb_h,
+                    kBenchWarmupFrames);
         std::printf("cpu per frame: simulation %.3f ms, culling + submission %.3f ms\n",
-                    1e3 * sim_cpu / frame, 1e3 * draw_cpu / frame);
+                    1e3 * sim_cpu / n, 1e3 * draw_cpu / n);
         std::printf("draw calls per frame: %.1f\ntriangles per frame: %.0f\n",
-                    double(totals.draw_calls) / frame, double(totals.triangles) / frame);
+                    double(totals.draw_calls) / n, double(totals.triangles) / n);
         break;
       }
       glfwSwapBuffers(window);

@@ -5,6 +5,9 @@
 #include <stb_image.h>
 
 #include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <utility>
 
 #include "display.hpp"
 #include "test_support.hpp"
@@ -150,6 +153,32 @@ TEST_F(Render, ARunIsKeptAndWatchedAsAReplay) {
       {SINGLETRACK_PATH, "--replay", (dir / "none.replay").string(), "--frames", "1"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("none.replay"), std::string::npos) << bad.err;
+}
+
+// --bench-frames prints the per-frame figures and exits; the draw calls and triangles (counts,
+// not times) are within the goal of 200 calls and 1 M triangles on every track.
+TEST_F(Render, BenchFramesPrintsTheFiguresWithinTheGoal) {
+  for (const auto& [track, vehicle] : {std::pair{"velodrome", "bicycle"},
+                                       {"mountain_road", "bicycle"},
+                                       {"offroad", "motocross"}}) {
+    const auto r = test::run_process(
+        {SINGLETRACK_PATH, "--track", track, "--vehicle", vehicle, "--bench-frames", "3"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    double sim_ms = -1, draw_ms = -1, calls = -1, triangles = -1;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      std::sscanf(line.c_str(), "cpu per frame: simulation %lf ms, culling + submission %lf ms",
+                  &sim_ms, &draw_ms);
+      std::sscanf(line.c_str(), "draw calls per frame: %lf", &calls);
+      std::sscanf(line.c_str(), "triangles per frame: %lf", &triangles);
+    }
+    EXPECT_GT(sim_ms, 0) << track << "\n" << r.out;
+    EXPECT_GT(draw_ms, 0) << track;
+    EXPECT_GT(calls, 10) << track;  // sky, terrain, the bike's parts, the rider, the HUD
+    EXPECT_LE(calls, 200) << track;
+    EXPECT_GT(triangles, 10000) << track;
+    EXPECT_LE(triangles, 1e6) << track;
+  }
 }
 
 TEST_F(Render, BadArgumentsAreClearErrors) {
