@@ -1,7 +1,6 @@
 #include "scene/bike_model.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/quaternion.hpp>
 
 #include "scene/rider_model.hpp"
 #include "scene/rider_pose.hpp"
@@ -30,11 +29,8 @@ std::vector<glm::mat4> BikeModel::rider_bones(const BodyPose& pose) const {
 void BikeModel::draw(Shader& shader, const BodyPose& pose, DrawStats& stats) const {
   shader.set("u_textured", 0);
   if (!rig_ || pose.wheels.size() < 2) {
-    const glm::quat q(float(pose.frame.qw), float(pose.frame.qx), float(pose.frame.qy),
-                      float(pose.frame.qz));
-    const glm::vec3 at(pose.frame.position.x, pose.frame.position.y, pose.frame.position.z);
-    shader.set("u_model", glm::translate(glm::mat4(1), at) * glm::mat4_cast(q) *
-                              glm::scale(glm::mat4(1), glm::vec3(kBallRadiusM)));
+    shader.set("u_model",
+               pose_matrix(pose.frame) * glm::scale(glm::mat4(1), glm::vec3(kBallRadiusM)));
     shader.set("u_colour", kBallColour);
     ball_->draw();
     ++stats.draw_calls;

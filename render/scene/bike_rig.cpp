@@ -27,12 +27,6 @@ glm::mat4 to_glm(const aiMatrix4x4& a) {
   return m;
 }
 
-glm::mat4 to_mat(const RigidPose& p) {
-  const glm::quat q(float(p.qw), float(p.qx), float(p.qy), float(p.qz));
-  return glm::translate(glm::mat4(1), glm::vec3(p.position.x, p.position.y, p.position.z)) *
-         glm::mat4_cast(q);
-}
-
 glm::vec3 to_vec(const Vec3d& v) {
   return {v.x, v.y, v.z};
 }
@@ -156,7 +150,7 @@ int BikeRig::part(const std::string& n) const {
 std::vector<glm::mat4> BikeRig::pose(const BodyPose& pose) const {
   // Model space to world: the frame body's pose, less its centre of mass in the body frame.
   const glm::mat4 model_to_world =
-      to_mat(pose.frame) * glm::translate(glm::mat4(1), -to_vec(pose.frame_com));
+      pose_matrix(pose.frame) * glm::translate(glm::mat4(1), -to_vec(pose.frame_com));
   const glm::mat4 world_to_model = glm::inverse(model_to_world);
   const std::size_t wheels = pose.wheels.size();
   const auto hub = [&](int w) {
@@ -200,6 +194,12 @@ std::vector<glm::mat4> BikeRig::pose(const BodyPose& pose) const {
 BikeRig::RiderTargets BikeRig::rider_targets(const std::vector<glm::mat4>& posed) const {
   const auto at = [&](int i) { return glm::vec3(posed[std::size_t(i)][3]); };
   return {at(seat_), at(foot_l_), at(foot_r_), at(grip_l_), at(grip_r_)};
+}
+
+glm::mat4 pose_matrix(const RigidPose& p) {
+  const glm::quat q(float(p.qw), float(p.qx), float(p.qy), float(p.qz));
+  return glm::translate(glm::mat4(1), glm::vec3(p.position.x, p.position.y, p.position.z)) *
+         glm::mat4_cast(q);
 }
 
 std::optional<std::filesystem::path> find_bike_model(const std::string& vehicle) {

@@ -66,6 +66,9 @@ class BikeRig {
   int seat_ = -1, grip_l_ = -1, grip_r_ = -1, foot_l_ = -1, foot_r_ = -1;
 };
 
+// A rigid body's pose as a world transform.
+glm::mat4 pose_matrix(const RigidPose& pose);
+
 // The bike model for a vehicle: content/models/<stem of the vehicle name>.glb, .gltf or .fbx;
 // a vehicle without its own model is drawn with the motocross model if its name says
 // "motocross", else the bicycle's. Empty when neither is found.

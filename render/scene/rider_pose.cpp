@@ -11,12 +11,6 @@ namespace singletrack::render {
 
 namespace {
 
-glm::mat4 to_mat(const RigidPose& p) {
-  const glm::quat q(float(p.qw), float(p.qx), float(p.qy), float(p.qz));
-  return glm::translate(glm::mat4(1), glm::vec3(p.position.x, p.position.y, p.position.z)) *
-         glm::mat4_cast(q);
-}
-
 // The rotation taking unit vector a onto unit vector b (the shortest way).
 glm::mat4 rotate_between(glm::vec3 a, glm::vec3 b) {
   const float c = glm::dot(a, b);
@@ -58,7 +52,7 @@ glm::vec3 two_bone_joint(glm::vec3 root, glm::vec3 target, float a, float b, glm
 std::vector<glm::mat4> rider_bones(const RiderSkeleton& m, const BikeRig::RiderTargets& bike,
                                    const BodyPose& pose) {
   std::vector<glm::mat4> out(m.bone_count(), glm::mat4(1));
-  const glm::mat4 frame = to_mat(pose.frame), rider = to_mat(pose.rider);
+  const glm::mat4 frame = pose_matrix(pose.frame), rider = pose_matrix(pose.rider);
   const auto bind = [&](const char* n) {
     const int b = m.bone(n);
     return b >= 0 ? m.bind_position(b) : glm::vec3(0);
