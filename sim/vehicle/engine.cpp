@@ -34,17 +34,22 @@ Engine::Step Engine::update(double rear_spin, double throttle, int requested_gea
   // A slipping clutch holds the engine at clutch_rpm while driving; closed, it idles.
   rpm_ = slipping ? (throttle > 0 ? p_.clutch_rpm : p_.idle_rpm) : coupled_rpm;
 
-  double torque = 0.0;
   const double drive = coupled_rpm >= p_.rev_limit_rpm ? 0.0 : throttle * p_.full_torque_nm(rpm_);
-  // Engine braking: the closed part of the throttle drags the wheel through the engaged clutch.
+  // Engine braking: the closed part of the throttle drags the wheel through the engaged clutch,
+  // against the way the wheel turns. A bike rolling backwards down a hill in gear turns the
+  // engine backwards, and the drag holds it back too (read from the spin's size alone, it pushed
+  // such a bike faster downhill: a chaos episode gained 1 kJ coasting).
+  // (A slipping clutch leaves the engine turning forwards at its own speed.)
+  const double turning = !slipping && rear_spin < 0 ? -1.0 : 1.0;
   const double drag =
       slipping ? 0.0 : (1.0 - throttle) * p_.engine_brake_nm_per_krpm * rpm_ / 1000.0;
-  torque = drive - drag;
+  const double torque = drive - turning * drag;
 
   Step s;
   s.torque_nm = torque;
   s.wheel_torque_factor = p_.overall_ratio(gear_);
-  s.power_w = torque * rpm_ / kRadPerSToRpm;
+  // Power into the drivetrain: the torque times the engine's turning speed, signed.
+  s.power_w = torque * turning * rpm_ / kRadPerSToRpm;
   s.available_power_w =
       (coupled_rpm >= p_.rev_limit_rpm ? 0.0 : p_.full_torque_nm(rpm_)) * rpm_ / kRadPerSToRpm;
   return s;

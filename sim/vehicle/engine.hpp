@@ -13,9 +13,9 @@ class Engine {
   explicit Engine(const EngineParams& params);
 
   struct Step {
-    double torque_nm;            // at the crank (negative: engine braking)
+    double torque_nm;  // at the crank, + drives forwards (engine braking opposes the spin)
     double wheel_torque_factor;  // crank torque -> rear-wheel torque (overall ratio)
-    double power_w;              // at the crank, torque x engine speed
+    double power_w;              // at the crank, torque x engine speed (< 0: braking)
     double available_power_w;    // full throttle at this rpm
   };
 

@@ -9,6 +9,7 @@
 #include "probe/crash_rules.hpp"
 #include "singletrack/content_paths.hpp"
 #include "test_support.hpp"
+#include "vehicle/engine.hpp"
 #include "vehicle/indicators.hpp"
 #include "vehicle/pedalling.hpp"
 
@@ -202,6 +203,45 @@ TEST(Engine, ClosedThrottleBrakesWithTheEngine) {
       test::run_text(long_flat("motocross", 4.0, 15.0, "[[input]]\nt = 0.0\npower_w = 0.0\n"));
   EXPECT_LT(run.telemetry.column("speed_mps").back(),
             coast.telemetry.column("speed_mps").back() - 1.0);
+}
+
+// Engine braking opposes the way the rear wheel turns: rolling backwards in gear, the closed
+// throttle holds the bike back as it does rolling forwards (it once pushed a bike rolling back
+// down a hill faster, and a chaos episode gained 1 kJ coasting).
+TEST(Engine, EngineBrakingOpposesTheWheelsTurningEitherWay) {
+  const toml::table doc = io::parse_toml_file(*find_content("vehicles/motocross.toml"));
+  const EngineParams p =
+      EngineParams::read(io::TableReader(doc, "motocross.toml").required_table("engine"));
+  for (const double spin : {30.0, 60.0}) {
+    Engine forwards(p), backwards(p);
+    const Engine::Step ahead = forwards.update(spin, 0.0, 2, 1.0 / 240);
+    const Engine::Step back = backwards.update(-spin, 0.0, 2, 1.0 / 240);
+    ASSERT_LT(ahead.torque_nm, 0.0) << "spin " << spin;
+    EXPECT_DOUBLE_EQ(back.torque_nm, -ahead.torque_nm) << "spin " << spin;
+    // Either way the drivetrain takes power from the wheel, the same amount.
+    EXPECT_LT(ahead.power_w, 0.0);
+    EXPECT_DOUBLE_EQ(back.power_w, ahead.power_w);
+  }
+}
+
+// The whole bike: facing up a 40 % hill from a standstill in first gear, closed throttle, it
+// rolls back down, and the engine holds it to less than a free roll's speed.
+TEST(Engine, RollingBackDownAHillInGearTheEngineHoldsTheBikeBack) {
+  auto roll_back = [](const std::string& drive) {
+    return test::run_text(
+        "track = \"incline:grade_pct=40,size_m=400,cell_m=2\"\nvehicle = \"motocross\"\n"
+        "duration_s = 6.0\noutput_hz = 10\n[start]\nx = 0.0\nspeed_mps = 0.0\n"
+        "[[input]]\nt = 0.0\n" +
+        drive);
+  };
+  const test::Run in_gear = roll_back("gear = 1\n");
+  const test::Run free_roll = roll_back("power_w = 0.0\n");
+  const auto v_gear = in_gear.telemetry.column("speed_mps");
+  const auto v_free = free_roll.telemetry.column("speed_mps");
+  const auto thrust = in_gear.telemetry.column("thrust_n");
+  ASSERT_GT(v_free.back(), 3.0) << "the bike rolls back down the hill";
+  EXPECT_LT(v_gear.back(), v_free.back() - 0.5);
+  EXPECT_GT(thrust.back(), 50.0) << "engine braking pushes forwards, up the hill";
 }
 
 TEST(Engine, PullsAwayFromAStandstillOnTheSlippingClutch) {
