@@ -76,8 +76,8 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
     const double sag = (load - w.spring_preload_n) / w.spring_n_per_m;
     return btVector3(btScalar(x), 0, btScalar(w.radius_m + w.suspension_length_m - sag));
   };
-  rear_ = {&params_.rear, &state_.rear, mount(params_.rear, 0.0, load_rear)};
-  front_ = {&params_.front, &state_.front, mount(params_.front, L, load_front)};
+  rear_ = {&params_.rear, &state_.rear, mount(params_.rear, 0.0, load_rear), load_rear / g};
+  front_ = {&params_.front, &state_.front, mount(params_.front, L, load_front), load_front / g};
 
   // Start pose: the rear contact at the start point, nose along the heading, pitched with the
   // ground between the two contacts.
@@ -249,7 +249,17 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
                   p.spring_n_per_m * compression + p.damping_n_s_per_m * rate;
   if (compression > p.suspension_travel_m)
     spring += kBumpStopStiffnessFactor * p.spring_n_per_m * (compression - p.suspension_travel_m);
-  const double load = std::max(spring, 0.0) + extra_load_n;
+  const btVector3 rel = hit->point - frame_->getCenterOfMassPosition();
+  const btVector3 v_point = frame_->getLinearVelocity() + frame_->getAngularVelocity().cross(rel);
+  // Bottomed out, the bump stop is a rigid stop: it can push no harder than stops this end of
+  // the bike (its share of the mass) coming into the ground within one step. Without the cap a
+  // ray that meets the ground far inside the wheel -- the bike standing on its tail, the ray
+  // grazing the slope -- gave the bump stop and damper 750 kN for one step, and the bike flew
+  // off at 50 m/s (a chaos episode).
+  const double approach_mps = std::max(-double(v_point.dot(hit->normal)), 0.0);
+  const double rigid_stop_n = p.spring_preload_n + p.spring_n_per_m * p.suspension_travel_m +
+                              w.end_mass_kg * approach_mps / dt;
+  const double load = std::clamp(spring, 0.0, std::max(rigid_stop_n, 0.0)) + extra_load_n;
 
   // Contact normal: the heightmap's smooth gradient on terrain, the shape's normal elsewhere.
   const btVector3 point = hit->point;
@@ -267,8 +277,6 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   btVector3 along = heading_dir - normal * heading_dir.dot(normal);
   along.safeNormalize();
   const btVector3 across = normal.cross(along);
-  const btVector3 rel = point - frame_->getCenterOfMassPosition();
-  const btVector3 v_point = frame_->getLinearVelocity() + frame_->getAngularVelocity().cross(rel);
 
   TyreInput in;
   in.load_n = load;
@@ -307,6 +315,8 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
 }
 
 void SingleTrackBody::pre_step(double dt) {
+  stabiliser_work_j_ = stabiliser_work_j();
+  stabiliser_torque_.setZero();
   // A fall (seed 001 sec. 6.2.2): the rider is off and both bodies tumble on their own for
   // fall_duration_s; then the run goes on from the start or the last checkpoint.
   if (crash_.falling) {
@@ -423,7 +433,12 @@ void SingleTrackBody::pre_step(double dt) {
   last_pitch_rad_ = pose.pitch_rad;
   has_last_angles_ = true;
   const double roll_error = roll_washout_.update(state_.lean_target_rad - pose.roll_rad, speed, dt);
-  const double roll_torque = stabiliser_torque(params_.stabiliser.roll, roll_error, 0.0, roll_rate);
+  // The roll is measured about the frame's forward axis. As that axis turns towards the vertical
+  // (the nose up or down steeply) a torque about it turns the bike about the vertical instead of
+  // leaning it, and a bike standing on its tail was spun up to 17 rad/s (a chaos episode): the
+  // roll axis fades with cos(pitch), which takes half a percent of it on a 10 % grade.
+  const double roll_torque = std::cos(pose.pitch_rad) *
+                             stabiliser_torque(params_.stabiliser.roll, roll_error, 0.0, roll_rate);
   const Heightmap& hm = world_.track().heightmap;
   const btVector3 rear_ground = body_point(0, 0, 0);
   const btVector3 front_ground = body_point(params_.steering.wheelbase_m, 0, 0);
@@ -452,7 +467,9 @@ void SingleTrackBody::pre_step(double dt) {
   const double pitch_torque = both_down ? 0.0
                                         : stabiliser_torque(params_.stabiliser.pitch, pitch_target,
                                                             pose.pitch_rad, pitch_rate);
-  frame_->applyTorque(fwd * btScalar(roll_torque) - left * btScalar(pitch_torque));
+  stabiliser_torque_ = fwd * btScalar(roll_torque) - left * btScalar(pitch_torque);
+  stabiliser_dt_ = dt;
+  frame_->applyTorque(stabiliser_torque_);
   state_.stabiliser_roll_nm = roll_torque;
   state_.stabiliser_pitch_nm = pitch_torque;
 
@@ -464,6 +481,20 @@ void SingleTrackBody::pre_step(double dt) {
       pose.pitch_rad < -params_.crash.pitch_over_deg * kDeg) {
     state_.over_the_bars = true;
     pending_events_.push_back("over_the_bars");
+    start_fall();
+  }
+  // Looping out: on the rear wheel alone with the nose up past the threshold, beyond the balance
+  // point by more than the rider can pull back: he steps off the back. (Left standing on its
+  // tail, a bike's "roll" is a turn about the vertical and nothing sensible holds it.) Steeply
+  // up, the rear wheel's ray along the suspension no longer meets the ground the tyre stands on:
+  // the tail within a wheel radius of the ground counts as on it.
+  const btVector3 tail = body_point(0, 0, 0);
+  const bool on_rear_wheel =
+      state_.rear.contact ||
+      double(tail.z()) - hm.height(tail.x(), tail.y()) < params_.rear.radius_m;
+  if (!crash_.falling && on_rear_wheel && !state_.front.contact &&
+      pose.pitch_rad > params_.crash.loop_out_deg * kDeg) {
+    pending_events_.push_back("loop_out");
     start_fall();
   }
   // Off the edge of the terrain there is nothing to ride on: a fall, and the reset after it.
@@ -769,6 +800,11 @@ constexpr TunableRange kTunables[] = {
     {"drive.thrust_point_m[1]", -0.5, 1.5, "m"},
 };
 }  // namespace
+
+double SingleTrackBody::stabiliser_work_j() const {
+  return stabiliser_work_j_ +
+         double(stabiliser_torque_.dot(frame_->getAngularVelocity())) * stabiliser_dt_;
+}
 
 double SingleTrackBody::stored_energy_j() const {
   double e = 0;

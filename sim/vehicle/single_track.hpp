@@ -84,6 +84,7 @@ class SingleTrackBody : public Body {
   const VehicleState& vehicle_state() const { return state_; }
   RiderEffort effort() const override;
   double stored_energy_j() const override;
+  double stabiliser_work_j() const override;
   const Pedalling* pedalling() const { return pedalling_ ? &*pedalling_ : nullptr; }
   const Engine* engine() const { return engine_ ? &*engine_ : nullptr; }
   const btRigidBody& frame() const { return *frame_; }
@@ -128,6 +129,11 @@ class SingleTrackBody : public Body {
   } crash_;
   double last_roll_rad_ = 0, last_pitch_rad_ = 0;  // for the stabiliser's rates
   bool has_last_angles_ = false;
+  // The stabiliser's work: done in the steps so far, and its torque in the last step, whose
+  // work over that step the frame's new angular velocity gives (Bullet turns the body with it).
+  double stabiliser_work_j_ = 0;
+  btVector3 stabiliser_torque_{0, 0, 0};
+  double stabiliser_dt_ = 0;
 
   std::unique_ptr<btBoxShape> frame_shape_, rider_shape_;
   std::unique_ptr<btDefaultMotionState> frame_motion_, rider_motion_;
@@ -137,7 +143,8 @@ class SingleTrackBody : public Body {
   struct Wheel {
     const WheelParams* params;
     WheelState* state;
-    btVector3 mount;  // body frame (rest origin) coordinates of the suspension mount
+    btVector3 mount;     // body frame (rest origin) coordinates of the suspension mount
+    double end_mass_kg;  // the share of the vehicle's mass this wheel carries at rest
   };
   Wheel front_{}, rear_{};
 };

@@ -128,6 +128,7 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
   {
     const auto t = root.required_table("crash");
     p.crash.pitch_over_deg = t.number("pitch_over_deg", {0.0, 180.0, true});
+    p.crash.loop_out_deg = t.number("loop_out_deg", {0.0, 180.0, true});
     p.crash.step_height_m = t.number("step_height_m", {0.0, 10.0, true});
     p.crash.drop_rule = t.boolean("drop_rule");
     p.crash.drop_height_m = t.number("drop_height_m", {0.0, 100.0, true});
@@ -218,6 +219,7 @@ void VehicleParams::list(ParamList& out) const {
   out["stabiliser_roll_enabled"] = stabiliser.roll.enabled;
   out["stabiliser_pitch_enabled"] = stabiliser.pitch.enabled;
   out["pitch_over_deg"] = crash.pitch_over_deg;
+  out["loop_out_deg"] = crash.loop_out_deg;
   out["step_height_m"] = crash.step_height_m;
   out["drop_rule"] = crash.drop_rule;
   out["drop_height_m"] = crash.drop_height_m;

@@ -93,6 +93,7 @@ struct AeroParams {
 
 struct CrashParams {
   double pitch_over_deg = 0;  // nose-down pitch with the rear wheel airborne: over the bars
+  double loop_out_deg = 0;    // nose-up pitch on the rear wheel alone: off the back
   // Seed 001 sec. 6.2.2 encounter rules (probe/crash_rules.hpp).
   double step_height_m = 0;
   bool drop_rule = true;

@@ -65,6 +65,59 @@ TEST(Chaos, CoastingAtWalkingPaceNeitherChattersNorGainsEnergy) {
     }
 }
 
+// Two episodes of the 1500-episode campaign (docs/RELIABILITY.md), each the trace of a bug:
+// - mountain road, motocross, seed 824: rolling backwards down a steep descent in gear, engine
+//   braking read from the wheel's spin without its sign pushed the bike downhill (1028 J gained
+//   coasting);
+// - velodrome, bicycle, seed 239: stood on its tail at walking pace, the roll stabiliser spun the
+//   bike about the vertical, a rear-wheel ray grazing the ground put 750 kN on the frame for one
+//   step, and the frame, flung off, came to rest 0.39 m inside the terrain.
+TEST(Chaos, TheCampaignsBrokenEpisodesKeepEveryRule) {
+  for (const EpisodeSpec& s :
+       {EpisodeSpec{"mountain_road", "motocross", EpisodeKind::random_inputs, 60.0, 824},
+        EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 239}}) {
+    // The campaign's episode numbering: the seed is the spec's, whatever its place.
+    const EpisodeResult r = run_episode(s);
+    for (const auto& v : r.violations)
+      ADD_FAILURE() << s.track << " " << s.vehicle << " seed " << s.seed << ": " << v;
+    EXPECT_GT(r.falls, 0) << s.seed;  // still wild episodes
+  }
+}
+
+// The stabiliser (seed 000 sec. 4.3) is a motor to the static environment: a bike at a
+// standstill held leant at 12 deg (it sags past that to 16, where gravity's moment meets the
+// spring's) and then asked for 6 is lifted by it -- its centre of mass rises by centimetres,
+// more than the coasting rule's tolerance -- and the work the body reports the stabiliser doing
+// covers that rise (1.3-5.5 times it: the tyres, creeping, and the dampers, as the frame works
+// against the rider's mount, dissipate the rest). The coasting rule leaves this
+// work out as an actuator's: stopped bikes held at a lean "gained" 10-23 J before.
+TEST(Chaos, TheStabilisersWorkIsTheEnergyItPutsIn) {
+  for (const char* vehicle : {"bicycle", "motocross"}) {
+    Simulation sim(parse_scenario_text(
+        std::string("track = \"flat:size_m=200\"\nvehicle = \"") + vehicle +
+            "\"\nduration_s = 10.0\n[start]\nspeed_mps = 0.0\n[[input]]\nt = 0.0\n"
+            "lean_deg = 12.0\n[[input]]\nt = 5.0\nlean_deg = 6.0\n",
+        "chaos"));
+    double energy_before = 0, work_before = 0, roll_before = 0;
+    while (!sim.done()) {
+      sim.step();
+      if (sim.time_s() <= 5.0) {
+        energy_before = total_energy_j(sim);
+        work_before = sim.body().stabiliser_work_j();
+        roll_before = sim.body().state().roll_rad;
+      }
+    }
+    ASSERT_TRUE(sim.events().empty()) << vehicle << ": " << sim.events().front().type;
+    EXPECT_GT((roll_before - sim.body().state().roll_rad) * 180 / std::numbers::pi, 4.0)
+        << vehicle << ": it rose towards the new lean";
+    const double rise = total_energy_j(sim) - energy_before;
+    const double work = sim.body().stabiliser_work_j() - work_before;
+    EXPECT_GT(rise, kCoastingToleranceJ) << vehicle;
+    EXPECT_LE(rise, work + 0.5) << vehicle << ": the stabiliser's work covers the rise";
+    EXPECT_LT(work, 10.0 * rise) << vehicle << ": and is of its order";
+  }
+}
+
 TEST(Chaos, TheSameSeedGivesTheSameEpisode) {
   const EpisodeSpec s{"offroad", "motocross", EpisodeKind::random_inputs, 8.0, 42};
   const EpisodeResult a = run_episode(s), b = run_episode(s);

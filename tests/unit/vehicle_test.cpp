@@ -3,6 +3,7 @@
 // countersteers by itself, and settles at the speed where power balances the resistances.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -471,6 +472,46 @@ TEST(StabiliserPitchOff, FullThrottleFlipsTheMotocross) {
                full + "[params]\n\"stabiliser.pitch.enabled\" = false\n", 0.0, kLongStartX));
   EXPECT_LT(max_abs(on.telemetry.column("pitch_deg")), 15.0);
   EXPECT_GT(max_abs(off.telemetry.column("pitch_deg")), 60.0);
+  EXPECT_EQ(first_event(on.summary, "loop_out"), nullptr);
+  // Past loop_out_deg on the rear wheel alone the rider is off the back: a fall.
+  const Event* loop_out = first_event(off.summary, "loop_out");
+  ASSERT_NE(loop_out, nullptr);
+  const Event* fall = first_event(off.summary, "fall_start", loop_out->t - 1e-9);
+  ASSERT_NE(fall, nullptr);
+  EXPECT_NEAR(fall->t, loop_out->t, 0.01);
+  const auto t = off.telemetry.column("t");
+  const auto pitch = off.telemetry.column("pitch_deg");
+  const std::size_t at = row_at(t, loop_out->t);
+  const double limit = off.summary.params.at("loop_out_deg");
+  EXPECT_GT(pitch[at], limit - 15.0);
+  for (std::size_t i = 0; i + 1 < at; ++i) EXPECT_LT(pitch[i], limit + 0.5) << "t " << t[i];
+}
+
+// Full throttle in first from 3 m/s: sat neutral the front lifts a little and the bike rides
+// on; with the rider's weight back the pitch target rises, 40 kW beats the stabiliser's 600 N m,
+// and past loop_out_deg on the rear wheel the rider is off the back.
+TEST(LoopOut, FullThrottleLeaningBackLoopsOutSatNeutralItRidesOn) {
+  auto full_throttle = [](double rider_lean) {
+    return test::run_text(scenario(
+        "motocross", kLongFlat, 4.0, 3.0,
+        "[[input]]\nt = 0.2\nthrottle = 1.0\nrider_lean = " + std::to_string(rider_lean) + "\n",
+        0.0, kLongStartX));
+  };
+  const test::Run neutral = full_throttle(0.0), back = full_throttle(-1.0);
+  const auto front = neutral.telemetry.column("front_contact");
+  EXPECT_NE(std::find(front.begin(), front.end(), 0.0), front.end()) << "the front lifts";
+  EXPECT_EQ(first_event(neutral.summary, "loop_out"), nullptr);
+  EXPECT_EQ(first_event(neutral.summary, "fall_start"), nullptr);
+  const Event* loop_out = first_event(back.summary, "loop_out");
+  ASSERT_NE(loop_out, nullptr);
+  EXPECT_NE(first_event(back.summary, "fall_start", loop_out->t - 1e-9), nullptr);
+  const auto t = back.telemetry.column("t");
+  const auto pitch = back.telemetry.column("pitch_deg");
+  const double limit = back.summary.params.at("loop_out_deg");
+  // Output at 20 Hz: the last row before the event is within a twentieth of a second of it.
+  const std::size_t at = row_at(t, loop_out->t);
+  for (std::size_t i = 0; i < at; ++i) EXPECT_LT(pitch[i], limit) << "t " << t[i];
+  EXPECT_GT(pitch[at], limit - 15.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, StabiliserOff, ::testing::Values("bicycle", "motocross"));

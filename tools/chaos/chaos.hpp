@@ -45,7 +45,8 @@ EpisodeResult run_episode(const EpisodeSpec& spec);
 
 // Everything the run's bodies hold, J: the kinetic (linear and rotational) and potential
 // energy of every moving rigid body, and what the body holds besides (Body::stored_energy_j:
-// wheel spin, suspension and rider-mount springs). Coasting may not increase it.
+// wheel spin, suspension and rider-mount springs). Coasting may not increase it by more than
+// the stabiliser's work (Body::stabiliser_work_j), the one actuator that acts while coasting.
 double total_energy_j(Simulation& sim);
 
 // The episodes of a campaign: `per_pair` of each kind mix per vehicle per track.

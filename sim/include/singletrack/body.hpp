@@ -128,6 +128,10 @@ class Body {
   // its suspension springs and the rider's mount springs. With the rigid bodies' kinetic and
   // potential energy it is what coasting may not increase (the chaos campaign's rule).
   virtual double stored_energy_j() const { return 0.0; }
+  // Work the stabiliser (seed 000 sec. 4.3: a motor to the static environment) has done on the
+  // body since it was made, J. It is an actuator, as the drive is: holding a stopped bike at its
+  // lean it lifts it, and what it puts in is not energy the physics made up.
+  virtual double stabiliser_work_j() const { return 0.0; }
   // Puts the body back at the last checkpoint passed (or the start), at rest, upright.
   virtual void reset_to_checkpoint() {}
   // The parameters play's tuning panel offers, and setting one (false: not a tunable key or
