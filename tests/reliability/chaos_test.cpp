@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <utility>
 
@@ -88,7 +89,7 @@ TEST(Chaos, TheCampaignsBrokenEpisodesKeepEveryRule) {
 // standstill held leant at 12 deg (it sags past that to 16, where gravity's moment meets the
 // spring's) and then asked for 6 is lifted by it -- its centre of mass rises by centimetres,
 // more than the coasting rule's tolerance -- and the work the body reports the stabiliser doing
-// covers that rise (1.3-5.5 times it: the tyres, creeping, and the dampers, as the frame works
+// covers that rise (2.4-5.5 times it: the tyres, creeping, and the dampers, as the frame works
 // against the rider's mount, dissipate the rest). The coasting rule leaves this
 // work out as an actuator's: stopped bikes held at a lean "gained" 10-23 J before.
 TEST(Chaos, TheStabilisersWorkIsTheEnergyItPutsIn) {
@@ -112,6 +113,10 @@ TEST(Chaos, TheStabilisersWorkIsTheEnergyItPutsIn) {
         << vehicle << ": it rose towards the new lean";
     const double rise = total_energy_j(sim) - energy_before;
     const double work = sim.body().stabiliser_work_j() - work_before;
+    std::printf(
+        "measured: %s lifted from %.1f to %.1f deg: energy +%.1f J, stabiliser work %.1f J\n",
+        vehicle, roll_before * 180 / std::numbers::pi,
+        sim.body().state().roll_rad * 180 / std::numbers::pi, rise, work);
     EXPECT_GT(rise, kCoastingToleranceJ) << vehicle;
     EXPECT_LE(rise, work + 0.5) << vehicle << ": the stabiliser's work covers the rise";
     EXPECT_LT(work, 10.0 * rise) << vehicle << ": and is of its order";
