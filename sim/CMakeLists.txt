@@ -32,6 +32,7 @@ add_library(singletrack_sim STATIC
   vehicle/single_track.cpp
   vehicle/sphere.cpp
   vehicle/stabiliser.cpp
+  vehicle/suspension.cpp
   vehicle/steering_law.cpp
   vehicle/tyre.cpp
   vehicle/vehicle_params.cpp

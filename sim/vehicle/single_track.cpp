@@ -12,6 +12,7 @@
 #include "vehicle/indicators.hpp"
 #include "vehicle/stabiliser.hpp"
 #include "vehicle/steering_law.hpp"
+#include "vehicle/suspension.hpp"
 #include "vehicle/tyre.hpp"
 #include "world/contacts.hpp"
 
@@ -23,8 +24,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // The wheel ray starts this many wheel radii above the suspension mount, so a hard landing that
 // drives the hub below the surface still finds the ground above it.
 constexpr double kRayStartRadii = 1.0;
-// Past full compression the bump stop takes over, this many times stiffer than the spring.
-constexpr double kBumpStopStiffnessFactor = 20.0;
 // Rolling resistance fades in over this contact speed, m/s, so a bike at rest is not pushed to
 // and fro by it.
 constexpr double kRollingFadeMps = 0.1;
@@ -37,8 +36,6 @@ constexpr int kRiderMountSolverIterations = 5;
 constexpr double kStraightTanLean = 1e-3;
 // The frame or rider within this of an obstacle counts as touching it, m.
 constexpr double kTouchGapM = 0.005;
-// Compression over which a spring's preload builds up from zero, m.
-constexpr double kPreloadRampM = 0.001;
 
 btVector3 bt(const Vec3d& v) {
   return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
@@ -241,25 +238,17 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
     return;
   }
 
-  // Suspension: spring on compression from full extension, damper on its rate, bump stop.
-  const double compression = p.suspension_length_m - spring_length;
-  const double rate = st.contact ? (compression - st.compression_m) / dt : 0.0;
-  // The preload comes in over the first millimetre, so touching down is not a step in force.
-  double spring = p.spring_preload_n * std::min(1.0, compression / kPreloadRampM) +
-                  p.spring_n_per_m * compression + p.damping_n_s_per_m * rate;
-  if (compression > p.suspension_travel_m)
-    spring += kBumpStopStiffnessFactor * p.spring_n_per_m * (compression - p.suspension_travel_m);
+  // Suspension: spring, damper, bump stop (vehicle/suspension.hpp).
+  SuspensionMotion motion;
+  motion.compression_m = p.suspension_length_m - spring_length;
+  motion.rate_mps = st.contact ? (motion.compression_m - st.compression_m) / dt : 0.0;
   const btVector3 rel = hit->point - frame_->getCenterOfMassPosition();
   const btVector3 v_point = frame_->getLinearVelocity() + frame_->getAngularVelocity().cross(rel);
-  // Bottomed out, the bump stop is a rigid stop: it can push no harder than stops this end of
-  // the bike (its share of the mass) coming into the ground within one step. Without the cap a
-  // ray that meets the ground far inside the wheel -- the bike standing on its tail, the ray
-  // grazing the slope -- gave the bump stop and damper 750 kN for one step, and the bike flew
-  // off at 50 m/s (a chaos episode).
-  const double approach_mps = std::max(-double(v_point.dot(hit->normal)), 0.0);
-  const double rigid_stop_n = p.spring_preload_n + p.spring_n_per_m * p.suspension_travel_m +
-                              w.end_mass_kg * approach_mps / dt;
-  const double load = std::clamp(spring, 0.0, std::max(rigid_stop_n, 0.0)) + extra_load_n;
+  motion.approach_mps = std::max(-double(v_point.dot(hit->normal)), 0.0);
+  motion.end_mass_kg = w.end_mass_kg;
+  motion.dt = dt;
+  const double compression = motion.compression_m;
+  const double load = suspension_load_n(p, motion) + extra_load_n;
 
   // Contact normal: the heightmap's smooth gradient on terrain, the shape's normal elsewhere.
   const btVector3 point = hit->point;
@@ -433,12 +422,8 @@ void SingleTrackBody::pre_step(double dt) {
   last_pitch_rad_ = pose.pitch_rad;
   has_last_angles_ = true;
   const double roll_error = roll_washout_.update(state_.lean_target_rad - pose.roll_rad, speed, dt);
-  // The roll is measured about the frame's forward axis. As that axis turns towards the vertical
-  // (the nose up or down steeply) a torque about it turns the bike about the vertical instead of
-  // leaning it, and a bike standing on its tail was spun up to 17 rad/s (a chaos episode): the
-  // roll axis fades with cos(pitch), which takes half a percent of it on a 10 % grade.
-  const double roll_torque = std::cos(pose.pitch_rad) *
-                             stabiliser_torque(params_.stabiliser.roll, roll_error, 0.0, roll_rate);
+  const double roll_torque =
+      roll_stabiliser_torque(params_.stabiliser.roll, roll_error, roll_rate, pose.pitch_rad);
   const Heightmap& hm = world_.track().heightmap;
   const btVector3 rear_ground = body_point(0, 0, 0);
   const btVector3 front_ground = body_point(params_.steering.wheelbase_m, 0, 0);
@@ -813,14 +798,7 @@ double SingleTrackBody::stored_energy_j() const {
     const WheelState& st = *w->state;
     e += 0.5 * p.spin_inertia_kg_m2 * st.spin_rad_s * st.spin_rad_s;
     if (!st.contact) continue;
-    // The spring's force (pre_step) integrated over its compression: the preload ramped in
-    // over its first millimetre, the rate, the bump stop beyond the travel.
-    const double c = st.compression_m, ramp = std::min(c, kPreloadRampM);
-    e += p.spring_preload_n * (ramp * ramp / (2 * kPreloadRampM) + (c - ramp)) +
-         0.5 * p.spring_n_per_m * c * c;
-    if (c > p.suspension_travel_m)
-      e += 0.5 * kBumpStopStiffnessFactor * p.spring_n_per_m * (c - p.suspension_travel_m) *
-           (c - p.suspension_travel_m);
+    e += suspension_spring_energy_j(p, st.compression_m);
   }
   // The rider's mount: a spring per axis about its equilibrium (apply_rider_mount_springs and
   // the rider lean's shift), the rider's offset measured in the frame's axes.

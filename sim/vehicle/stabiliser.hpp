@@ -20,6 +20,13 @@ namespace singletrack {
 double stabiliser_torque(const StabiliserAxis& axis, double target_rad, double angle_rad,
                          double rate_rad_s);
 
+// The roll axis: stabiliser_torque about the frame's forward axis, faded by cos(pitch). The roll
+// is measured about that axis; as it turns towards the vertical (the nose steeply up or down) a
+// torque about it turns the bike about the vertical instead of leaning it -- a bicycle stood on
+// its tail was spun up to 17 rad/s by it (a chaos episode). On a 10 % grade the fade is 0.5 %.
+double roll_stabiliser_torque(const StabiliserAxis& roll, double error_rad, double rate_rad_s,
+                              double pitch_rad);
+
 // The roll spring's washed-out error: call once per step with the current error.
 class RollWashout {
  public:

@@ -8,6 +8,7 @@
 #include "vehicle/lean_filter.hpp"
 #include "vehicle/stabiliser.hpp"
 #include "vehicle/steering_law.hpp"
+#include "vehicle/suspension.hpp"
 #include "vehicle/tyre.hpp"
 
 namespace singletrack {
@@ -176,6 +177,74 @@ TEST(Stabiliser, RollWashoutForgetsAStandingErrorOverItsLengthOfTravel) {
   RollWashout standing(20.0);
   for (int i = 0; i < 240 * 10; ++i) e = standing.update(0.1, 0.0, dt);  // standing still
   EXPECT_DOUBLE_EQ(e, 0.1);
+}
+
+// The roll axis acts about the frame's forward axis and fades with cos(pitch): whole on the
+// level, half at 60 deg nose up or down, nothing with the frame upright on its tail.
+TEST(Stabiliser, RollAxisFadesWithTheCosineOfThePitch) {
+  const StabiliserAxis a{true, 3000, 300, 1200};
+  const double full = stabiliser_torque(a, 0.1, 0.0, 0.2);
+  EXPECT_DOUBLE_EQ(roll_stabiliser_torque(a, 0.1, 0.2, 0.0), full);
+  EXPECT_NEAR(roll_stabiliser_torque(a, 0.1, 0.2, std::numbers::pi / 3), 0.5 * full, 1e-9);
+  EXPECT_NEAR(roll_stabiliser_torque(a, 0.1, 0.2, -std::numbers::pi / 3), 0.5 * full, 1e-9);
+  EXPECT_NEAR(roll_stabiliser_torque(a, 0.1, 0.2, std::numbers::pi / 2), 0.0, 1e-9);
+  EXPECT_NEAR(roll_stabiliser_torque(a, 1.0, 0.0, std::atan(0.1)), 1200 / std::sqrt(1.01), 1e-9);
+}
+
+// --- Suspension -------------------------------------------------------------------------------
+
+WheelParams fork() {
+  WheelParams p;
+  p.suspension_length_m = 0.4;
+  p.suspension_travel_m = 0.3;
+  p.spring_n_per_m = 12000;
+  p.spring_preload_n = 500;
+  p.damping_n_s_per_m = 1400;
+  return p;
+}
+
+SuspensionMotion motion(double compression, double rate, double approach) {
+  return {compression, rate, approach, 60.0, 1.0 / 240};
+}
+
+TEST(Suspension, SpringAndDamperWithinTheTravelAndNeverPulling) {
+  const WheelParams p = fork();
+  EXPECT_DOUBLE_EQ(suspension_load_n(p, motion(0.1, 0.5, 0.5)), 500 + 12000 * 0.1 + 1400 * 0.5);
+  EXPECT_DOUBLE_EQ(suspension_load_n(p, motion(0.1, -2.0, 0.0)), 0.0);         // rebounding fast
+  EXPECT_NEAR(suspension_load_n(p, motion(0.0005, 0.0, 0.0)), 250 + 6, 1e-9);  // preload ramp
+}
+
+TEST(Suspension, BumpStopPastTheTravelTwentyTimesTheSpring) {
+  const WheelParams p = fork();
+  EXPECT_NEAR(suspension_load_n(p, motion(0.32, 0.0, 1.0)), 500 + 12000 * 0.32 + 20 * 12000 * 0.02,
+              1e-9);
+}
+
+// Bottomed out far past the travel (the ground deep inside the wheel), the bump stop is a rigid
+// stop: the load past the spring at full travel, over one step, is the momentum of the wheel's
+// end of the bike coming into the ground -- it stops it and no more.
+TEST(Suspension, DeepPastTheTravelTheBumpStopIsARigidStop) {
+  const WheelParams p = fork();
+  const SuspensionMotion m = motion(0.7, 100.0, 0.05);
+  const double at_full_travel = 500 + 12000 * 0.3;
+  const double load = suspension_load_n(p, m);
+  EXPECT_NEAR((load - at_full_travel) * m.dt, m.end_mass_kg * m.approach_mps, 1e-9);
+  // Not coming in, it only holds what the spring at full travel does.
+  EXPECT_DOUBLE_EQ(suspension_load_n(p, motion(0.7, 100.0, 0.0)), at_full_travel);
+}
+
+// The energy it holds is the spring's and bump stop's force integrated over the compression.
+TEST(Suspension, StoredEnergyIsTheSpringForceIntegrated) {
+  const WheelParams p = fork();
+  for (const double c : {0.0004, 0.05, 0.3, 0.33}) {
+    double integral = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) * c / n;
+      integral += suspension_load_n(p, motion(x, 0.0, 1e6)) * c / n;
+    }
+    EXPECT_NEAR(suspension_spring_energy_j(p, c), integral, 1e-6 * (1 + integral)) << c;
+  }
 }
 
 }  // namespace
