@@ -18,12 +18,18 @@ include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
 option(SINGLETRACK_FUZZ "Build the libFuzzer targets (clang; the whole build instrumented)" OFF)
+# The sanitizers the fuzz build runs under: ASan + UBSan ("fuzz" preset), or UBSan alone
+# ("fuzz-ubsan": for the mesh target, whose every input makes assimp allocate a 16 MiB buffer
+# that ASan maps afresh and faults in page by page -- tools/fuzz.sh then replays the corpus the
+# run kept under ASan).
+set(SINGLETRACK_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers for SINGLETRACK_FUZZ")
 if(SINGLETRACK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SINGLETRACK_FUZZ needs clang (the \"fuzz\" preset sets it)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,${SINGLETRACK_FUZZ_SANITIZERS}
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SINGLETRACK_FUZZ_SANITIZERS})
 endif()
 
 if(SINGLETRACK_SANITIZE)

@@ -2,14 +2,24 @@
 # Long fuzzing runs: builds the libFuzzer targets (the "fuzz" preset: clang, ASan + UBSan) and
 # runs each over a copy of its committed seed corpus for a bounded time or number of executions.
 #
-#   tools/fuzz.sh [SECONDS_PER_TARGET=60] [TARGET...]
-#   tools/fuzz.sh --runs EXECUTIONS [TARGET...]     (no time limit: stops after EXECUTIONS inputs)
+#   tools/fuzz.sh [--ubsan-only] [SECONDS_PER_TARGET=60] [TARGET...]
+#   tools/fuzz.sh [--ubsan-only] --runs EXECUTIONS [TARGET...]   (stops after EXECUTIONS inputs)
 #
 # A crash, a leak, a hang (-timeout) or an out-of-memory (-rss_limit_mb) stops that target and
 # leaves the input that caused it in build-fuzz/fuzz-out/TARGET/ (crash-*, leak-*, timeout-*):
 # add it to tests/fuzz/corpus/TARGET/ once fixed, so the test suite's short run keeps it.
+#
+# --ubsan-only fuzzes in the "fuzz-ubsan" build (UBSan alone: crashes, hangs, undefined
+# behaviour) and then replays every input the run kept in its corpus once under ASan + UBSan +
+# leak checking. For the mesh target: each input makes assimp allocate a 16 MiB buffer, which
+# ASan maps afresh and faults in page by page (88 ms an input; about a day for 10^6).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+preset=fuzz
+if [ "${1:-}" = "--ubsan-only" ]; then
+  preset=fuzz-ubsan
+  shift
+fi
 limit=(-max_total_time="${1:-60}")
 what="${1:-60} s"
 if [ "${1:-}" = "--runs" ]; then
@@ -24,10 +34,15 @@ targets=("$@")
 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz --target "${targets[@]/#/fuzz_}"
+if [ "$preset" != fuzz ]; then
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" --target "${targets[@]/#/fuzz_}"
+fi
+build=build-$preset
 status=0
 root=$(pwd)
 for t in "${targets[@]}"; do
-  out=build-fuzz/fuzz-out/$t
+  out=$build/fuzz-out/$t
   rm -rf "$out" && mkdir -p "$out/corpus"
   cp tests/fuzz/corpus/$t/* "$out/corpus/"
   echo "== $t: $what"
@@ -40,5 +55,16 @@ for t in "${targets[@]}"; do
   fi
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$out/fuzz.log" | sed 's/^/   /'
   echo "   $((SECONDS - started)) s"
+  if [ "$preset" != fuzz ]; then
+    # Every input the run kept, once, under ASan + UBSan + leak checking (-runs=0: the corpus
+    # only).
+    echo "   replaying $(ls "$out/corpus" | wc -l) corpus inputs under ASan"
+    if ! (cd "$out" && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp \
+            ../../../build-fuzz/fuzz_$t corpus -runs=0 -timeout=10 -rss_limit_mb=2048 \
+            -max_len=65536 2>asan-replay.log); then
+      status=1
+      echo "   FAILED under ASan: see $out/asan-replay.log"
+    fi
+  fi
 done
 exit $status
