@@ -473,10 +473,9 @@ void SingleTrackBody::pre_step(double dt) {
   // tail, a bike's "roll" is a turn about the vertical and nothing sensible holds it.) Steeply
   // up, the rear wheel's ray along the suspension no longer meets the ground the tyre stands on:
   // the tail within a wheel radius of the ground counts as on it.
-  const btVector3 tail = body_point(0, 0, 0);
   const bool on_rear_wheel =
       state_.rear.contact ||
-      double(tail.z()) - hm.height(tail.x(), tail.y()) < params_.rear.radius_m;
+      double(rear_ground.z()) - hm.height(rear_ground.x(), rear_ground.y()) < params_.rear.radius_m;
   if (!crash_.falling && on_rear_wheel && !state_.front.contact &&
       pose.pitch_rad > params_.crash.loop_out_deg * kDeg) {
     pending_events_.push_back("loop_out");
