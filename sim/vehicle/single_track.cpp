@@ -230,7 +230,7 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
     st.compression_m = 0;
     st.load_n = st.f_long_n = st.f_lat_n = st.rolling_n = 0;
     st.force.setZero();
-    st.slip_angle_rad = st.slip_ratio = 0;
+    st.slip_angle_rad = st.carcass_slip_rad = st.slip_ratio = 0;  // off the ground it unwinds
     const double sign = st.spin_rad_s >= 0 ? 1.0 : -1.0;
     const double spun = st.spin_rad_s - sign * brake_torque * dt / p.spin_inertia_kg_m2;
     st.spin_rad_s = spun * sign < 0 ? 0.0 : spun;
@@ -274,6 +274,7 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   in.v_lat_mps = v_point.dot(across);
   in.spin_rad_s = st.spin_rad_s;
   in.brake_torque_nm = brake_torque;
+  in.carcass_slip_rad = st.carcass_slip_rad;
   in.radius_m = p.radius_m;
   in.spin_inertia = p.spin_inertia_kg_m2;
   in.dt = dt;
@@ -293,6 +294,7 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   st.spin_rad_s = out.spin_rad_s;
   st.spin_angle_rad = std::fmod(st.spin_angle_rad + st.spin_rad_s * dt, 2 * std::numbers::pi);
   st.slip_angle_rad = out.slip_angle_rad;
+  st.carcass_slip_rad = out.carcass_slip_rad;
   st.slip_ratio = out.slip_ratio;
   st.f_long_n = out.f_long_n;
   st.f_lat_n = out.f_lat_n;
@@ -798,6 +800,7 @@ double SingleTrackBody::stored_energy_j() const {
     e += 0.5 * p.spin_inertia_kg_m2 * st.spin_rad_s * st.spin_rad_s;
     if (!st.contact) continue;
     e += suspension_spring_energy_j(p, st.compression_m);
+    e += tyre_carcass_energy_j(params_.tyre, st.load_n, st.carcass_slip_rad);
   }
   // The rider's mount: a spring per axis about its equilibrium (apply_rider_mount_springs and
   // the rider lean's shift), the rider's offset measured in the frame's axes.

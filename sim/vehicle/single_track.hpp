@@ -32,6 +32,7 @@ struct WheelState {
   double spin_rad_s = 0;      // + = rolling forward
   double spin_angle_rad = 0;  // for animation
   double slip_angle_rad = 0;
+  double carcass_slip_rad = 0;  // the tyre's lagged slip angle (vehicle/tyre.hpp)
   double slip_ratio = 0;
   double f_long_n = 0, f_lat_n = 0;
   double rolling_n = 0;  // rolling-resistance force magnitude

@@ -10,7 +10,12 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
   const double n = std::max(in.load_n, 0.0);
   const double v_ref = std::max(std::fabs(in.v_long_mps), p.slip_min_speed_mps);
   out.slip_angle_rad = std::atan2(in.v_lat_mps, v_ref);
-  const double f_lat = -p.cornering_stiffness_per_rad * n * out.slip_angle_rad;
+  // The lag, solved exactly over the step for the step's slip angle: after rolling sigma the
+  // carcass has taken up 1 - 1/e of a change.
+  const double kept =
+      p.relaxation_length_m > 0 ? std::exp(-v_ref * in.dt / p.relaxation_length_m) : 0.0;
+  double carcass = out.slip_angle_rad + (in.carcass_slip_rad - out.slip_angle_rad) * kept;
+  const double f_lat = -p.cornering_stiffness_per_rad * n * carcass;
 
   // Implicit spin: I (w' - w) / dt = -F(w') R - T_b sign(w), F(w') = K (w' R - v) / v_ref.
   const double r = in.radius_m;
@@ -39,6 +44,8 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
     const double s = limit / total;
     f_long *= s;
     f_lat_out *= s;
+    // Sliding, the tread holds no more deflection than the road's friction loads it with.
+    carcass *= s;
     // The wheel turns as the saturated force and the brake let it.
     const double w_sat =
         in.spin_rad_s + dt * (-f_long * r - in.brake_torque_nm * spin_sign) / inertia;
@@ -47,7 +54,14 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
   }
   out.f_long_n = f_long;
   out.f_lat_n = f_lat_out;
+  out.carcass_slip_rad = carcass;
   return out;
+}
+
+double tyre_carcass_energy_j(const TyreParams& p, double load_n, double carcass_slip_rad) {
+  // 1/2 k y^2 with k = C_alpha N / sigma and the deflection y = sigma alpha'.
+  return 0.5 * p.cornering_stiffness_per_rad * std::max(load_n, 0.0) * p.relaxation_length_m *
+         carcass_slip_rad * carcass_slip_rad;
 }
 
 }  // namespace singletrack

@@ -81,6 +81,7 @@ VehicleParams VehicleParams::read(const io::TableReader& root) {
         t.number("cornering_stiffness_per_rad", {0.0, 1000.0, true});
     p.tyre.longitudinal_stiffness = t.number("longitudinal_stiffness", {0.0, 1000.0, true});
     p.tyre.slip_min_speed_mps = t.number("slip_min_speed_mps", {0.0, 20.0, true});
+    p.tyre.relaxation_length_m = t.number("relaxation_length_m", io::between(0.0, 5.0));
     t.finish();
   }
   {
@@ -214,6 +215,7 @@ void VehicleParams::list(ParamList& out) const {
   out["rear_radius_m"] = rear.radius_m;
   out["cornering_stiffness_per_rad"] = tyre.cornering_stiffness_per_rad;
   out["longitudinal_stiffness"] = tyre.longitudinal_stiffness;
+  out["relaxation_length_m"] = tyre.relaxation_length_m;
   out["front_max_brake_torque_nm"] = front.max_brake_torque_nm;
   out["rear_max_brake_torque_nm"] = rear.max_brake_torque_nm;
   out["stabiliser_roll_enabled"] = stabiliser.roll.enabled;

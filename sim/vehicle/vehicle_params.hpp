@@ -31,6 +31,7 @@ struct TyreParams {
   double cornering_stiffness_per_rad = 0;  // lateral force per unit load per radian of slip angle
   double longitudinal_stiffness = 0;       // longitudinal force per unit load per unit slip ratio
   double slip_min_speed_mps = 0;           // below this the slip denominators are floored
+  double relaxation_length_m = 0;          // rolled to build 63 % of a new slip angle's side force
 };
 
 struct SteeringParams {

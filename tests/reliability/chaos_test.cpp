@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
@@ -66,6 +68,57 @@ TEST(Chaos, CoastingAtWalkingPaceNeitherChattersNorGainsEnergy) {
     }
 }
 
+// Coasting at walking pace near the steering lock, leant 18 deg (where three of the
+// 3000-episode campaign's episodes gained 7-13 J, docs/RELIABILITY.md): the tyres' side force is
+// C N / V of damping on the contact's sideways slip, and on the bicycle's light frame (some 1-3 kg
+// at the contact point) that overshoots within one step at 2.5 m/s: with instant tyres the
+// contacts slide left and right on alternate steps (the front slip angle jumps ~6 deg a step;
+// in the campaign's episodes this ringing pumped energy in). The carcass's relaxation length
+// (vehicle/tyre.hpp) lets the side force build over the rolling, and the slip settles.
+TEST(Chaos, TheTyresSideForceDoesNotRingOnTheLightFrame) {
+  auto run = [](const std::string& relaxation) {
+    std::string text =
+        "track = \"flat:size_m=200\"\nvehicle = \"bicycle\"\nduration_s = 4.0\n[start]\n"
+        "speed_mps = 2.5\n[[input]]\nt = 0.0\nlean_deg = 18.0\n";
+    if (!relaxation.empty())
+      text += "[params]\n\"tyre.relaxation_length_m\" = " + relaxation + "\n";
+    Simulation sim(parse_scenario_text(text, "chaos"));
+    std::vector<std::string> columns, text_columns;
+    std::vector<double> values;
+    std::vector<std::string> text_values;
+    sim.body().telemetry_columns(columns, text_columns);
+    const auto slip_column =
+        std::find(columns.begin(), columns.end(), "front_slip_angle_deg") - columns.begin();
+    EXPECT_LT(std::size_t(slip_column), columns.size());
+    double slip_before = 0, worst_jump = 0, start_energy = 0, gain = 0;
+    while (!sim.done()) {
+      sim.step();
+      values.clear();
+      text_values.clear();
+      sim.body().telemetry_values(values, text_values);
+      const double slip = values.at(std::size_t(slip_column)), t = sim.time_s();
+      if (t > 1.5) worst_jump = std::max(worst_jump, std::fabs(slip - slip_before));
+      slip_before = slip;
+      const double energy = total_energy_j(sim) - sim.body().stabiliser_work_j();
+      if (t <= 1.5)
+        start_energy = energy;
+      else
+        gain = std::max(gain, energy - start_energy);
+    }
+    EXPECT_TRUE(sim.events().empty()) << relaxation;
+    return std::pair{worst_jump, gain};
+  };
+  const auto [jump, gain] = run("");  // the vehicle file's relaxation length
+  const auto [instant_jump, instant_gain] = run("0.0");
+  std::printf(
+      "measured: front slip angle's largest step-to-step jump %.2f deg (instant tyres %.2f), "
+      "energy gained coasting %.2f J (instant tyres %.2f J)\n",
+      jump, instant_jump, gain, instant_gain);
+  EXPECT_GT(instant_jump, 3.0) << "the instant tyre rings here: the case still tests the lag";
+  EXPECT_LT(jump, 0.5);
+  EXPECT_LT(gain, 0.5);
+}
+
 // Two episodes of the 1500-episode campaign (docs/RELIABILITY.md), each the trace of a bug:
 // - mountain road, motocross, seed 824: rolling backwards down a steep descent in gear, engine
 //   braking read from the wheel's spin without its sign pushed the bike downhill (1028 J gained
@@ -73,10 +126,16 @@ TEST(Chaos, CoastingAtWalkingPaceNeitherChattersNorGainsEnergy) {
 // - velodrome, bicycle, seed 239: stood on its tail at walking pace, the roll stabiliser spun the
 //   bike about the vertical, a rear-wheel ray grazing the ground put 750 kN on the frame for one
 //   step, and the frame, flung off, came to rest 0.39 m inside the terrain.
+// And three of the 3000-episode campaign's: the bicycle coasting at 1.5-3 m/s near the steering
+// lock gained 7.6-12.9 J (velodrome seeds 303 and 486, mountain road 1356) while its instant
+// tyres rang on the light frame (TheTyresSideForceDoesNotRingOnTheLightFrame).
 TEST(Chaos, TheCampaignsBrokenEpisodesKeepEveryRule) {
   for (const EpisodeSpec& s :
        {EpisodeSpec{"mountain_road", "motocross", EpisodeKind::random_inputs, 60.0, 824},
-        EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 239}}) {
+        EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 239},
+        EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 303},
+        EpisodeSpec{"velodrome", "bicycle", EpisodeKind::drop, 60.0, 486},
+        EpisodeSpec{"mountain_road", "bicycle", EpisodeKind::drop, 60.0, 1356}}) {
     // The campaign's episode numbering: the seed is the spec's, whatever its place.
     const EpisodeResult r = run_episode(s);
     for (const auto& v : r.violations)

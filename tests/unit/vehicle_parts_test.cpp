@@ -2,8 +2,10 @@
 // the steering law (seed 000 eq. 3), the tyre's friction circle, the stabiliser's bounds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "vehicle/lean_filter.hpp"
 #include "vehicle/stabiliser.hpp"
@@ -108,7 +110,7 @@ TEST(SteeringLaw, ClampsToWhatTheFrontTyreCanUse) {
 }
 
 TyreParams tyre() {
-  return {12.0, 20.0, 1.0};
+  return {12.0, 20.0, 1.0, 0.0};  // no relaxation: the steady-state law
 }
 
 TyreInput rolling(double v, double v_lat) {
@@ -157,6 +159,103 @@ TEST(Tyre, AHardBrakeLocksTheWheelAndSlidesAtMuN) {
   EXPECT_EQ(out.spin_rad_s, 0.0);
   EXPECT_NEAR(out.slip_ratio, -1.0, 1e-9);
   EXPECT_NEAR(out.f_long_n, -0.8 * 500, 1e-6);
+}
+
+// --- The carcass's relaxation length ----------------------------------------------------------
+
+TyreParams lagging_tyre(double relaxation_length_m) {
+  TyreParams t = tyre();
+  t.relaxation_length_m = relaxation_length_m;
+  return t;
+}
+
+// Pacejka's definition: a new slip angle's side force reaches 1 - 1/e of its steady value once
+// the wheel has rolled one relaxation length, and all of it (to 1 %) after five.
+TEST(Tyre, TheSideForceBuildsUpOverTheRelaxationLength) {
+  for (const auto& [sigma, v] : {std::pair{0.2, 4.8}, {0.05, 1.2}}) {
+    const TyreParams t = lagging_tyre(sigma);
+    TyreInput in = rolling(v, -0.02 * v);                // a slip angle of atan(0.02), held
+    const double steady = 12.0 * 500 * std::atan(0.02);  // inside the friction circle
+    const int per_length = int(std::lround(sigma / (v * in.dt)));  // 10 steps at either
+    TyreOutput out;
+    for (int i = 1; i <= 5 * per_length; ++i) {
+      out = tyre_forces(t, in);
+      in.carcass_slip_rad = out.carcass_slip_rad;
+      in.spin_rad_s = out.spin_rad_s;
+      if (i == 1) {
+        EXPECT_LT(out.f_lat_n, 0.2 * steady) << "not at once";
+      }
+      if (i == per_length) {
+        EXPECT_NEAR(out.f_lat_n / steady, 1 - std::exp(-1.0), 1e-9);
+      }
+    }
+    EXPECT_NEAR(out.f_lat_n / steady, 1.0, 0.01);
+    EXPECT_NEAR(out.slip_angle_rad, -std::atan(0.02), 1e-12);  // the wheel's own, at once
+  }
+}
+
+// Relaxed onto a steady slip angle the lag is gone: the force is the law's, C N alpha, at any
+// relaxation length; and at zero length the tyre is instant.
+TEST(Tyre, ARelaxedCarcassGivesTheSteadyLaw) {
+  TyreInput in = rolling(10, -0.1);
+  in.carcass_slip_rad = std::atan2(-0.1, 10);
+  for (double sigma : {0.0, 0.05, 0.3})
+    EXPECT_NEAR(tyre_forces(lagging_tyre(sigma), in).f_lat_n, 12.0 * 500 * std::atan2(0.1, 10),
+                1e-9)
+        << sigma;
+  in.carcass_slip_rad = 0.3;  // whatever it held, an instant tyre forgets
+  EXPECT_NEAR(tyre_forces(lagging_tyre(0.0), in).f_lat_n, 12.0 * 500 * std::atan2(0.1, 10), 1e-9);
+}
+
+// Sliding (on the friction circle) the tread holds only the deflection the road's friction
+// loads it with, and the stored energy is the carcass spring's: F^2 / 2k, k = C N / sigma.
+TEST(Tyre, SlidingTheCarcassHoldsOnlyWhatTheRoadGives) {
+  const TyreParams t = lagging_tyre(0.1);
+  TyreInput in = rolling(8, 3.0);  // 20 deg of slip: far past the peak
+  in.carcass_slip_rad = std::atan2(3.0, 8);
+  const TyreOutput out = tyre_forces(t, in);
+  EXPECT_NEAR(std::hypot(out.f_long_n, out.f_lat_n), 0.8 * 500, 1e-6);
+  EXPECT_NEAR(-12.0 * 500 * out.carcass_slip_rad, out.f_lat_n, 1e-9);
+  const double k = 12.0 * 500 / 0.1;
+  EXPECT_NEAR(tyre_carcass_energy_j(t, 500, out.carcass_slip_rad),
+              out.f_lat_n * out.f_lat_n / (2 * k), 1e-12);
+  EXPECT_EQ(tyre_carcass_energy_j(lagging_tyre(0.0), 500, 0.3), 0.0);
+}
+
+// What the lag is for: a contact whose sideways motion carries a light mass (3 kg here, about
+// the bicycle's frame at a contact, with the rider's rotation locked to it), at 2.5 m/s, where
+// C N / V of damping removes the sideways slip 3.3 times over in one step. Instant, the slip
+// flips sign every step and rings up to the friction limit; with 5 cm of relaxation the mass's
+// and the carcass's energy together never exceed what the slip started with, and die away.
+TEST(Tyre, TheLagKeepsALightContactFromRinging) {
+  const double mass = 3.0, v = 2.5;
+  const double start = 0.5 * mass * 0.05 * 0.05;
+  auto run = [&](double sigma, double* most) {
+    const TyreParams t = lagging_tyre(sigma);
+    TyreInput in = rolling(v, 0.05);
+    double largest = 0;
+    *most = 0;
+    for (int i = 0; i < 240; ++i) {
+      const TyreOutput out = tyre_forces(t, in);
+      in.v_lat_mps += out.f_lat_n * in.dt / mass;
+      in.carcass_slip_rad = out.carcass_slip_rad;
+      in.spin_rad_s = out.spin_rad_s;
+      const double now = 0.5 * mass * in.v_lat_mps * in.v_lat_mps +
+                         tyre_carcass_energy_j(t, in.load_n, out.carcass_slip_rad);
+      *most = std::max(*most, now);
+      largest = std::max(largest, std::fabs(in.v_lat_mps));
+    }
+    return std::pair{largest, std::fabs(in.v_lat_mps)};
+  };
+  double most = 0;
+  const auto [instant_largest, instant_end] = run(0.0, &most);
+  EXPECT_GT(instant_largest, 0.2) << "instant, it rings up";
+  EXPECT_GT(most, 10 * start);
+  const auto [largest, end] = run(0.05, &most);
+  EXPECT_LE(largest, 0.05 + 1e-12);
+  EXPECT_LT(end, 1e-3);
+  EXPECT_LE(most, start) << "no energy appears";
+  (void)instant_end;
 }
 
 TEST(Stabiliser, SpringDamperClampedAndSwitchable) {
