@@ -32,6 +32,13 @@ constexpr double kYawSlipMinSpeedMps = 0.5;
 // Solver iterations for the rider's mount (Bullet's default is 10 for everything): a soft spring
 // converges in fewer, and the mount was half the cost of a step (docs/PERFORMANCE.md).
 constexpr int kRiderMountSolverIterations = 5;
+// A wheel's ray meeting a surface more than this steep to the wheel's plane (its normal this far
+// from the frame's up) is the tyre's front or side against a wall or a step, not ground it rolls
+// on: the crash rules' probes and the bodies' collisions deal with it. (Taken as ground, a wall
+// met at 36 m/s gave the rigid stop 345 kN and the tyre's friction circle three quarters of it
+// along a direction the wall's plane left undefined: the frame flew off at 55 m/s and through
+// the terrain -- chaos episodes on the wall track.) Beyond any lean a tyre holds (~55 deg).
+constexpr double kMaxContactAngleDeg = 75.0;
 // Under this |tan(lean)| the bike counts as riding straight (r = infinity).
 constexpr double kStraightTanLean = 1e-3;
 // The frame or rider within this of an obstacle counts as touching it, m.
@@ -223,7 +230,27 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   const double spring_length =
       hit ? hit->fraction * ray_length - above - p.radius_m : p.suspension_length_m;
 
-  if (!hit || spring_length >= p.suspension_length_m) {
+  // Contact normal: the heightmap's smooth gradient on terrain, the shape's normal elsewhere.
+  btVector3 normal(0, 0, 1);
+  std::uint8_t surface_id = 0;
+  if (hit) {
+    normal = hit->normal;
+    const auto* tag = static_cast<const GroundTag*>(hit->object->getUserPointer());
+    surface_id = tag ? tag->surface : 0;
+    if (tag && tag->is_terrain) {
+      const Heightmap& hm = world_.track().heightmap;
+      normal = bt(hm.normal(hit->point.x(), hit->point.y()));
+      surface_id = hm.surface_at(hit->point.x(), hit->point.y());
+    }
+  }
+  const bool rollable = hit && double(normal.dot(up)) >= std::cos(kMaxContactAngleDeg * kDeg);
+  // A surface above the hub with the suspension fully compressed is not under the tyre but
+  // beside the wheel (a barrier's top, met by the ray's start reaching over it): the frame's and
+  // rider's bodies meet it, not the wheel.
+  const bool under_tyre =
+      spring_length >= p.suspension_length_m - p.suspension_travel_m - p.radius_m;
+
+  if (!hit || !rollable || !under_tyre || spring_length >= p.suspension_length_m) {
     // In the air: the wheel hangs at full extension and spins on, slowed by its brake.
     st.contact = false;
     st.suspension_m = p.suspension_length_m;
@@ -250,16 +277,7 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   const double compression = motion.compression_m;
   const double load = suspension_load_n(p, motion) + extra_load_n;
 
-  // Contact normal: the heightmap's smooth gradient on terrain, the shape's normal elsewhere.
   const btVector3 point = hit->point;
-  btVector3 normal = hit->normal;
-  const Heightmap& hm = world_.track().heightmap;
-  const auto* tag = static_cast<const GroundTag*>(hit->object->getUserPointer());
-  std::uint8_t surface_id = tag ? tag->surface : 0;
-  if (tag && tag->is_terrain) {
-    normal = bt(hm.normal(point.x(), point.y()));
-    surface_id = hm.surface_at(point.x(), point.y());
-  }
   const Surface& surface = SurfaceTable::standard().by_id(surface_id);
 
   // Tyre frame on the ground: along the wheel's heading, and across it (+ = left).

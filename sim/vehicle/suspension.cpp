@@ -24,13 +24,14 @@ double suspension_load_n(const WheelParams& p, const SuspensionMotion& m) {
 }
 
 double suspension_spring_energy_j(const WheelParams& p, double compression_m) {
-  const double c = std::max(compression_m, 0.0), ramp = std::min(c, kPreloadRampM);
-  double e = p.spring_preload_n * (ramp * ramp / (2 * kPreloadRampM) + (c - ramp)) +
-             0.5 * p.spring_n_per_m * c * c;
-  if (c > p.suspension_travel_m) {
-    const double past = c - p.suspension_travel_m;
-    e += 0.5 * kBumpStopStiffnessFactor * p.spring_n_per_m * past * past;
-  }
+  // Past the travel the stop gives back no more than the spring's force at full travel (the
+  // rigid stop's cap when not coming in): what it took beyond that going in is lost.
+  const double travel = std::max(p.suspension_travel_m, 0.0);
+  const double c = std::max(compression_m, 0.0), within = std::min(c, travel);
+  const double ramp = std::min(within, kPreloadRampM);
+  double e = p.spring_preload_n * (ramp * ramp / (2 * kPreloadRampM) + (within - ramp)) +
+             0.5 * p.spring_n_per_m * within * within;
+  if (c > travel) e += (p.spring_preload_n + p.spring_n_per_m * travel) * (c - travel);
   return e;
 }
 

@@ -22,8 +22,10 @@ struct SuspensionMotion {
 // bump stop and damper 750 kN for one step and flung the bike off at 50 m/s (a chaos episode).
 double suspension_load_n(const WheelParams& p, const SuspensionMotion& m);
 
-// The energy the spring and bump stop hold at this compression, J: their force integrated over
-// it (the damper holds none). What Body::stored_energy_j counts for each wheel on the ground.
+// The energy the spring and bump stop hold at this compression, J: the force they give back
+// extending, integrated over it (the damper holds none; past the travel, the spring's force at
+// full travel -- the bump stop pushes harder only coming in). What Body::stored_energy_j counts
+// for each wheel on the ground.
 double suspension_spring_energy_j(const WheelParams& p, double compression_m);
 
 }  // namespace singletrack

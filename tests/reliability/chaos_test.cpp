@@ -126,16 +126,24 @@ TEST(Chaos, TheTyresSideForceDoesNotRingOnTheLightFrame) {
 // - velodrome, bicycle, seed 239: stood on its tail at walking pace, the roll stabiliser spun the
 //   bike about the vertical, a rear-wheel ray grazing the ground put 750 kN on the frame for one
 //   step, and the frame, flung off, came to rest 0.39 m inside the terrain.
-// And three of the 3000-episode campaign's: the bicycle coasting at 1.5-3 m/s near the steering
-// lock gained 7.6-12.9 J (velodrome seeds 303 and 486, mountain road 1356) while its instant
-// tyres rang on the light frame (TheTyresSideForceDoesNotRingOnTheLightFrame).
+// And two of the 3000-episode campaign's: the bicycle coasting at 1.5-3 m/s near the steering
+// lock gained 7.6 and 12.9 J (velodrome seeds 303 and 486) while its instant tyres rang on the
+// light frame (TheTyresSideForceDoesNotRingOnTheLightFrame). And two of the campaign after that
+// change: 40 m/s into the wall (seed 1281), the bicycle's front ray met the wall's face and took
+// it for ground -- 345 kN of rigid stop, the friction circle's share of it along a direction the
+// wall left undefined, the frame flung through the terrain to 116 m below it (a wheel now rolls
+// only on ground within kMaxContactAngleDeg of its plane); and on the velodrome (seed 590) the
+// motocross's front ray started above the barrier beside it and landed on its top, 1.1 m inside
+// the wheel, which the stored energy counted as 87 kJ in the bump stop (a surface above the hub at
+// full bump is not under the tyre; and the stop stores only what it gives back).
 TEST(Chaos, TheCampaignsBrokenEpisodesKeepEveryRule) {
   for (const EpisodeSpec& s :
        {EpisodeSpec{"mountain_road", "motocross", EpisodeKind::random_inputs, 60.0, 824},
         EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 239},
         EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 303},
         EpisodeSpec{"velodrome", "bicycle", EpisodeKind::drop, 60.0, 486},
-        EpisodeSpec{"mountain_road", "bicycle", EpisodeKind::drop, 60.0, 1356}}) {
+        EpisodeSpec{"mountain_road", "bicycle", EpisodeKind::wall, 60.0, 1281},
+        EpisodeSpec{"velodrome", "motocross", EpisodeKind::random_inputs, 60.0, 590}}) {
     // The campaign's episode numbering: the seed is the spec's, whatever its place.
     const EpisodeResult r = run_episode(s);
     for (const auto& v : r.violations)

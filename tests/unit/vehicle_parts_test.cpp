@@ -332,18 +332,27 @@ TEST(Suspension, DeepPastTheTravelTheBumpStopIsARigidStop) {
   EXPECT_DOUBLE_EQ(suspension_load_n(p, motion(0.7, 100.0, 0.0)), at_full_travel);
 }
 
-// The energy it holds is the spring's and bump stop's force integrated over the compression.
-TEST(Suspension, StoredEnergyIsTheSpringForceIntegrated) {
+// The energy it holds is the force it gives back extending (not coming in), integrated over the
+// compression; coming in, it pushes at least that hard, so the stop never makes energy. (Counted
+// as the bump stop's full force, a ray landing 1.1 m inside the motocross's front wheel -- on a
+// barrier's top beside it -- "stored" 87 kJ the capped stop could never give back.)
+TEST(Suspension, StoredEnergyIsTheForceItGivesBackIntegrated) {
   const WheelParams p = fork();
-  for (const double c : {0.0004, 0.05, 0.3, 0.33}) {
+  for (const double c : {0.0004, 0.05, 0.3, 0.33, 0.7}) {
     double integral = 0;
     const int n = 200000;
     for (int i = 0; i < n; ++i) {
       const double x = (i + 0.5) * c / n;
-      integral += suspension_load_n(p, motion(x, 0.0, 1e6)) * c / n;
+      integral += suspension_load_n(p, motion(x, 0.0, 0.0)) * c / n;
+      const double coming_in = suspension_load_n(p, motion(x, 0.0, 2.0));
+      if (i % 1000 == 0) {
+        EXPECT_GE(coming_in, suspension_load_n(p, motion(x, 0.0, 0.0))) << x;
+      }
     }
     EXPECT_NEAR(suspension_spring_energy_j(p, c), integral, 1e-6 * (1 + integral)) << c;
   }
+  EXPECT_NEAR(suspension_spring_energy_j(p, 0.7) - suspension_spring_energy_j(p, 0.3),
+              (500 + 12000 * 0.3) * 0.4, 1e-9);
 }
 
 }  // namespace
