@@ -248,14 +248,13 @@ TEST(Tyre, TheLagKeepsALightContactFromRinging) {
     return std::pair{largest, std::fabs(in.v_lat_mps)};
   };
   double most = 0;
-  const auto [instant_largest, instant_end] = run(0.0, &most);
+  const double instant_largest = run(0.0, &most).first;
   EXPECT_GT(instant_largest, 0.2) << "instant, it rings up";
   EXPECT_GT(most, 10 * start);
   const auto [largest, end] = run(0.05, &most);
   EXPECT_LE(largest, 0.05 + 1e-12);
   EXPECT_LT(end, 1e-3);
   EXPECT_LE(most, start) << "no energy appears";
-  (void)instant_end;
 }
 
 TEST(Stabiliser, SpringDamperClampedAndSwitchable) {
@@ -344,9 +343,10 @@ TEST(Suspension, StoredEnergyIsTheForceItGivesBackIntegrated) {
     for (int i = 0; i < n; ++i) {
       const double x = (i + 0.5) * c / n;
       integral += suspension_load_n(p, motion(x, 0.0, 0.0)) * c / n;
-      const double coming_in = suspension_load_n(p, motion(x, 0.0, 2.0));
       if (i % 1000 == 0) {
-        EXPECT_GE(coming_in, suspension_load_n(p, motion(x, 0.0, 0.0))) << x;
+        EXPECT_GE(suspension_load_n(p, motion(x, 0.0, 2.0)),
+                  suspension_load_n(p, motion(x, 0.0, 0.0)))
+            << x;
       }
     }
     EXPECT_NEAR(suspension_spring_energy_j(p, c), integral, 1e-6 * (1 + integral)) << c;
