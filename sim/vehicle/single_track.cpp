@@ -295,6 +295,7 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
   in.carcass_slip_rad = st.carcass_slip_rad;
   in.radius_m = p.radius_m;
   in.spin_inertia = p.spin_inertia_kg_m2;
+  in.contact_inverse_mass = double(frame_->computeImpulseDenominator(point, along));
   in.dt = dt;
   const TyreOutput out = tyre_forces(params_.tyre, in);
 
@@ -363,8 +364,7 @@ void SingleTrackBody::pre_step(double dt) {
   // Bars to the right turn the front wheel's heading clockwise about the frame's up axis.
   const btVector3 front_heading = fwd * btScalar(std::cos(zeta)) - left * btScalar(std::sin(zeta));
 
-  // Rider's weight forward/back: the mount's rest point moves along the frame.
-  rider_mount_->setEquilibriumPoint(0, btScalar(controls_.rider_lean * params_.rider.lean_shift_m));
+  apply_rider_mount_spring_forces(dt);
 
   // Wheels: casts, suspension, tyres.
   // Anti-squat: the swingarm and chain carry this share of the rear load transfer under thrust,
@@ -820,37 +820,66 @@ double SingleTrackBody::stored_energy_j() const {
     e += suspension_spring_energy_j(p, st.compression_m);
     e += tyre_carcass_energy_j(params_.tyre, st.load_n, st.carcass_slip_rad);
   }
-  // The rider's mount: a spring per axis about its equilibrium (apply_rider_mount_springs and
-  // the rider lean's shift), the rider's offset measured in the frame's axes.
-  const btVector3 offset =
-      frame_->getWorldTransform().invXform(rider_->getWorldTransform().getOrigin()) -
-      rider_rest_in_frame_;
-  const double k[3] = {params_.rider.spring_n_per_m.x, params_.rider.spring_n_per_m.y,
-                       params_.rider.spring_n_per_m.z};
-  const double equilibrium[3] = {controls_.rider_lean * params_.rider.lean_shift_m, 0.0,
-                                 params_.rider.body.mass_kg * environment_.gravity_mps2 / k[2]};
-  for (int i = 0; i < 3; ++i) {
-    const double stretch = double(offset[i]) - equilibrium[i];
-    e += 0.5 * k[i] * stretch * stretch;
+  // The rider's mount: a spring per axis about its equilibrium, while the rider holds on.
+  if (!crash_.falling) {
+    const btVector3 stretch = rider_mount_stretch();
+    for (int i = 0; i < 3; ++i)
+      e += 0.5 * rider_mount_stiffness_[i] * double(stretch[i]) * double(stretch[i]);
   }
   return e;
 }
 
+btVector3 SingleTrackBody::rider_mount_stretch() const {
+  // The rider's offset from his rest point in the frame's axes, less the equilibrium: moved
+  // forward by the rider's lean, and up by his weight on the springs (the unloaded spring's
+  // rest, so that under his weight he sits where the vehicle file puts him).
+  const btVector3 offset =
+      frame_->getWorldTransform().invXform(rider_->getWorldTransform().getOrigin()) -
+      rider_rest_in_frame_;
+  const double sag = params_.rider.body.mass_kg * environment_.gravity_mps2 /
+                     std::max(rider_mount_stiffness_[2], 1e-9);
+  const btVector3 equilibrium(btScalar(controls_.rider_lean * params_.rider.lean_shift_m), 0,
+                              btScalar(sag));
+  return offset - equilibrium;
+}
+
+void SingleTrackBody::apply_rider_mount_spring_forces(double dt) {
+  // The mount's springs are forces of our own, not Bullet's spring rows: those are velocity
+  // targets inside the solver and did net work on frame and rider (+60 W in a steady tight
+  // turn, 5 to 50 solver iterations alike: chaos episodes gained energy coasting). A pair of
+  // equal and opposite forces along one line from the potential 1/2 k stretch^2 per axis does
+  // no work but what that potential gives back (docs/RELIABILITY.md). The rider is pushed at his
+  // centre of mass, the frame at the same point; the solver rows keep the dampers and limits.
+  // Stepped explicitly, a spring of stiffness k between the two masses is sampled well only
+  // under a quarter of its angular frequency a step (Bullet's own rule for its spring rows):
+  // stiffer, it is held at reduced_mass / (16 dt^2).
+  const double mf = params_.frame.mass_kg, mr = params_.rider.body.mass_kg;
+  const double reduced_mass = mf * mr / (mf + mr);
+  const double k_max = reduced_mass / (16.0 * dt * dt);
+  const Vec3d& k = params_.rider.spring_n_per_m;
+  rider_mount_stiffness_ = {std::min(k.x, k_max), std::min(k.y, k_max), std::min(k.z, k_max)};
+  const btVector3 stretch = rider_mount_stretch();
+  btVector3 in_frame;
+  for (int i = 0; i < 3; ++i) in_frame[i] = btScalar(-rider_mount_stiffness_[i] * stretch[i]);
+  const btVector3 on_rider = frame_->getWorldTransform().getBasis() * in_frame;
+  rider_->applyCentralForce(on_rider);
+  frame_->applyForce(-on_rider,
+                     rider_->getCenterOfMassPosition() - frame_->getCenterOfMassPosition());
+}
+
 void SingleTrackBody::apply_rider_mount_springs() {
-  const double g = environment_.gravity_mps2;
-  const double k[3] = {params_.rider.spring_n_per_m.x, params_.rider.spring_n_per_m.y,
-                       params_.rider.spring_n_per_m.z};
   const double d[3] = {params_.rider.damping_n_s_per_m.x, params_.rider.damping_n_s_per_m.y,
                        params_.rider.damping_n_s_per_m.z};
+  // The solver's rows are the mount's dampers only (stiffness 0): the springs are
+  // apply_rider_mount_spring_forces's.
   for (int i = 0; i < 3; ++i) {
     rider_mount_->enableSpring(i, true);
-    rider_mount_->setStiffness(i, btScalar(k[i]));
+    rider_mount_->setStiffness(i, 0);
     rider_mount_->setDamping(i, btScalar(d[i]));
+    rider_mount_->setEquilibriumPoint(i, 0);
   }
-  rider_mount_->setEquilibriumPoint(0, 0);
-  rider_mount_->setEquilibriumPoint(1, 0);
-  // Preloaded by the rider's weight, so the rider sits where the file puts him.
-  rider_mount_->setEquilibriumPoint(2, btScalar(params_.rider.body.mass_kg * g / k[2]));
+  rider_mount_stiffness_ = {params_.rider.spring_n_per_m.x, params_.rider.spring_n_per_m.y,
+                            params_.rider.spring_n_per_m.z};
 }
 
 std::vector<Tunable> SingleTrackBody::tunables() const {

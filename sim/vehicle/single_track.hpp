@@ -5,6 +5,7 @@
 // stabiliser's bounded torques.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -99,6 +100,8 @@ class SingleTrackBody : public Body {
   void start_fall();
   void reset_after_fall();
   void apply_rider_mount_springs();
+  void apply_rider_mount_spring_forces(double dt);
+  btVector3 rider_mount_stretch() const;  // frame axes, m: offset from the spring's equilibrium
   void apply_com_velocity_change(const btVector3& dv);
   void update_wheel(Wheel& w, const btVector3& heading_on_ground_dir, double brake,
                     double extra_load_n, double dt);
@@ -140,7 +143,8 @@ class SingleTrackBody : public Body {
   std::unique_ptr<btDefaultMotionState> frame_motion_, rider_motion_;
   std::unique_ptr<btRigidBody> frame_, rider_;
   std::unique_ptr<btGeneric6DofSpring2Constraint> rider_mount_;
-  btVector3 rider_rest_in_frame_;  // rider COM at rest, frame-COM coordinates
+  btVector3 rider_rest_in_frame_;                  // rider COM at rest, frame-COM coordinates
+  std::array<double, 3> rider_mount_stiffness_{};  // N/m per frame axis, as the springs act
   struct Wheel {
     const WheelParams* params;
     WheelState* state;

@@ -17,22 +17,31 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
   double carcass = out.slip_angle_rad + (in.carcass_slip_rad - out.slip_angle_rad) * kept;
   const double f_lat = -p.cornering_stiffness_per_rad * n * carcass;
 
-  // Implicit spin: I (w' - w) / dt = -F(w') R - T_b sign(w), F(w') = K (w' R - v) / v_ref.
+  // Implicit in the slip velocity s = w R - v, on both sides of the contact: the wheel,
+  //   I (w' - w) / dt = -F R - T_b sign(w),
+  // and the body the tyre pushes, of effective mass m_c at the contact along the heading,
+  //   m_c (v' - v) / dt = F,   with F = K s' / v_ref.
+  // So s' (1 + K dt (R^2 / I + 1 / m_c) / v_ref) = s - dt T_b R / I. A locked wheel at walking
+  // pace is a damper of K N / v_ref, some 10 kN s/m on a bicycle: stepped explicitly against a
+  // frame of a few kilograms it reverses the contact's motion every step and grows.
   const double r = in.radius_m;
   const double k = p.longitudinal_stiffness * n / v_ref;  // N per (m/s) of slip velocity
   const double inertia = in.spin_inertia;
   const double dt = in.dt;
+  const double inv_mass = std::max(in.contact_inverse_mass, 0.0);
   const double spin_sign =
       in.spin_rad_s > 0 ? 1.0 : (in.spin_rad_s < 0 ? -1.0 : (in.v_long_mps >= 0 ? 1.0 : -1.0));
-  double brake = in.brake_torque_nm * spin_sign;
-  double w =
-      (inertia / dt * in.spin_rad_s + k * r * in.v_long_mps - brake) / (inertia / dt + k * r * r);
-  // The brake stops the wheel, it never drives it backwards: a locked wheel stays at zero.
+  const double brake = in.brake_torque_nm * spin_sign;
+  const double slip_velocity = in.spin_rad_s * r - in.v_long_mps;
+  double f_long = k * (slip_velocity - dt * brake * r / inertia) /
+                  (1.0 + k * dt * (r * r / inertia + inv_mass));
+  double w = in.spin_rad_s + dt * (-f_long * r - brake) / inertia;
+  // The brake stops the wheel, it never drives it backwards: a locked wheel stays at zero, and
+  // the tyre then only slows the body, v' = v / (1 + K dt / m_c).
   if (w * spin_sign < 0) {
     w = 0.0;
-    brake = 0.0;
+    f_long = -k * in.v_long_mps / (1.0 + k * dt * inv_mass);
   }
-  double f_long = k * (w * r - in.v_long_mps);
   out.spin_rad_s = w;
   out.slip_ratio = (w * r - in.v_long_mps) / v_ref;
 

@@ -9,8 +9,9 @@
 // frame then chatters at half the step rate and gains energy). The deflected carcass is a
 // spring of stiffness C_alpha N / sigma: it holds F_lat^2 sigma / (2 C_alpha N) of energy.
 // Longitudinal: F_long = C_kappa N kappa, kappa = (omega R - v_long) / max(|v_long|, v_min) the
-// slip ratio. The wheel's spin is integrated implicitly with the brake torque in the same step
-// (a wheel's inertia is tiny against the tyre's stiffness: an explicit step would ring).
+// slip ratio. The wheel's spin and the body's motion at the contact are integrated implicitly
+// with the force and the brake torque in the same step (a wheel's inertia and a light frame's
+// mass are tiny against the tyre's stiffness: an explicit step would ring).
 // If |(F_long, F_lat)| exceeds mu N both are scaled onto the circle.
 #pragma once
 
@@ -28,6 +29,9 @@ struct TyreInput {
   double carcass_slip_rad = 0;  // the carcass's slip angle alpha' at the start of the step
   double radius_m = 0;
   double spin_inertia = 0;
+  // 1 / the effective mass of the body at the contact along the heading (Bullet's impulse
+  // denominator), 1/kg: the longitudinal force is solved implicitly against it. 0: immovable.
+  double contact_inverse_mass = 0;
   double dt = 0;
 };
 

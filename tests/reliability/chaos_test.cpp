@@ -135,7 +135,11 @@ TEST(Chaos, TheTyresSideForceDoesNotRingOnTheLightFrame) {
 // only on ground within kMaxContactAngleDeg of its plane); and on the velodrome (seed 590) the
 // motocross's front ray started above the barrier beside it and landed on its top, 1.1 m inside
 // the wheel, which the stored energy counted as 87 kJ in the bump stop (a surface above the hub at
-// full bump is not under the tyre; and the stop stores only what it gives back).
+// full bump is not under the tyre; and the stop stores only what it gives back). And three of the
+// six the physics-8 campaign left (seeds 334, 1356 and 1432: 11.5, 13.5 and 41.4 J gained
+// coasting): in a steady tight turn every force of ours took energy out and the total still
+// rose, Bullet's spring rows in the rider's mount doing +60 W of net work; the mount's springs
+// are forces of our own now, and the tyre's longitudinal force is solved with the frame's mass.
 TEST(Chaos, TheCampaignsBrokenEpisodesKeepEveryRule) {
   for (const EpisodeSpec& s :
        {EpisodeSpec{"mountain_road", "motocross", EpisodeKind::random_inputs, 60.0, 824},
@@ -143,7 +147,10 @@ TEST(Chaos, TheCampaignsBrokenEpisodesKeepEveryRule) {
         EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 303},
         EpisodeSpec{"velodrome", "bicycle", EpisodeKind::drop, 60.0, 486},
         EpisodeSpec{"mountain_road", "bicycle", EpisodeKind::wall, 60.0, 1281},
-        EpisodeSpec{"velodrome", "motocross", EpisodeKind::random_inputs, 60.0, 590}}) {
+        EpisodeSpec{"velodrome", "motocross", EpisodeKind::random_inputs, 60.0, 590},
+        EpisodeSpec{"velodrome", "bicycle", EpisodeKind::random_inputs, 60.0, 334},
+        EpisodeSpec{"mountain_road", "bicycle", EpisodeKind::drop, 60.0, 1356},
+        EpisodeSpec{"mountain_road", "bicycle", EpisodeKind::random_inputs, 60.0, 1432}}) {
     // The campaign's episode numbering: the seed is the spec's, whatever its place.
     const EpisodeResult r = run_episode(s);
     for (const auto& v : r.violations)

@@ -161,6 +161,66 @@ TEST(Tyre, AHardBrakeLocksTheWheelAndSlidesAtMuN) {
   EXPECT_NEAR(out.f_long_n, -0.8 * 500, 1e-6);
 }
 
+// A locked wheel at walking pace is a damper of K N / v_ref on what it pushes, 10 kN s/m here:
+// stepped explicitly against a 3 kg contact it throws the body back faster than it came. Solved
+// with the contact's mass, it only slows it, as a damper does: v' = v / (1 + K N dt / (v_ref m)).
+TEST(Tyre, ALockedWheelSlowsALightBodyAndNeverThrowsItBack) {
+  const double mass = 3.0;
+  auto first_speed_after = [&](double inverse_mass) {
+    TyreInput in = rolling(0.5, 0);  // under the slip floor of 1 m/s
+    in.spin_rad_s = 0;
+    in.brake_torque_nm = 1000;
+    in.contact_inverse_mass = inverse_mass;
+    const TyreOutput out = tyre_forces(tyre(), in);
+    EXPECT_EQ(out.spin_rad_s, 0.0);
+    return in.v_long_mps + out.f_long_n * in.dt / mass;
+  };
+  EXPECT_LT(first_speed_after(0.0), 0.0) << "explicit, the body is thrown back";
+  const double k = 20.0 * 500 / 1.0;
+  EXPECT_NEAR(first_speed_after(1 / mass), 0.5 / (1 + k / 240 / mass), 1e-12);
+
+  TyreInput in = rolling(0.5, 0);
+  in.spin_rad_s = 0;
+  in.contact_inverse_mass = 1 / mass;
+  for (int i = 0; i < 240; ++i) {
+    in.brake_torque_nm = 1000;
+    const TyreOutput out = tyre_forces(tyre(), in);
+    const double v = in.v_long_mps + out.f_long_n * in.dt / mass;
+    ASSERT_GE(v, 0.0) << "step " << i;
+    ASSERT_LE(v, in.v_long_mps) << "step " << i;
+    in.v_long_mps = v;
+    in.spin_rad_s = out.spin_rad_s;
+  }
+  EXPECT_LT(in.v_long_mps, 1e-6);
+}
+
+// A free wheel spun up (or held back) against a light body: the tyre moves energy between the
+// spin and the body and burns some in the slip, and never makes any. Each step, 1/2 I w^2 +
+// 1/2 m v^2 does not grow, and the slip velocity neither overshoots nor changes sign.
+TEST(Tyre, AFreeWheelAndALightBodyOnlyLoseEnergyToTheSlip) {
+  for (const auto& [spin, v] : {std::pair{20.0, 1.0}, {0.0, 3.0}, {-5.0, 0.4}, {40.0, 8.0}}) {
+    const double mass = 2.0;
+    TyreInput in = rolling(v, 0);
+    in.spin_rad_s = spin;
+    in.contact_inverse_mass = 1 / mass;
+    in.mu = 10.0;  // inside the circle: the law itself
+    auto energy = [&] {
+      return 0.5 * in.spin_inertia * in.spin_rad_s * in.spin_rad_s +
+             0.5 * mass * in.v_long_mps * in.v_long_mps;
+    };
+    for (int i = 0; i < 120; ++i) {
+      const double before = energy(), slip = in.spin_rad_s * in.radius_m - in.v_long_mps;
+      const TyreOutput out = tyre_forces(tyre(), in);
+      in.v_long_mps += out.f_long_n * in.dt / mass;
+      in.spin_rad_s = out.spin_rad_s;
+      const double slip_after = in.spin_rad_s * in.radius_m - in.v_long_mps;
+      ASSERT_LE(energy(), before * (1 + 1e-12)) << spin << " " << v << " step " << i;
+      ASSERT_LE(std::fabs(slip_after), std::fabs(slip) + 1e-12) << spin << " " << v;
+      ASSERT_GE(slip_after * slip, 0.0) << spin << " " << v << " step " << i;
+    }
+  }
+}
+
 // --- The carcass's relaxation length ----------------------------------------------------------
 
 TyreParams lagging_tyre(double relaxation_length_m) {

@@ -8,6 +8,8 @@
 #include <numbers>
 
 #include "singletrack/error.hpp"
+#include "singletrack/scenario.hpp"
+#include "singletrack/simulation.hpp"
 #include "test_support.hpp"
 
 namespace singletrack {
@@ -434,6 +436,46 @@ TEST(Jump, RiderLeanPitchesTheBikeInTheAir) {
   EXPECT_GT(back - forward, 15.0) << "back " << back << " forward " << forward;
   EXPECT_GT(back, neutral + 5.0);     // nose up leaning back
   EXPECT_LT(forward, neutral - 5.0);  // nose down leaning forward
+}
+
+// --- The rider's mount (seed 000 sec. 4.4)
+// ----------------------------------------------------------------------------
+
+// The rider's centre of mass from the frame's, in the frame's axes (x forward, z up), m.
+Vec3d rider_in_frame(const BodyPose& pose) {
+  const Vec3d d{pose.rider.position.x - pose.frame.position.x,
+                pose.rider.position.y - pose.frame.position.y,
+                pose.rider.position.z - pose.frame.position.z};
+  // Rotate by the frame's inverse orientation: v + 2 w (u x v) + 2 u x (u x v), u = -q.xyz.
+  const double ux = -pose.frame.qx, uy = -pose.frame.qy, uz = -pose.frame.qz, w = pose.frame.qw;
+  const double cx = uy * d.z - uz * d.y, cy = uz * d.x - ux * d.z, cz = ux * d.y - uy * d.x;
+  return {d.x + 2 * (w * cx + uy * cz - uz * cy), d.y + 2 * (w * cy + uz * cx - ux * cz),
+          d.z + 2 * (w * cz + ux * cy - uy * cx)};
+}
+
+// The mount is a spring per axis preloaded by the rider's weight: at rest he sits where the
+// vehicle file puts him (a preload of the wrong sign would sit him two sags, 3.4-7.3 cm, low),
+// and rider_lean moves him forward by lean_shift_m.
+TEST(RiderMount, TheRiderSitsWhereTheFilePutsHimAndMovesWithHisLean) {
+  for (const std::string vehicle : {"bicycle", "motocross"}) {
+    Simulation sim(parse_scenario_text(
+        scenario(vehicle, "flat", 6.0, 0.0,
+                 "[params]\n\"rider.lean_shift_m\" = 0.12\n[[input]]\nt = 3.0\nrider_lean = "
+                 "1.0\n"),
+        "mount"));
+    const Vec3d placed = rider_in_frame(sim.body().pose());
+    Vec3d sitting{};
+    while (!sim.done()) {
+      sim.step();
+      if (sim.time_s() <= 3.0) sitting = rider_in_frame(sim.body().pose());
+    }
+    const Vec3d leant = rider_in_frame(sim.body().pose());
+    EXPECT_NEAR(sitting.x, placed.x, 0.003) << vehicle;
+    EXPECT_NEAR(sitting.y, placed.y, 0.003) << vehicle;
+    EXPECT_NEAR(sitting.z, placed.z, 0.003) << vehicle;
+    EXPECT_NEAR(leant.x - sitting.x, 0.12, 0.01) << vehicle;
+    EXPECT_NEAR(leant.z, sitting.z, 0.01) << vehicle;
+  }
 }
 
 // --- Why the stabiliser exists (seed 000 sec. 3.3)

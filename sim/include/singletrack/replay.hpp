@@ -17,7 +17,7 @@ namespace singletrack {
 
 // Bumped whenever a change to the physics changes any run's trajectory: a replay recorded
 // under another version is refused (or re-run with --force, flagged).
-inline constexpr const char* kPhysicsVersion = "singletrack-physics-8";
+inline constexpr const char* kPhysicsVersion = "singletrack-physics-9";
 inline constexpr int kReplayFormat = 1;
 
 struct ReplayHeader {
