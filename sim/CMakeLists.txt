@@ -35,6 +35,7 @@ add_library(singletrack_sim STATIC
   vehicle/suspension.cpp
   vehicle/steering_law.cpp
   vehicle/tyre.cpp
+  vehicle/wheel_contact.cpp
   vehicle/vehicle_params.cpp
   vehicle/vehicle_file.cpp
   vehicle/vehicle_write.cpp

@@ -14,6 +14,7 @@
 #include "vehicle/steering_law.hpp"
 #include "vehicle/suspension.hpp"
 #include "vehicle/tyre.hpp"
+#include "vehicle/wheel_contact.hpp"
 #include "world/contacts.hpp"
 
 namespace singletrack {
@@ -32,13 +33,6 @@ constexpr double kYawSlipMinSpeedMps = 0.5;
 // Solver iterations for the rider's mount (Bullet's default is 10 for everything): a soft spring
 // converges in fewer, and the mount was half the cost of a step (docs/PERFORMANCE.md).
 constexpr int kRiderMountSolverIterations = 5;
-// A wheel's ray meeting a surface more than this steep to the wheel's plane (its normal this far
-// from the frame's up) is the tyre's front or side against a wall or a step, not ground it rolls
-// on: the crash rules' probes and the bodies' collisions deal with it. (Taken as ground, a wall
-// met at 36 m/s gave the rigid stop 345 kN and the tyre's friction circle three quarters of it
-// along a direction the wall's plane left undefined: the frame flew off at 55 m/s and through
-// the terrain -- chaos episodes on the wall track.) Beyond any lean a tyre holds (~55 deg).
-constexpr double kMaxContactAngleDeg = 75.0;
 // Under this |tan(lean)| the bike counts as riding straight (r = infinity).
 constexpr double kStraightTanLean = 1e-3;
 // The frame or rider within this of an obstacle counts as touching it, m.
@@ -243,14 +237,8 @@ void SingleTrackBody::update_wheel(Wheel& w, const btVector3& heading_dir, doubl
       surface_id = hm.surface_at(hit->point.x(), hit->point.y());
     }
   }
-  const bool rollable = hit && double(normal.dot(up)) >= std::cos(kMaxContactAngleDeg * kDeg);
-  // A surface above the hub with the suspension fully compressed is not under the tyre but
-  // beside the wheel (a barrier's top, met by the ray's start reaching over it): the frame's and
-  // rider's bodies meet it, not the wheel.
-  const bool under_tyre =
-      spring_length >= p.suspension_length_m - p.suspension_travel_m - p.radius_m;
-
-  if (!hit || !rollable || !under_tyre || spring_length >= p.suspension_length_m) {
+  // Walls' faces and barriers' tops are not ground the tyre rolls on (vehicle/wheel_contact.hpp).
+  if (!hit || wheel_ground(p, double(normal.dot(up)), spring_length) != WheelGround::rolling) {
     // In the air: the wheel hangs at full extension and spins on, slowed by its brake.
     st.contact = false;
     st.suspension_m = p.suspension_length_m;

@@ -12,6 +12,7 @@
 #include "vehicle/steering_law.hpp"
 #include "vehicle/suspension.hpp"
 #include "vehicle/tyre.hpp"
+#include "vehicle/wheel_contact.hpp"
 
 namespace singletrack {
 namespace {
@@ -413,6 +414,29 @@ TEST(Suspension, StoredEnergyIsTheForceItGivesBackIntegrated) {
   }
   EXPECT_NEAR(suspension_spring_energy_j(p, 0.7) - suspension_spring_energy_j(p, 0.3),
               (500 + 12000 * 0.3) * 0.4, 1e-9);
+}
+
+// --- What a wheel's ray met -------------------------------------------------------------------
+
+// A fork of 0.4 m with 0.3 m of travel on a 0.36 m wheel: the ray reaches 0.76 m below the mount.
+TEST(WheelGround, TheTyreRollsOnGroundUnderItNotOnAWallOrBesideTheWheel) {
+  WheelParams p = fork();
+  p.radius_m = 0.36;
+  const double level = 1.0, deg = std::numbers::pi / 180;
+  EXPECT_EQ(wheel_ground(p, level, 0.25), WheelGround::rolling);
+  EXPECT_EQ(wheel_ground(p, level, 0.4), WheelGround::out_of_reach);  // just touching
+  EXPECT_EQ(wheel_ground(p, level, 0.6), WheelGround::out_of_reach);
+  // Leant or on a slope up to 75 deg from the wheel's plane it rolls; a face steeper is a wall's.
+  EXPECT_EQ(wheel_ground(p, std::cos(55 * deg), 0.25), WheelGround::rolling);
+  EXPECT_EQ(wheel_ground(p, std::cos(74.9 * deg), 0.25), WheelGround::rolling);
+  EXPECT_EQ(wheel_ground(p, std::cos(75.1 * deg), 0.25), WheelGround::too_steep);
+  EXPECT_EQ(wheel_ground(p, 0.0, 0.25), WheelGround::too_steep);
+  EXPECT_EQ(wheel_ground(p, -0.5, 0.25), WheelGround::too_steep);  // an overhang's underside
+  // Bottomed out (0.1 m) the hub is a radius above the ground: a surface above that is beside
+  // the wheel, one below it is under the tyre, however deep in the bump stop.
+  EXPECT_EQ(wheel_ground(p, level, 0.1 - 0.36 + 0.001), WheelGround::rolling);
+  EXPECT_EQ(wheel_ground(p, level, 0.1 - 0.36 - 0.001), WheelGround::beside_wheel);
+  EXPECT_EQ(wheel_ground(p, level, -0.6), WheelGround::beside_wheel);
 }
 
 }  // namespace
