@@ -37,7 +37,7 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
                   (1.0 + k * dt * (r * r / inertia + inv_mass));
   double w = in.spin_rad_s + dt * (-f_long * r - brake) / inertia;
   // The brake stops the wheel, it never drives it backwards: a locked wheel stays at zero, and
-  // the tyre then only slows the body, v' = v / (1 + K dt / m_c).
+  // the tyre then only slows the body, v' = v / (1 + K dt / (v_ref m_c)).
   if (w * spin_sign < 0) {
     w = 0.0;
     f_long = -k * in.v_long_mps / (1.0 + k * dt * inv_mass);
