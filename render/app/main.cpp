@@ -26,6 +26,7 @@
 #include "app/pose_blend.hpp"
 #include "gl/gl.hpp"
 #include "input/controls_mapping.hpp"
+#include "input/key_presses.hpp"
 #include "play/run_recording.hpp"
 #include "scene/renderer.hpp"
 #include "scene/rider_model.hpp"
@@ -338,6 +339,15 @@ int run(int argc, char** argv) {
   ImGui::GetIO().ConfigFlags |=
       ImGuiConfigFlags_NavEnableKeyboard | ImGuiConfigFlags_NavEnableGamepad;
   ImGui::StyleColorsDark();
+  // Our key callback goes in before ImGui's, which chains to it: presses are queued as they
+  // come (input/key_presses.hpp), so a tap between two frames is not lost.
+  static_assert(KeyPresses::kPress == GLFW_PRESS && KeyPresses::kRepeat == GLFW_REPEAT &&
+                KeyPresses::kRelease == GLFW_RELEASE);
+  KeyPresses key_presses;
+  glfwSetWindowUserPointer(window, &key_presses);
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+    static_cast<KeyPresses*>(glfwGetWindowUserPointer(w))->on_key(key, action);
+  });
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 
@@ -360,22 +370,17 @@ int run(int argc, char** argv) {
     const auto measuring = [&] { return o.bench_frames == 0 || frame >= kBenchWarmupFrames; };
     double sim_cpu = 0, draw_cpu = 0;
     DrawStats totals;
-    bool keys_prev[512] = {};
     double last = glfwGetTime();
     double drag_x = 0, drag_y = 0;
     bool dragging = false;
 
     while (!glfwWindowShouldClose(window)) {
+      key_presses.end_frame();  // the presses this frame reads come from this poll
       glfwPollEvents();
       const double now = glfwGetTime();
       const double dt = scripted_frames ? kFixedFrameS : std::min(kMaxFrameS, now - last);
       last = now;
-      const auto pressed = [&](int key) {
-        const bool d = glfwGetKey(window, key) == GLFW_PRESS;
-        const bool edge = d && !keys_prev[key];
-        keys_prev[key] = d;
-        return edge;
-      };
+      const auto pressed = [&](int key) { return key_presses.pressed(key); };
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
 

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "input/controls_mapping.hpp"
+#include "input/key_presses.hpp"
 #include "play/run_recording.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
@@ -16,6 +17,32 @@
 
 namespace singletrack::render {
 namespace {
+
+// Edge-triggered keys come from the key events: a tap pressed and released between two frames
+// fires once in the next frame (sampled once a frame it was never seen down), a held key's
+// repeats fire nothing more, and each press is taken by one frame only.
+TEST(KeyPresses, ATapInsideOneFrameFiresOnceAndAHeldKeyOnce) {
+  constexpr int kF12 = 301, kC = 67;
+  KeyPresses keys;
+  keys.on_key(kF12, KeyPresses::kPress);  // both inside one poll: a 50 ms tap at 5 fps
+  keys.on_key(kF12, KeyPresses::kRelease);
+  EXPECT_TRUE(keys.pressed(kF12));
+  EXPECT_FALSE(keys.pressed(kC));
+  keys.end_frame();
+  EXPECT_FALSE(keys.pressed(kF12)) << "one tap, one frame";
+
+  keys.on_key(kC, KeyPresses::kPress);  // held down over several frames
+  EXPECT_TRUE(keys.pressed(kC));
+  keys.end_frame();
+  for (int frame = 0; frame < 5; ++frame) {
+    keys.on_key(kC, KeyPresses::kRepeat);
+    EXPECT_FALSE(keys.pressed(kC)) << "a held key fires once";
+    keys.end_frame();
+  }
+  keys.on_key(kC, KeyPresses::kRelease);
+  keys.on_key(kC, KeyPresses::kPress);  // released and pressed again: a second press
+  EXPECT_TRUE(keys.pressed(kC));
+}
 
 TEST(Input, AHeldLeanKeyRampsTheTargetAndReleasedItReturns) {
   const InputSettings s = InputSettings::standard();
