@@ -19,22 +19,29 @@ add_library(singletrack_sim STATIC
   terrain/surfaces.cpp
   terrain/track_io.cpp
   terrain/track_resolve.cpp
+  probe/crash_monitor.cpp
   probe/crash_rules.cpp
   probe/probe_scene.cpp
   world/contacts.cpp
   world/internal_edges.cpp
   world/world.cpp
+  world/world_snapshot.cpp
+  vehicle/drivetrain.cpp
   vehicle/drivetrain_params.cpp
   vehicle/engine.cpp
   vehicle/indicators.cpp
   vehicle/lean_filter.cpp
   vehicle/pedalling.cpp
+  vehicle/rider_mount.cpp
   vehicle/single_track.cpp
+  vehicle/single_track_report.cpp
   vehicle/sphere.cpp
   vehicle/stabiliser.cpp
   vehicle/suspension.cpp
   vehicle/steering_law.cpp
+  vehicle/tunables.cpp
   vehicle/tyre.cpp
+  vehicle/wheel.cpp
   vehicle/wheel_contact.cpp
   vehicle/vehicle_params.cpp
   vehicle/vehicle_file.cpp

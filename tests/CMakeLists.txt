@@ -28,6 +28,7 @@ singletrack_test(unit_tests
   unit/controller_env_test.cpp
   unit/expectations_test.cpp
   unit/replay_test.cpp
+  unit/crash_monitor_test.cpp
   unit/crash_test.cpp
   unit/play_api_test.cpp
   unit/drivetrain_test.cpp
@@ -35,12 +36,16 @@ singletrack_test(unit_tests
   unit/lap_timer_test.cpp
   unit/probe_test.cpp
   unit/procedural_test.cpp
+  unit/rider_mount_test.cpp
   unit/scenario_test.cpp
+  unit/snapshot_test.cpp
   unit/sphere_physics_test.cpp
+  unit/stabiliser_test.cpp
   unit/surfaces_environment_test.cpp
   unit/track_io_test.cpp
   unit/vehicle_parts_test.cpp
-  unit/vehicle_test.cpp)
+  unit/vehicle_test.cpp
+  unit/wheel_test.cpp)
 
 # The content pipeline: heightmap_bake's core and the track generators.
 singletrack_test(content_tests

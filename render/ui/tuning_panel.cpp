@@ -20,7 +20,7 @@ void TuningPanel::draw(Simulation& sim, int height) {
     ImGui::PushID(t.key.c_str());
     ImGui::SetNextItemWidth(260 * scale);
     if (ImGui::SliderScalar(t.key.c_str(), ImGuiDataType_Double, &v, &t.min, &t.max, "%.6g"))
-      sim.mutable_body().set_tunable(t.key, v);
+      sim.set_tunable(t.key, v);  // kept: the run's replay re-applies it
     ImGui::SameLine();
     ImGui::TextUnformatted(t.unit.c_str());
     ImGui::PopID();

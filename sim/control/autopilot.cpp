@@ -46,23 +46,23 @@ std::size_t Autopilot::locate(const Vec3d& p) {
     const Vec3d& q = pts[i].at;
     return (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
   };
-  if (located_) {
+  if (state_.located) {
     // Forwards from the last place only: a line that doubles back (a hairpin, a spiral) lies
     // close to itself, and the nearest point overall may be on another part of it.
-    std::size_t best = index_;
+    std::size_t best = state_.index;
     for (std::size_t k = 1; k < kSearchWindow; ++k) {
-      const std::size_t i = line_.next(index_, k);
+      const std::size_t i = line_.next(state_.index, k);
       if (d2(i) < d2(best)) best = i;
     }
-    index_ = best;
-    if (d2(index_) <= p_.relocate_m * p_.relocate_m) return index_;
+    state_.index = best;
+    if (d2(state_.index) <= p_.relocate_m * p_.relocate_m) return state_.index;
   }
   // The first call, or far from where it was (put back after a fall): the whole line.
-  index_ = 0;
+  state_.index = 0;
   for (std::size_t i = 1; i < pts.size(); ++i)
-    if (d2(i) < d2(index_)) index_ = i;
-  located_ = true;
-  return index_;
+    if (d2(i) < d2(state_.index)) state_.index = i;
+  state_.located = true;
+  return state_.index;
 }
 
 Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
@@ -76,7 +76,7 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
   // Where the bike is against the line: lateral error (+ = left of it) and heading error.
   const double ex = s.position.x - here.at.x, ey = s.position.y - here.at.y;
   const double lateral = -std::sin(here.heading_rad) * ex + std::cos(here.heading_rad) * ey;
-  line_offset_ = lateral;
+  state_.line_offset_m = lateral;
   // The direction of travel is the velocity's once it has one: the frame's heading swings with
   // every steering correction, the path it makes good does not.
   const double course =
@@ -119,15 +119,17 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
   // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)).
   // On a jump's approach the floor here holds up to the lip: the preview may already see past it.
-  target_speed_ = here.jump_approach ? std::max(here.planned_speed_mps, preview.planned_speed_mps)
-                                     : preview.planned_speed_mps;
+  state_.target_speed_mps = here.jump_approach
+                                ? std::max(here.planned_speed_mps, preview.planned_speed_mps)
+                                : preview.planned_speed_mps;
   const double roll_room = std::fabs(kappa > 0 ? std::min(lo, hi) : std::max(lo, hi));
   if (std::fabs(kappa) > 1e-9) {
     const double turnable = std::sqrt(g_ * std::tan(roll_room) / std::fabs(kappa));
-    target_speed_ = std::min(target_speed_,
-                             std::max(turnable, std::min(target_speed_, p_.steer_min_speed_mps)));
+    state_.target_speed_mps =
+        std::min(state_.target_speed_mps,
+                 std::max(turnable, std::min(state_.target_speed_mps, p_.steer_min_speed_mps)));
   }
-  const double error = target_speed_ - v;
+  const double error = state_.target_speed_mps - v;
   double throttle = std::clamp(p_.speed_gain * error, 0.0, 1.0);
   // Pacing: above the fatigue budget the effort falls to what does not tire.
   if (effort.sustainable_throttle < 1.0) {

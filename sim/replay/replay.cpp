@@ -19,6 +19,12 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kMagic = "singletrack-replay";
+// A tuning entry's key: a vehicle file's dotted key with [i] for an array element.
+constexpr const char* kTuningKeyChars =
+    "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]";
+constexpr std::size_t kMaxTuningKeyChars = 200;
+// Beyond any parameter's range (the body checks the real one when it applies the change).
+constexpr double kMaxTuningValue = 1e12;
 
 struct Fnv {
   std::uint64_t h = 14695981039346656037ull;
@@ -140,6 +146,9 @@ void ReplayRecorder::after_step(const Simulation& sim) {
     has_last_ = true;
     replay_.controls.push_back({step, last_});
   }
+  // Tuning changes made before the step just taken (Simulation::set_tunable keeps them).
+  for (; tunings_seen_ < sim.tunings().size(); ++tunings_seen_)
+    replay_.tunings.push_back(sim.tunings()[tunings_seen_]);
   replay_.steps = sim.step_index();
   if (sim.step_index() % sim.scenario().step_hz == 0)
     replay_.state_hashes.emplace_back(sim.step_index(), sim.state_hash());
@@ -162,15 +171,21 @@ void write_replay(const Replay& r, std::ostream& out) {
   header_line(out, "scenario_dir", h.scenario_dir);
   for (const std::string& a : h.assignments) header_line(out, "set", a);
   out << "scenario_bytes " << h.scenario_text.size() << '\n' << h.scenario_text << '\n';
-  // Controls, resets and hashes in step order, each as its own line.
-  std::size_t ci = 0, ri = 0, hi = 0;
-  while (ci < r.controls.size() || ri < r.resets.size() || hi < r.state_hashes.size()) {
+  // Resets, tunings, controls and hashes in step order (at one step in that order, the order
+  // they act in), each as its own line.
+  std::size_t ci = 0, ri = 0, ti = 0, hi = 0;
+  while (ci < r.controls.size() || ri < r.resets.size() || ti < r.tunings.size() ||
+         hi < r.state_hashes.size()) {
     const long long cs = ci < r.controls.size() ? r.controls[ci].step : LLONG_MAX;
     const long long rs = ri < r.resets.size() ? r.resets[ri] : LLONG_MAX;
+    const long long ts = ti < r.tunings.size() ? r.tunings[ti].step : LLONG_MAX;
     const long long hs = hi < r.state_hashes.size() ? r.state_hashes[hi].first : LLONG_MAX;
-    if (rs <= cs && rs <= hs) {
+    if (rs <= cs && rs <= hs && rs <= ts) {
       out << "r " << rs << '\n';
       ++ri;
+    } else if (ts <= cs && ts <= hs) {
+      const TuningChange& t = r.tunings[ti++];
+      out << "t " << ts << ' ' << t.key << ' ' << number(t.value) << '\n';
     } else if (cs <= hs) {
       const Controls& c = r.controls[ci++].controls;
       out << "c " << cs << ' ' << number(c.throttle) << ' ' << number(c.power_w) << ' '
@@ -207,8 +222,8 @@ class ReplayParser {
       first >> magic >> h.format;
       if (magic != kMagic)
         fail("not a Singletrack replay (expected '" + std::string(kMagic) + " N')");
-      if (h.format != kReplayFormat)
-        fail("replay format " + std::to_string(h.format) + ", this build reads " +
+      if (h.format < 1 || h.format > kReplayFormat)
+        fail("replay format " + std::to_string(h.format) + ", this build reads 1.." +
              std::to_string(kReplayFormat));
     }
     h.physics_version = value_of("physics_version");
@@ -272,6 +287,16 @@ class ReplayParser {
         r.controls.push_back(rc);
       } else if (kind == "r") {
         r.resets.push_back(step);
+      } else if (kind == "t" && h.format >= 2) {
+        TuningChange t{step, {}, 0};
+        std::string value_text;
+        in >> t.key >> value_text;
+        if (t.key.empty() || t.key.size() > kMaxTuningKeyChars ||
+            t.key.find_first_not_of(kTuningKeyChars) != std::string::npos)
+          fail("a tuning key is a vehicle file's dotted key ('" + t.key + "')");
+        t.value = real(value_text, -kMaxTuningValue, kMaxTuningValue, "tuning value");
+        if (r.tunings.size() >= limits::kMaxReplayTunings) fail("too many 't' lines");
+        r.tunings.push_back(t);
       } else if (kind == "h") {
         std::string digits;
         in >> digits;
@@ -280,7 +305,8 @@ class ReplayParser {
           fail("a state hash is 16 hex digits");
         r.state_hashes.emplace_back(step, std::stoull(digits, nullptr, 16));
       } else {
-        fail("unknown entry '" + kind + "' (expected c, r, h or end)");
+        fail("unknown entry '" + kind + "' (expected c, r, " + (h.format >= 2 ? "t, " : "") +
+             "h or end)");
       }
       std::string extra;
       if (in >> extra) fail("unexpected '" + extra + "' at the end of the line");
@@ -398,13 +424,20 @@ ReplayOutcome run_replay(const Replay& replay, const fs::path& replay_file, Tele
     sink->begin(sim.columns());
     sink->row(sim.row());
   }
-  std::size_t ci = 0, ri = 0, hi = 0;
+  std::size_t ci = 0, ri = 0, ti = 0, hi = 0;
   long long next_row = 1;
   while (sim.step_index() < replay.steps) {
     const long long step = sim.step_index();
     while (ri < replay.resets.size() && replay.resets[ri] == step) {
       sim.reset_to_checkpoint();
       ++ri;
+    }
+    for (; ti < replay.tunings.size() && replay.tunings[ti].step <= step; ++ti) {
+      const TuningChange& t = replay.tunings[ti];
+      if (!sim.set_tunable(t.key, t.value))
+        throw InputError(replay_file.string(), "step " + std::to_string(t.step),
+                         "tuning " + t.key + " = " + number(t.value) +
+                             " is not a tunable of this vehicle within its range");
     }
     while (ci < replay.controls.size() && replay.controls[ci].step <= step)
       sim.set_live_controls(replay.controls[ci++].controls);

@@ -15,15 +15,36 @@ const Simulation& ControllerEnv::simulation() const {
   return *sim_;
 }
 
-Observation ControllerEnv::reset(const Scenario& scenario) {
+void ControllerEnv::start(const Scenario& scenario) {
   sim_.reset();  // the last episode's world goes before the next one is built
   sim_ = std::make_unique<Simulation>(scenario, &cache_);
+  scenario_ = scenario;
+}
+
+Observation ControllerEnv::reset(const Scenario& scenario) {
+  start(scenario);
   sim_->set_live_controls(Controls{});
   const std::vector<std::string> columns = sim_->columns();
   const TelemetryRow first = sim_->row();
   feature_names_.assign(columns.begin(), columns.begin() + std::ptrdiff_t(first.values.size()));
   Observation o = observe();
   o.features = first.values;
+  return o;
+}
+
+ControllerEnv::Snapshot ControllerEnv::save() const {
+  if (!sim_) throw std::logic_error("ControllerEnv: reset() before save()");
+  return {scenario_, sim_->save()};
+}
+
+Observation ControllerEnv::restore(const Snapshot& snapshot) {
+  start(snapshot.scenario);
+  sim_->restore(snapshot.simulation);
+  const std::vector<std::string> columns = sim_->columns();
+  const TelemetryRow here = sim_->row();
+  feature_names_.assign(columns.begin(), columns.begin() + std::ptrdiff_t(here.values.size()));
+  Observation o = observe();
+  o.features = here.values;
   return o;
 }
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <stdexcept>
 
 #include "singletrack/error.hpp"
-#include "singletrack/replay.hpp"
 
 namespace singletrack {
 
@@ -167,6 +167,12 @@ void Simulation::set_live_controls(const Controls& controls) {
   controls_ = controls;
 }
 
+bool Simulation::set_tunable(const std::string& key, double value) {
+  if (!body_->set_tunable(key, value)) return false;
+  tunings_.push_back({step_, key, value});
+  return true;
+}
+
 void Simulation::reset_to_checkpoint() {
   body_->reset_to_checkpoint();
   for (const std::string& e : body_->take_events()) record_event(e);
@@ -174,31 +180,66 @@ void Simulation::reset_to_checkpoint() {
 }
 
 std::uint64_t Simulation::state_hash() const {
-  // FNV-1a over the bytes of everything that carries the run on: every rigid body's pose and
-  // velocities in the Bullet world, and the body's own state as its telemetry shows it
-  // (filters, fatigue, engine, crash timers), with the step count.
-  std::uint64_t h = 14695981039346656037ull;
-  const auto mix = [&h](const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  };
-  mix(&step_, sizeof step_);
-  const btCollisionObjectArray& objects = world_->dynamics().getCollisionObjectArray();
-  for (int i = 0; i < objects.size(); ++i) {
-    const btRigidBody* rb = btRigidBody::upcast(objects[i]);
-    if (!rb) continue;
-    const btTransform& tf = rb->getWorldTransform();
-    for (int r = 0; r < 3; ++r) mix(&tf.getBasis()[r], sizeof(btScalar) * 3);
-    mix(&tf.getOrigin(), sizeof(btScalar) * 3);
-    mix(&rb->getLinearVelocity(), sizeof(btScalar) * 3);
-    mix(&rb->getAngularVelocity(), sizeof(btScalar) * 3);
-  }
-  std::vector<double> values;
-  std::vector<std::string> texts;
-  body_->telemetry_values(values, texts);
-  mix(values.data(), values.size() * sizeof(double));
-  for (const std::string& t : texts) mix(t.data(), t.size());
-  return h;
+  StateHasher h;
+  h.bytes(&step_, sizeof step_);
+  world_->hash_dynamics(h);
+  body_->hash_state(h);
+  return h.value();
+}
+
+SimulationSnapshot Simulation::save() const {
+  SimulationSnapshot s;
+  s.scenario = scenario_.file;
+  s.vehicle = vehicle_.name;
+  s.step = step_;
+  s.controls = controls_;
+  s.next_input = next_input_;
+  s.live = live_;
+  s.events = events_;
+  s.events_reported = events_reported_;
+  s.bad_states = bad_states_;
+  s.airborne = airborne_;
+  s.steps_without_contact = steps_without_contact_;
+  s.distance_m = distance_m_;
+  s.max_speed_mps = max_speed_mps_;
+  s.last_position = last_position_;
+  s.laps = laps_.state();
+  if (autopilot_) s.autopilot = autopilot_->state();
+  s.tunings = tunings_;
+  s.dynamics = world_->save_dynamics();
+  s.body = body_->save_state();
+  return s;
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+  if (s.scenario != scenario_.file || s.vehicle != vehicle_.name ||
+      s.autopilot.has_value() != bool(autopilot_))
+    throw std::invalid_argument("snapshot of '" + s.scenario + "' (" + s.vehicle +
+                                ") does not fit a simulation of '" + scenario_.file + "' (" +
+                                vehicle_.name + ")");
+  // The tuned parameters first: re-tuning resets state derived from them, which the saved state
+  // then overwrites.
+  tunings_.clear();
+  for (const TuningChange& t : s.tunings)
+    if (!set_tunable(t.key, t.value))
+      throw std::invalid_argument("snapshot: tuning " + t.key + " = " + std::to_string(t.value) +
+                                  " does not apply to this simulation's body");
+  world_->restore_dynamics(s.dynamics);
+  body_->restore_state(s.body);
+  step_ = s.step;
+  controls_ = s.controls;
+  next_input_ = s.next_input;
+  live_ = s.live;
+  events_ = s.events;
+  events_reported_ = s.events_reported;
+  bad_states_ = s.bad_states;
+  airborne_ = s.airborne;
+  steps_without_contact_ = s.steps_without_contact;
+  distance_m_ = s.distance_m;
+  max_speed_mps_ = s.max_speed_mps;
+  last_position_ = s.last_position;
+  laps_.restore(s.laps);
+  if (autopilot_) autopilot_->restore(*s.autopilot);
 }
 
 std::vector<std::string> Simulation::columns() const {
@@ -270,7 +311,7 @@ RunSummary Simulation::summary() const {
   return out;
 }
 
-RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink, ReplayRecorder* recorder) {
+RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink, RunObserver* recorder) {
   const auto wall_start = std::chrono::steady_clock::now();
   Simulation sim(scenario);
   if (recorder) recorder->begin(sim);

@@ -10,31 +10,41 @@ namespace {
 constexpr double kRadPerSToRpm = 60.0 / (2.0 * std::numbers::pi);
 }
 
-Engine::Engine(const EngineParams& params) : p_(params), rpm_(params.idle_rpm) {}
+Engine::Engine(const EngineParams& params) : p_(params) {}
 
-Engine::Step Engine::update(double rear_spin, double throttle, int requested_gear, double dt) {
+EngineState Engine::initial_state() const {
+  EngineState s;
+  s.rpm = p_.idle_rpm;
+  return s;
+}
+
+Engine::Step Engine::update(EngineState& state, double rear_spin, double throttle,
+                            int requested_gear, double dt) const {
+  int gear = int(state.gear);
   const int gears = int(p_.gear_ratios.size());
   throttle = std::clamp(throttle, 0.0, 1.0);
-  since_shift_s_ += dt;
+  state.since_shift_s += dt;
   auto wheel_rpm_in = [&](int g) {
     return std::fabs(rear_spin) * kRadPerSToRpm * p_.overall_ratio(g);
   };
   if (requested_gear >= 1) {
-    gear_ = std::min(requested_gear, gears);
-  } else if (since_shift_s_ >= p_.min_shift_interval_s) {
+    gear = std::min(requested_gear, gears);
+  } else if (state.since_shift_s >= p_.min_shift_interval_s) {
     // Automatic: up past shift_up_rpm, down under shift_down_rpm.
-    const double now = wheel_rpm_in(gear_);
-    if (now > p_.shift_up_rpm && gear_ < gears)
-      ++gear_, since_shift_s_ = 0.0;
-    else if (now < p_.shift_down_rpm && gear_ > 1)
-      --gear_, since_shift_s_ = 0.0;
+    const double now = wheel_rpm_in(gear);
+    if (now > p_.shift_up_rpm && gear < gears)
+      ++gear, state.since_shift_s = 0.0;
+    else if (now < p_.shift_down_rpm && gear > 1)
+      --gear, state.since_shift_s = 0.0;
   }
-  const double coupled_rpm = wheel_rpm_in(gear_);
+  state.gear = gear;
+  const double coupled_rpm = wheel_rpm_in(gear);
   const bool slipping = coupled_rpm < p_.clutch_rpm;
   // A slipping clutch holds the engine at clutch_rpm while driving; closed, it idles.
-  rpm_ = slipping ? (throttle > 0 ? p_.clutch_rpm : p_.idle_rpm) : coupled_rpm;
+  state.rpm = slipping ? (throttle > 0 ? p_.clutch_rpm : p_.idle_rpm) : coupled_rpm;
 
-  const double drive = coupled_rpm >= p_.rev_limit_rpm ? 0.0 : throttle * p_.full_torque_nm(rpm_);
+  const double drive =
+      coupled_rpm >= p_.rev_limit_rpm ? 0.0 : throttle * p_.full_torque_nm(state.rpm);
   // Engine braking: the closed part of the throttle drags the wheel through the engaged clutch,
   // against the way the wheel turns. A bike rolling backwards down a hill in gear turns the
   // engine backwards, and the drag holds it back too (read from the spin's size alone, it pushed
@@ -42,16 +52,16 @@ Engine::Step Engine::update(double rear_spin, double throttle, int requested_gea
   // (A slipping clutch leaves the engine turning forwards at its own speed.)
   const double turning = !slipping && rear_spin < 0 ? -1.0 : 1.0;
   const double drag =
-      slipping ? 0.0 : (1.0 - throttle) * p_.engine_brake_nm_per_krpm * rpm_ / 1000.0;
+      slipping ? 0.0 : (1.0 - throttle) * p_.engine_brake_nm_per_krpm * state.rpm / 1000.0;
   const double torque = drive - turning * drag;
 
   Step s;
   s.torque_nm = torque;
-  s.wheel_torque_factor = p_.overall_ratio(gear_);
+  s.wheel_torque_factor = p_.overall_ratio(gear);
   // Power into the drivetrain: the torque times the engine's turning speed, signed.
-  s.power_w = torque * turning * rpm_ / kRadPerSToRpm;
-  s.available_power_w =
-      (coupled_rpm >= p_.rev_limit_rpm ? 0.0 : p_.full_torque_nm(rpm_)) * rpm_ / kRadPerSToRpm;
+  s.power_w = torque * turning * state.rpm / kRadPerSToRpm;
+  s.available_power_w = (coupled_rpm >= p_.rev_limit_rpm ? 0.0 : p_.full_torque_nm(state.rpm)) *
+                        state.rpm / kRadPerSToRpm;
   return s;
 }
 

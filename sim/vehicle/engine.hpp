@@ -5,12 +5,15 @@
 #pragma once
 
 #include "vehicle/drivetrain_params.hpp"
+#include "vehicle/vehicle_state.hpp"
 
 namespace singletrack {
 
 class Engine {
  public:
   explicit Engine(const EngineParams& params);
+  // At idle in first gear.
+  EngineState initial_state() const;
 
   struct Step {
     double torque_nm;  // at the crank, + drives forwards (engine braking opposes the spin)
@@ -20,16 +23,11 @@ class Engine {
   };
 
   // rear_spin_rad_s: the rear wheel's spin; requested_gear 1..n, or 0 for automatic.
-  Step update(double rear_spin_rad_s, double throttle, int requested_gear, double dt);
-
-  double rpm() const { return rpm_; }
-  int gear() const { return gear_; }
+  Step update(EngineState& state, double rear_spin_rad_s, double throttle, int requested_gear,
+              double dt) const;
 
  private:
   EngineParams p_;
-  double rpm_;
-  int gear_ = 1;
-  double since_shift_s_ = 1e9;
 };
 
 }  // namespace singletrack

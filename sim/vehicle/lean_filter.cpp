@@ -15,33 +15,33 @@ LeanFilter::LeanFilter(const LeanFilterParams& p)
       max_rate_(p.max_rate_dps * kDeg),
       window_(p.stop_window_deg * kDeg) {}
 
-double LeanFilter::update(double input, double dt) {
-  const double gap = input - value_;
+double LeanFilter::update(LeanFilterState& state, double input, double dt) const {
+  const double gap = input - state.value_rad;
   const double dir = gap > 0 ? 1.0 : -1.0;
-  if (std::fabs(gap) < 1e-9 && std::fabs(rate_) < max_accel_ * dt) {
-    value_ = input;
-    rate_ = 0.0;
-    return value_;
+  if (std::fabs(gap) < 1e-9 && std::fabs(state.rate_rad_s) < max_accel_ * dt) {
+    state.value_rad = input;
+    state.rate_rad_s = 0.0;
+    return state.value_rad;
   }
-  const bool closing = rate_ * gap > 0;
+  const bool closing = state.rate_rad_s * gap > 0;
   if (closing && std::fabs(gap) <= window_) {
     // Stop on the window: alpha = omega^2 / (2 dphi) brings the rate to zero at the input.
-    const double alpha = rate_ * rate_ / (2.0 * std::fabs(gap));
-    rate_ -= dir * alpha * dt;
-    if (rate_ * dir < 0) rate_ = 0.0;
+    const double alpha = state.rate_rad_s * state.rate_rad_s / (2.0 * std::fabs(gap));
+    state.rate_rad_s -= dir * alpha * dt;
+    if (state.rate_rad_s * dir < 0) state.rate_rad_s = 0.0;
     // A lean that has stopped short of the input creeps on at the allowed acceleration.
-    if (rate_ == 0.0) rate_ = dir * std::min(max_accel_ * dt, max_rate_);
+    if (state.rate_rad_s == 0.0) state.rate_rad_s = dir * std::min(max_accel_ * dt, max_rate_);
   } else {
-    rate_ = std::clamp(rate_ + dir * max_accel_ * dt, -max_rate_, max_rate_);
+    state.rate_rad_s = std::clamp(state.rate_rad_s + dir * max_accel_ * dt, -max_rate_, max_rate_);
   }
-  const double next = value_ + rate_ * dt;
+  const double next = state.value_rad + state.rate_rad_s * dt;
   if ((input - next) * gap <= 0) {  // reached or crossed the input
-    value_ = input;
-    rate_ = 0.0;
+    state.value_rad = input;
+    state.rate_rad_s = 0.0;
   } else {
-    value_ = next;
+    state.value_rad = next;
   }
-  return value_;
+  return state.value_rad;
 }
 
 }  // namespace singletrack

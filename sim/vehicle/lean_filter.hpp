@@ -5,21 +5,18 @@
 #pragma once
 
 #include "vehicle/vehicle_params.hpp"
+#include "vehicle/vehicle_state.hpp"
 
 namespace singletrack {
 
 class LeanFilter {
  public:
   explicit LeanFilter(const LeanFilterParams& params);
-  // Advances towards `input_rad` by dt; returns the filtered target roll, rad.
-  double update(double input_rad, double dt);
-  double value_rad() const { return value_; }
-  double rate_rad_s() const { return rate_; }
+  // Advances `state` towards `input_rad` by dt; returns the filtered target roll, rad.
+  double update(LeanFilterState& state, double input_rad, double dt) const;
 
  private:
   double max_accel_, max_rate_, window_;
-  double value_ = 0.0;
-  double rate_ = 0.0;
 };
 
 }  // namespace singletrack

@@ -24,35 +24,43 @@ double cadence_factor(const PedallingParams& p, double cadence_rpm) {
   return 0.0;
 }
 
-Pedalling::Pedalling(const PedallingParams& params)
-    : p_(params), gear_(int(params.hub_ratios.size())) {}
+Pedalling::Pedalling(const PedallingParams& params) : p_(params) {}
 
-Pedalling::Step Pedalling::update(double rear_spin, double throttle, bool power_override,
-                                  double power_w, int requested_gear, double dt) {
+PedallingState Pedalling::initial_state() const {
+  PedallingState s;
+  s.gear = std::int64_t(p_.hub_ratios.size());
+  return s;
+}
+
+Pedalling::Step Pedalling::update(PedallingState& state, double rear_spin, double throttle,
+                                  bool power_override, double power_w, int requested_gear,
+                                  double dt) const {
+  int gear = int(state.gear);
   const int gears = int(p_.hub_ratios.size());
   const double wheel_rpm = rear_spin * kRadPerSToRpm;
-  since_shift_s_ += dt;
+  state.since_shift_s += dt;
   if (requested_gear >= 1) {
-    gear_ = std::min(requested_gear, gears);
-  } else if (since_shift_s_ >= p_.min_shift_interval_s) {
+    gear = std::min(requested_gear, gears);
+  } else if (state.since_shift_s >= p_.min_shift_interval_s) {
     // Automatic: the gear whose cadence is nearest the best one, if clearly nearer.
-    int best = gear_;
+    int best = gear;
     double best_gap =
-        std::fabs(std::fabs(wheel_rpm / p_.overall_ratio(gear_)) - p_.cadence_peak_rpm);
+        std::fabs(std::fabs(wheel_rpm / p_.overall_ratio(gear)) - p_.cadence_peak_rpm);
     for (int g = 1; g <= gears; ++g) {
       const double gap =
           std::fabs(std::fabs(wheel_rpm / p_.overall_ratio(g)) - p_.cadence_peak_rpm);
       if (gap + p_.auto_shift_band_rpm < best_gap) best = g, best_gap = gap;
     }
-    if (best != gear_) gear_ = best, since_shift_s_ = 0.0;
+    if (best != gear) gear = best, state.since_shift_s = 0.0;
   }
-  cadence_rpm_ = wheel_rpm / p_.overall_ratio(gear_);
-  crank_angle_rad_ =
-      std::remainder(crank_angle_rad_ + cadence_rpm_ / kRadPerSToRpm * dt, 2.0 * std::numbers::pi);
+  state.gear = gear;
+  state.cadence_rpm = wheel_rpm / p_.overall_ratio(gear);
+  state.crank_angle_rad = std::remainder(
+      state.crank_angle_rad + state.cadence_rpm / kRadPerSToRpm * dt, 2.0 * std::numbers::pi);
 
   Step s;
-  s.max_available_power_w = max_available_power_w(p_, fatigue_);
-  s.available_power_w = s.max_available_power_w * cadence_factor(p_, cadence_rpm_);
+  s.max_available_power_w = max_available_power_w(p_, state.fatigue);
+  s.available_power_w = s.max_available_power_w * cadence_factor(p_, state.cadence_rpm);
   s.power_w = power_override ? power_w : std::clamp(throttle, 0.0, 1.0) * s.available_power_w;
 
   // Fatigue (seed 001 sec. 2.7): rises while more than easy_fraction of the available power is
@@ -61,12 +69,12 @@ Pedalling::Step Pedalling::update(double rear_spin, double throttle, bool power_
   const double share =
       s.available_power_w > 0 ? s.power_w / s.available_power_w : (s.power_w > 0 ? 1.0 : 0.0);
   if (share > p_.easy_fraction)
-    fatigue_ += p_.fatigue_rise_per_s *
-                std::min(1.0, (share - p_.easy_fraction) / (1.0 - p_.easy_fraction)) * dt;
+    state.fatigue += p_.fatigue_rise_per_s *
+                     std::min(1.0, (share - p_.easy_fraction) / (1.0 - p_.easy_fraction)) * dt;
   else
-    fatigue_ -= p_.fatigue_recovery_per_s * dt;
-  fatigue_ = std::clamp(fatigue_, 0.0, 1.0);
-  max_fatigue_ = std::max(max_fatigue_, fatigue_);
+    state.fatigue -= p_.fatigue_recovery_per_s * dt;
+  state.fatigue = std::clamp(state.fatigue, 0.0, 1.0);
+  state.max_fatigue = std::max(state.max_fatigue, state.fatigue);
   return s;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "vehicle/drivetrain_params.hpp"
+#include "vehicle/vehicle_state.hpp"
 
 namespace singletrack {
 
@@ -19,10 +20,12 @@ double max_available_power_w(const PedallingParams& p, double fatigue);
 // Backwards pedalling (a fixed gear rolling back) is taken by its magnitude.
 double cadence_factor(const PedallingParams& p, double cadence_rpm);
 
-// Mutable state of the rider's legs and drivetrain.
+// The rider's legs and drivetrain; what changes is PedallingState.
 class Pedalling {
  public:
   explicit Pedalling(const PedallingParams& params);
+  // A fresh rider in the highest gear.
+  PedallingState initial_state() const;
 
   struct Step {
     double max_available_power_w;  // Pm(f)
@@ -34,23 +37,11 @@ class Pedalling {
   // wheel, also backwards); throttle is the share of the available power used (or power_w
   // when overridden); fatigue rises above easy_fraction of it and recovers below.
   // requested_gear: 1..n, or 0 for automatic (the gear nearest the best cadence).
-  Step update(double rear_spin_rad_s, double throttle, bool power_override, double power_w,
-              int requested_gear, double dt);
-
-  double fatigue() const { return fatigue_; }
-  double max_fatigue() const { return max_fatigue_; }
-  double cadence_rpm() const { return cadence_rpm_; }
-  int gear() const { return gear_; }
-  double crank_angle_rad() const { return crank_angle_rad_; }
+  Step update(PedallingState& state, double rear_spin_rad_s, double throttle, bool power_override,
+              double power_w, int requested_gear, double dt) const;
 
  private:
   PedallingParams p_;
-  double fatigue_ = 0.0;
-  double max_fatigue_ = 0.0;
-  double cadence_rpm_ = 0.0;
-  double crank_angle_rad_ = 0.0;
-  int gear_;
-  double since_shift_s_ = 1e9;
 };
 
 }  // namespace singletrack

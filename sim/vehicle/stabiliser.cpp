@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "singletrack/angles.hpp"
+
 namespace singletrack {
 
 double stabiliser_torque(const StabiliserAxis& a, double target, double angle, double rate) {
@@ -16,10 +18,72 @@ double roll_stabiliser_torque(const StabiliserAxis& roll, double error_rad, doub
   return std::cos(pitch_rad) * stabiliser_torque(roll, error_rad, 0.0, rate_rad_s);
 }
 
-double RollWashout::update(double error, double speed, double dt) {
-  const double k = std::min(1.0, dt * std::max(speed, 0.0) / length_m_);
-  memory_rad_ += (error - memory_rad_) * k;
-  return error - memory_rad_;
+double roll_washout(double length_m, double& memory, double error, double speed, double dt) {
+  const double k = std::min(1.0, dt * std::max(speed, 0.0) / length_m);
+  memory += (error - memory) * k;
+  return error - memory;
+}
+
+Stabiliser::Stabiliser(const StabiliserParams& params, const Heightmap& terrain)
+    : params_(params), terrain_(terrain) {}
+
+double Stabiliser::work_j(const StabiliserState& s, const btVector3& omega) {
+  const btVector3 torque(btScalar(s.torque_nm.x), btScalar(s.torque_nm.y), btScalar(s.torque_nm.z));
+  return s.work_j + double(torque.dot(omega)) * s.torque_dt_s;
+}
+
+void Stabiliser::begin_step(StabiliserState& s, const btVector3& omega) const {
+  s.work_j = work_j(s, omega);
+  s.torque_nm = Vec3d{};
+}
+
+btVector3 Stabiliser::torque(StabiliserState& s, const StabiliserInput& in) const {
+  // Rates from the angles themselves: the body's angular velocity also carries the constraint
+  // solver's position corrections, and a damper on those would leave a steady torque.
+  const double dt = in.dt;
+  const double roll_rate = s.has_last_angles ? wrap_angle(in.roll_rad - s.last_roll_rad) / dt : 0.0;
+  const double pitch_rate = s.has_last_angles ? (in.pitch_rad - s.last_pitch_rad) / dt : 0.0;
+  s.last_roll_rad = in.roll_rad;
+  s.last_pitch_rad = in.pitch_rad;
+  s.has_last_angles = true;
+  const double roll_error = roll_washout(params_.roll_washout_m, s.roll_washout_rad,
+                                         in.lean_target_rad - in.roll_rad, in.speed_mps, dt);
+  const double roll_torque =
+      roll_stabiliser_torque(params_.roll, roll_error, roll_rate, in.pitch_rad);
+
+  const btVector3& rear = in.rear_ground;
+  const btVector3& front = in.front_ground;
+  const double run = std::hypot(double(front.x() - rear.x()), double(front.y() - rear.y()));
+  const double ground_pitch =
+      std::atan2(terrain_.height(front.x(), front.y()) - terrain_.height(rear.x(), rear.y()),
+                 std::max(run, 1e-6));
+  // In the air the ground under the bike is no guide at first (a table's lip, the gap of a
+  // double): the bike is held along its flight path, as a rider flies a jump, so that it leaves
+  // the ramp without a kick; coming down it turns to the slope under it, to land on both wheels.
+  const bool airborne = !in.front_contact && !in.rear_contact;
+  double air_target = ground_pitch;
+  if (airborne) {
+    const btVector3& v = in.velocity;
+    const double horizontal_speed = std::hypot(double(v.x()), double(v.y()));
+    const double path_pitch = std::atan2(double(v.z()), std::max(horizontal_speed, 1e-6));
+    const double height = double(rear.z()) - terrain_.height(rear.x(), rear.y());
+    const double w = std::clamp(height / params_.landing_blend_m, 0.0, 1.0);
+    air_target = w * path_pitch + (1.0 - w) * ground_pitch;
+  }
+  const double pitch_target =
+      air_target - in.rider_lean * params_.rider_lean_pitch_deg * kRadPerDeg;
+  // With both wheels on the ground the ground sets the pitch, and any torque here would only
+  // shift load between the wheels (and move the wheelie and pitch-over limits): the pitch axis
+  // works once a wheel is off the ground -- in a wheelie, a stoppie, in the air.
+  const bool both_down = in.front_contact && in.rear_contact;
+  const double pitch_torque =
+      both_down ? 0.0 : stabiliser_torque(params_.pitch, pitch_target, in.pitch_rad, pitch_rate);
+  const btVector3 torque = in.forward * btScalar(roll_torque) - in.left * btScalar(pitch_torque);
+  s.torque_nm = {torque.x(), torque.y(), torque.z()};
+  s.torque_dt_s = dt;
+  s.roll_nm = roll_torque;
+  s.pitch_nm = pitch_torque;
+  return torque;
 }
 
 }  // namespace singletrack

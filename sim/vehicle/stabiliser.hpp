@@ -12,7 +12,11 @@
 // while a wheel is off the ground (on both wheels the ground sets the pitch).
 #pragma once
 
+#include <btBulletDynamicsCommon.h>
+
+#include "singletrack/heightmap.hpp"
 #include "vehicle/vehicle_params.hpp"
+#include "vehicle/vehicle_state.hpp"
 
 namespace singletrack {
 
@@ -27,17 +31,43 @@ double stabiliser_torque(const StabiliserAxis& axis, double target_rad, double a
 double roll_stabiliser_torque(const StabiliserAxis& roll, double error_rad, double rate_rad_s,
                               double pitch_rad);
 
-// The roll spring's washed-out error: call once per step with the current error.
-class RollWashout {
+// The roll spring's washed-out error, once per step with the current error: the error minus its
+// slowly following memory (which follows at a rate of speed / length per second, in `memory`).
+double roll_washout(double length_m, double& memory_rad, double error_rad, double speed_mps,
+                    double dt);
+
+// What the stabiliser reads of the vehicle in one step.
+struct StabiliserInput {
+  double roll_rad = 0, pitch_rad = 0;  // the frame's (BodyState's)
+  double lean_target_rad = 0;          // the filtered target roll
+  double speed_mps = 0;                // the frame's speed, for the washout
+  btVector3 velocity{0, 0, 0};         // the frame's, for the flight path
+  btVector3 forward{1, 0, 0}, left{0, 1, 0};
+  btVector3 rear_ground{0, 0, 0}, front_ground{0, 0, 0};  // the body points of the contacts
+  bool front_contact = false, rear_contact = false;
+  double rider_lean = 0;  // -1..+1, back..forward
+  double dt = 0;
+};
+
+// The whole stabiliser: roll towards the target roll (washed out), pitch towards the ground's
+// pitch plus the rider's lean (towards the flight path in the air); yaw free. It keeps count of
+// the work it does: an actuator's, as the drive's (Body::stabiliser_work_j).
+class Stabiliser {
  public:
-  explicit RollWashout(double length_m) : length_m_(length_m) {}
-  // Returns the error the spring acts on: error minus its slowly following memory, which
-  // follows at a rate of speed / length (per second).
-  double update(double error_rad, double speed_mps, double dt);
+  // Both kept by reference (live tuning changes the params in place).
+  Stabiliser(const StabiliserParams& params, const Heightmap& terrain);
+
+  // At the start of each step, before any torque: books the last step's work (its torque over
+  // the frame's angular velocity since) and clears the torque.
+  void begin_step(StabiliserState& state, const btVector3& angular_velocity) const;
+  // This step's torque on the frame, world axes; the state keeps it and its parts.
+  btVector3 torque(StabiliserState& state, const StabiliserInput& in) const;
+  // The work done so far, the last step's included, J.
+  static double work_j(const StabiliserState& state, const btVector3& angular_velocity);
 
  private:
-  double length_m_;
-  double memory_rad_ = 0.0;
+  const StabiliserParams& params_;
+  const Heightmap& terrain_;
 };
 
 }  // namespace singletrack

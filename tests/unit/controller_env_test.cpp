@@ -83,5 +83,30 @@ TEST(ControllerEnv, EventsComeWithTheObservation) {
                InputError);
 }
 
+// save() / restore(): a branch taken from a saved point rides exactly as the episode would
+// have from there, whatever ran in between (another branch, another scenario).
+TEST(ControllerEnv, ARestoredEpisodeStepsOnAsTheSavedOneWould) {
+  ControllerEnv env(4);
+  EXPECT_THROW(env.save(), std::logic_error);
+  Observation o = env.reset(episode("wall:distance_m=4,height_m=1,angle_deg=90,size_m=200", 3.0));
+  Controls c;
+  c.throttle = 0.5;
+  c.lean_deg = 5.0;
+  for (int i = 0; i < 20; ++i) o = env.step(c);
+  const ControllerEnv::Snapshot saved = env.save();
+  const Observation at_save = o;
+  std::vector<std::vector<double>> first;
+  while (!o.done) first.push_back((o = env.step(c)).features);
+
+  env.reset(episode("velodrome"));  // something else in between
+  env.step(Controls{});
+  o = env.restore(saved);
+  EXPECT_EQ(o.step, at_save.step);
+  EXPECT_EQ(o.features, at_save.features);
+  std::vector<std::vector<double>> again;
+  while (!o.done) again.push_back((o = env.step(c)).features);
+  EXPECT_EQ(again, first);
+}
+
 }  // namespace
 }  // namespace singletrack

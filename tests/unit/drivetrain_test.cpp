@@ -1,5 +1,7 @@
 // The rider and the engine (seed 001 sec. 2.7; the motocross engine): the power laws at their
 // breakpoints, fatigue and recovery, pacing on a climb, gears, the rev limiter, the indicators.
+#include "vehicle/drivetrain.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 #include "vehicle/engine.hpp"
 #include "vehicle/indicators.hpp"
 #include "vehicle/pedalling.hpp"
+#include "vehicle_fixture.hpp"
 
 namespace singletrack {
 namespace {
@@ -213,9 +216,10 @@ TEST(Engine, EngineBrakingOpposesTheWheelsTurningEitherWay) {
   const EngineParams p =
       EngineParams::read(io::TableReader(doc, "motocross.toml").required_table("engine"));
   for (const double spin : {30.0, 60.0}) {
-    Engine forwards(p), backwards(p);
-    const Engine::Step ahead = forwards.update(spin, 0.0, 2, 1.0 / 240);
-    const Engine::Step back = backwards.update(-spin, 0.0, 2, 1.0 / 240);
+    const Engine engine(p);
+    EngineState forwards = engine.initial_state(), backwards = engine.initial_state();
+    const Engine::Step ahead = engine.update(forwards, spin, 0.0, 2, 1.0 / 240);
+    const Engine::Step back = engine.update(backwards, -spin, 0.0, 2, 1.0 / 240);
     ASSERT_LT(ahead.torque_nm, 0.0) << "spin " << spin;
     EXPECT_DOUBLE_EQ(back.torque_nm, -ahead.torque_nm) << "spin " << spin;
     // Either way the drivetrain takes power from the wheel, the same amount.
@@ -289,6 +293,72 @@ TEST(Indicators, TelemetryCarriesTheDrivetrainAndIndicatorColumns) {
     EXPECT_NO_THROW(run.telemetry.index(c)) << c;
   EXPECT_TRUE(run.summary.params.count("max_fatigue"));
   EXPECT_TRUE(run.summary.params.count("p_max_w"));
+}
+
+// --- The drivetrain: one interface over the rider, the engine and the power_w override
+// ---------------------------------------------------------------------------------
+
+TEST(Drivetrain, ThePedallingRiderPushesWithPTimesCbOverV) {
+  const VehicleParams p = test::vehicle_params("bicycle");
+  const Drivetrain d(p);
+  ASSERT_TRUE(d.pedalled());
+  DrivetrainState s = d.initial_state();
+  EXPECT_EQ(d.gear(s), int(p.pedalling->hub_ratios.size()));  // a fresh rider in top gear
+  Controls c;
+  c.power_override = true;
+  c.power_w = 300;
+  const double cb = p.drive.drivetrain_efficiency;
+  EXPECT_NEAR(d.drive_force_n(s, c, 8.0 / 0.35, 8.0, 1.0 / 240), 300 * cb / 8.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.power_w, 300);
+  // Under min_speed_mps the speed is floored: the force stays finite pulling away.
+  EXPECT_NEAR(d.drive_force_n(s, c, 0.0, 0.0, 1.0 / 240), 300 * cb / p.drive.min_speed_mps, 1e-12);
+  // On the throttle: the share of what the rider can give now, Pm(f) x cadence factor.
+  c.power_override = false;
+  c.throttle = 0.5;
+  const double fatigue_before = s.pedalling.fatigue;  // Pm is the step's fatigue at its start
+  d.drive_force_n(s, c, 8.0 / 0.35, 8.0, 1.0 / 240);
+  EXPECT_NEAR(s.power_w, 0.5 * s.available_power_w, 1e-9);
+  EXPECT_NEAR(s.max_available_power_w, max_available_power_w(*p.pedalling, fatigue_before), 1e-9);
+  EXPECT_DOUBLE_EQ(d.engine_rpm(s), 0.0);
+}
+
+TEST(Drivetrain, TheEngineDrivesThroughTheGearboxOrTheOverride) {
+  const VehicleParams p = test::vehicle_params("motocross");
+  const Drivetrain d(p);
+  ASSERT_FALSE(d.pedalled());
+  DrivetrainState s = d.initial_state();
+  EXPECT_DOUBLE_EQ(s.engine.rpm, p.engine->idle_rpm);
+  Controls c;
+  c.throttle = 1.0;
+  c.gear = 2;
+  const double spin = 10.0 / p.rear.radius_m;
+  const double force = d.drive_force_n(s, c, spin, 10.0, 1.0 / 240);
+  const Engine engine(*p.engine);
+  EngineState fresh = engine.initial_state();
+  const Engine::Step step = engine.update(fresh, spin, 1.0, 2, 1.0 / 240);
+  EXPECT_NEAR(
+      force,
+      step.torque_nm * step.wheel_torque_factor * p.drive.drivetrain_efficiency / p.rear.radius_m,
+      1e-9);
+  EXPECT_EQ(d.gear(s), 2);
+  EXPECT_DOUBLE_EQ(s.max_available_power_w, p.engine->peak_power_w());
+  c.power_override = true;
+  c.power_w = 5000;
+  EXPECT_NEAR(d.drive_force_n(s, c, spin, 10.0, 1.0 / 240),
+              5000 * p.drive.drivetrain_efficiency / 10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(d.fatigue(s), 0.0);  // an engine never tires
+  EXPECT_DOUBLE_EQ(d.effort(s).sustainable_throttle, 1.0);
+}
+
+TEST(Drivetrain, TheRearTyrePassesAtMostMuNAndNothingInTheAir) {
+  WheelState rear;
+  rear.contact = true;
+  rear.load_n = 500;
+  EXPECT_DOUBLE_EQ(Drivetrain::thrust_n(200, rear, 0.8), 200);
+  EXPECT_DOUBLE_EQ(Drivetrain::thrust_n(900, rear, 0.8), 400);
+  EXPECT_DOUBLE_EQ(Drivetrain::thrust_n(-900, rear, 0.8), -400);
+  rear.contact = false;
+  EXPECT_DOUBLE_EQ(Drivetrain::thrust_n(200, rear, 0.8), 0);
 }
 
 }  // namespace

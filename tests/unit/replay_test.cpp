@@ -103,6 +103,60 @@ TEST(Replay, LiveControlsAndResetsReplay) {
   EXPECT_EQ(o.summary.final_state.position.y, sim.body().state().position.y);
 }
 
+// Play's tuning panel changes parameters mid-run: the replay keeps each change at its step and
+// re-applies it, so a tuned run replays bit for bit; without the changes it would not.
+TEST(Replay, LiveTuningIsRecordedAndReplayed) {
+  const Scenario s = parse_scenario_text(
+      "track = \"velodrome\"\nvehicle = \"bicycle\"\nduration_s = 3600.0\noutput_hz = 10\n", "s");
+  Simulation sim(s);
+  ReplayRecorder recorder;
+  recorder.begin(sim);
+  std::ostringstream live_csv;
+  CsvTelemetry live(live_csv);
+  live.begin(sim.columns());
+  live.row(sim.row());
+  for (int i = 0; i < 240 * 6; ++i) {
+    Controls c;
+    c.throttle = 0.6;
+    c.lean_deg = i > 480 ? 6.0 * std::sin(i * 0.01) : 0.0;
+    sim.set_live_controls(c);
+    if (i == 600) {
+      EXPECT_TRUE(sim.set_tunable("steering.cs", 25.0));
+    }
+    if (i == 900) {
+      EXPECT_TRUE(sim.set_tunable("stabiliser.roll.damping_nm_s_per_rad", 40.0));
+      EXPECT_FALSE(sim.set_tunable("steering.cs", 1e9));  // out of range: refused, not kept
+    }
+    sim.step();
+    recorder.after_step(sim);
+    if (sim.step_index() % 24 == 0) live.row(sim.row());
+  }
+  const Replay& replay = recorder.replay();
+  ASSERT_EQ(replay.tunings.size(), 2u);
+  EXPECT_EQ(replay.tunings[0].step, 600);
+  EXPECT_EQ(replay.tunings[1].key, "stabiliser.roll.damping_nm_s_per_rad");
+
+  // Kept as a file and read back, replayed headless: the same telemetry, every hash.
+  std::ostringstream file;
+  write_replay(replay, file);
+  EXPECT_NE(file.str().find("t 600 steering.cs 25\n"), std::string::npos);
+  const Replay back = parse_replay(file.str(), "tuned.replay");
+  ReplayOutcome o;
+  EXPECT_EQ(replay_csv(back, &o), live_csv.str());
+  EXPECT_EQ(o.hashes_checked, 6);
+  EXPECT_EQ(o.hashes_differing, 0);
+
+  Replay untuned = back;
+  untuned.tunings.clear();
+  replay_csv(untuned, &o);
+  EXPECT_GT(o.hashes_differing, 0);
+  EXPECT_EQ(o.first_divergence_step, 720);  // the first hash after the first change
+
+  Replay wrong = back;
+  wrong.tunings[0].key = "steering.nothing";
+  EXPECT_THROW(replay_csv(wrong), InputError);
+}
+
 // The header pins the vehicle file: change it and the replay is refused, naming what changed;
 // forced, it runs and the difference shows in the hashes.
 TEST(Replay, RefusesContentThatChangedUnlessForced) {
@@ -160,8 +214,8 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
   };
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"empty", ""},
-      {"magic", replaced("singletrack-replay 1", "singletrack-replay-x 1")},
-      {"format", replaced("singletrack-replay 1", "singletrack-replay 7")},
+      {"magic", replaced("singletrack-replay 2", "singletrack-replay-x 2")},
+      {"format", replaced("singletrack-replay 2", "singletrack-replay 7")},
       {"step_hz", replaced("step_hz 240", "step_hz -1")},
       {"bytes", replaced("scenario_bytes ", "scenario_bytes 99999")},
       {"truncated", good.substr(0, good.size() / 2)},
@@ -175,6 +229,11 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
       {"hash", replaced("h 240 ", "h 240 zz")},
       {"back", replaced("h 480 ", "h 2 ")},
       {"huge step", replaced("end 480", "end 99999999999999")},
+      {"tuning key", replaced("h 240 ", "t 240 steering.cs;rm 1\nh 240 ")},
+      {"tuning value", replaced("h 240 ", "t 240 steering.cs nan\nh 240 ")},
+      {"tuning short", replaced("h 240 ", "t 240 steering.cs\nh 240 ")},
+      {"tuning in format 1", replaced("singletrack-replay 2", "singletrack-replay 1")
+                                 .replace(good.find("h 240 "), 6, "t 240 steering.cs 5\nh 240 ")},
   };
   for (const auto& [name, text] : cases) {
     try {

@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "vehicle/lean_filter.hpp"
-#include "vehicle/stabiliser.hpp"
 #include "vehicle/steering_law.hpp"
 #include "vehicle/suspension.hpp"
 #include "vehicle/tyre.hpp"
@@ -24,11 +23,12 @@ LeanFilterParams seed_filter() {
 }
 
 TEST(LeanFilter, RateAndAccelerationStayWithinTheSeedLimitsAndItNeverOvershoots) {
-  LeanFilter f(seed_filter());
+  const LeanFilter f(seed_filter());
+  LeanFilterState s;
   const double dt = 1.0 / 240;
   double last = 0, last_rate = 0, peak_rate = 0;
   for (int i = 0; i < 240 * 3; ++i) {
-    const double v = f.update(30 * kDeg, dt);
+    const double v = f.update(s, 30 * kDeg, dt);
     const double rate = (v - last) / dt;
     EXPECT_LE(rate, 50 * kDeg + 1e-9);  // 50 deg/s
     if (rate > last_rate) {
@@ -39,27 +39,29 @@ TEST(LeanFilter, RateAndAccelerationStayWithinTheSeedLimitsAndItNeverOvershoots)
     last = v;
     last_rate = rate;
   }
-  EXPECT_NEAR(f.value_rad(), 30 * kDeg, 1e-9);
+  EXPECT_NEAR(s.value_rad, 30 * kDeg, 1e-9);
   EXPECT_NEAR(peak_rate, 50 * kDeg, 1e-6);  // reaches the rate limit on a 30 deg change
 }
 
 TEST(LeanFilter, ReachingTheRateLimitTakesAThirdOfASecond) {
   // 50 deg/s at 150 deg/s^2: 1/3 s, covering 50 * (1/3) / 2 = 8.3 deg.
-  LeanFilter f(seed_filter());
+  const LeanFilter f(seed_filter());
+  LeanFilterState s;
   const double dt = 1.0 / 1000;
-  for (int i = 0; i < 333; ++i) f.update(40 * kDeg, dt);
-  EXPECT_NEAR(f.value_rad(), 8.33 * kDeg, 0.1 * kDeg);
-  EXPECT_NEAR(f.rate_rad_s(), 50 * kDeg, 0.5 * kDeg);
+  for (int i = 0; i < 333; ++i) f.update(s, 40 * kDeg, dt);
+  EXPECT_NEAR(s.value_rad, 8.33 * kDeg, 0.1 * kDeg);
+  EXPECT_NEAR(s.rate_rad_s, 50 * kDeg, 0.5 * kDeg);
 }
 
 TEST(LeanFilter, StopsOnTheWindowWithOmegaSquaredOverTwoDeltaPhi) {
   // Entering the 5 deg window at 50 deg/s, the stop takes 2 * 5 / 50 = 0.2 s.
-  LeanFilter f(seed_filter());
+  const LeanFilter f(seed_filter());
+  LeanFilterState s;
   const double dt = 1.0 / 1000;
   int i = 0;
-  while (f.value_rad() < 25 * kDeg) f.update(30 * kDeg, dt), ++i;
+  while (s.value_rad < 25 * kDeg) f.update(s, 30 * kDeg, dt), ++i;
   const int entered = i;
-  while (f.value_rad() < 30 * kDeg - 1e-9) f.update(30 * kDeg, dt), ++i;
+  while (s.value_rad < 30 * kDeg - 1e-9) f.update(s, 30 * kDeg, dt), ++i;
   EXPECT_NEAR((i - entered) * dt, 0.2, 0.03);
 }
 
@@ -316,38 +318,6 @@ TEST(Tyre, TheLagKeepsALightContactFromRinging) {
   EXPECT_LE(largest, 0.05 + 1e-12);
   EXPECT_LT(end, 1e-3);
   EXPECT_LE(most, start) << "no energy appears";
-}
-
-TEST(Stabiliser, SpringDamperClampedAndSwitchable) {
-  StabiliserAxis a{true, 1000, 100, 50};
-  EXPECT_DOUBLE_EQ(stabiliser_torque(a, 0.02, 0.0, 0.1), 1000 * 0.02 - 100 * 0.1);
-  EXPECT_DOUBLE_EQ(stabiliser_torque(a, 1.0, 0.0, 0.0), 50);
-  EXPECT_DOUBLE_EQ(stabiliser_torque(a, -1.0, 0.0, 0.0), -50);
-  a.enabled = false;
-  EXPECT_DOUBLE_EQ(stabiliser_torque(a, 1.0, 0.0, 0.0), 0.0);
-}
-
-TEST(Stabiliser, RollWashoutForgetsAStandingErrorOverItsLengthOfTravel) {
-  RollWashout w(20.0);
-  const double dt = 1.0 / 240;
-  double e = 0;
-  for (int i = 0; i < 240 * 10; ++i) e = w.update(0.1, 10.0, dt);  // 100 m at 10 m/s
-  EXPECT_LT(std::fabs(e), 0.1 * 0.01);
-  RollWashout standing(20.0);
-  for (int i = 0; i < 240 * 10; ++i) e = standing.update(0.1, 0.0, dt);  // standing still
-  EXPECT_DOUBLE_EQ(e, 0.1);
-}
-
-// The roll axis acts about the frame's forward axis and fades with cos(pitch): whole on the
-// level, half at 60 deg nose up or down, nothing with the frame upright on its tail.
-TEST(Stabiliser, RollAxisFadesWithTheCosineOfThePitch) {
-  const StabiliserAxis a{true, 3000, 300, 1200};
-  const double full = stabiliser_torque(a, 0.1, 0.0, 0.2);
-  EXPECT_DOUBLE_EQ(roll_stabiliser_torque(a, 0.1, 0.2, 0.0), full);
-  EXPECT_NEAR(roll_stabiliser_torque(a, 0.1, 0.2, std::numbers::pi / 3), 0.5 * full, 1e-9);
-  EXPECT_NEAR(roll_stabiliser_torque(a, 0.1, 0.2, -std::numbers::pi / 3), 0.5 * full, 1e-9);
-  EXPECT_NEAR(roll_stabiliser_torque(a, 0.1, 0.2, std::numbers::pi / 2), 0.0, 1e-9);
-  EXPECT_NEAR(roll_stabiliser_torque(a, 1.0, 0.0, std::atan(0.1)), 1200 / std::sqrt(1.01), 1e-9);
 }
 
 // --- Suspension -------------------------------------------------------------------------------

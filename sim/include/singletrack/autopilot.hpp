@@ -86,15 +86,25 @@ class RidingLine {
   double length_m_ = 0;
 };
 
+// What the autopilot carries from step to step.
+struct AutopilotState {
+  std::size_t index = 0;  // the line point it was nearest
+  bool located = false;   // false: search the whole line anew
+  double target_speed_mps = 0;
+  double line_offset_m = 0;
+};
+
 class Autopilot {
  public:
   Autopilot(const Track& track, AutopilotParams params, double gravity_mps2);
   // The controls for this instant from the body's state and the rider's effort.
   Controls control(const BodyState& state, const RiderEffort& effort = {});
   // After the body was put somewhere else (a reset): find the place on the line anew.
-  void relocate() { located_ = false; }
-  double target_speed_mps() const { return target_speed_; }
-  double line_offset_m() const { return line_offset_; }  // + = left of the line
+  void relocate() { state_.located = false; }
+  double target_speed_mps() const { return state_.target_speed_mps; }
+  double line_offset_m() const { return state_.line_offset_m; }  // + = left of the line
+  const AutopilotState& state() const { return state_; }
+  void restore(const AutopilotState& state) { state_ = state; }
   const RidingLine& line() const { return line_; }
 
  private:
@@ -102,10 +112,7 @@ class Autopilot {
   RidingLine line_;
   AutopilotParams p_;
   double g_;
-  std::size_t index_ = 0;
-  bool located_ = false;
-  double target_speed_ = 0;
-  double line_offset_ = 0;
+  AutopilotState state_;
 };
 
 }  // namespace singletrack

@@ -2,12 +2,15 @@
 // The runner hands it the controls of the moment before each step and reads its state after.
 #pragma once
 
+#include <any>
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "singletrack/heightmap.hpp"
+#include "singletrack/state_hasher.hpp"
 
 namespace singletrack {
 
@@ -22,6 +25,11 @@ struct Controls {
   double lean_deg = 0.0;     // target roll, + = lean right
   double rider_lean = 0.0;   // -1..+1, back..forward
   double gear = 0.0;         // 1..n selects a gear; 0 = automatic shifting
+
+  auto fields() const {
+    return std::tie(throttle, power_w, power_override, brake_front, brake_rear, lean_deg,
+                    rider_lean, gear);
+  }
 };
 
 // Where a run starts: z comes from the terrain.
@@ -67,6 +75,8 @@ struct ProbePose {
   double x = 0, y = 0;  // where it looked, m
   bool hit = false;
   double z = 0;  // the highest surface there, m
+
+  auto fields() const { return std::tie(x, y, hit, z); }
 };
 
 // Everything a renderer needs to draw a body at one instant; it only reads this.
@@ -138,6 +148,13 @@ class Body {
   // outside its range).
   virtual std::vector<Tunable> tunables() const { return {}; }
   virtual bool set_tunable(const std::string& /*key*/, double /*value*/) { return false; }
+
+  // The body's own state beyond its rigid bodies' poses and velocities (which the world holds):
+  // hashed field by field, saved as one value and put back (Simulation::save / restore). A body
+  // with no state of its own (the sphere) hashes and keeps nothing.
+  virtual void hash_state(StateHasher& /*hasher*/) const {}
+  virtual std::any save_state() const { return {}; }
+  virtual void restore_state(const std::any& /*saved*/) {}
 };
 
 }  // namespace singletrack

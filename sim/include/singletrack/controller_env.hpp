@@ -37,13 +37,25 @@ class ControllerEnv {
   // done, reset() before stepping again (std::logic_error otherwise).
   Observation step(const Controls& action);
 
+  // The episode's whole state (for search, branching rollouts, checkpoints), and going back to
+  // it: restore() builds a fresh world of the saved episode's scenario, puts the state back and
+  // returns the observation there; stepping on gives exactly what the saved episode would have.
+  struct Snapshot {
+    Scenario scenario;
+    SimulationSnapshot simulation;
+  };
+  Snapshot save() const;
+  Observation restore(const Snapshot& snapshot);
+
   const std::vector<std::string>& feature_names() const { return feature_names_; }
   const Simulation& simulation() const;
   int action_repeat() const { return action_repeat_; }
 
  private:
   Observation observe();
+  void start(const Scenario& scenario);
   int action_repeat_;
+  Scenario scenario_;
   TrackCache cache_;
   std::unique_ptr<Simulation> sim_;
   std::vector<std::string> feature_names_;

@@ -35,6 +35,7 @@ class LapTimer {
   // One step's motion from `from` to `to` ending at time t; appends what it completed.
   void update(double t, const Vec3d& from, const Vec3d& to, std::vector<LapEvent>& events);
   const LapState& state() const { return state_; }
+  void restore(const LapState& state) { state_ = state; }
   // The centerline's length (a lap on a closed track, start to finish on an open one), m.
   double lap_length_m() const { return lap_length_m_; }
   bool closed() const { return closed_; }

@@ -40,6 +40,8 @@ inline constexpr double kMaxCenterlineSpacingM = 2.0;
 // Replay files: a day at 240 Hz with new controls every step is some 2 GB; a replay file
 // beyond this is not one (bytes).
 inline constexpr std::uintmax_t kMaxReplayFileBytes = std::uintmax_t{1} << 30;
+// Live-tuning entries in one replay (a slider dragged for an hour makes some 200,000).
+inline constexpr std::size_t kMaxReplayTunings = 10'000'000;
 // Telemetry CSV read back (golden traces, diffs, plots), bytes.
 inline constexpr std::uintmax_t kMaxTelemetryFileBytes = std::uintmax_t{1} << 30;
 // Sweeps: values along one axis, and runs in a whole grid.

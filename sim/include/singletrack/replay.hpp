@@ -18,7 +18,8 @@ namespace singletrack {
 // Bumped whenever a change to the physics changes any run's trajectory: a replay recorded
 // under another version is refused (or re-run with --force, flagged).
 inline constexpr const char* kPhysicsVersion = "singletrack-physics-9";
-inline constexpr int kReplayFormat = 1;
+// Format 2 adds live-tuning entries ('t'); a format-1 file (none) reads as before.
+inline constexpr int kReplayFormat = 2;
 
 struct ReplayHeader {
   int format = kReplayFormat;
@@ -44,6 +45,7 @@ struct Replay {
   ReplayHeader header;
   std::vector<ReplayControls> controls;                           // in step order
   std::vector<long long> resets;                                  // play's R before these steps
+  std::vector<TuningChange> tunings;                              // play's T panel, in step order
   std::vector<std::pair<long long, std::uint64_t>> state_hashes;  // after these steps
   long long steps = 0;                                            // how many were recorded
 };
@@ -57,18 +59,20 @@ std::string content_hash_of_text(const std::string& text);
 std::string track_content_hash(const Track& track);
 
 // Records a run as it goes: begin() once the simulation is built, after_step() after every
-// step, after_reset() after a reset it was asked for.
-class ReplayRecorder {
+// step (it takes the live-tuning changes made before that step from the simulation),
+// after_reset() after a reset it was asked for.
+class ReplayRecorder : public RunObserver {
  public:
-  void begin(const Simulation& sim);
-  void after_step(const Simulation& sim);
-  void after_reset(const Simulation& sim);
+  void begin(const Simulation& sim) override;
+  void after_step(const Simulation& sim) override;
+  void after_reset(const Simulation& sim) override;
   const Replay& replay() const { return replay_; }
 
  private:
   Replay replay_;
   bool has_last_ = false;
   Controls last_;
+  std::size_t tunings_seen_ = 0;
 };
 
 void write_replay(const Replay& replay, std::ostream& out);

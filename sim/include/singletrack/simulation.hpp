@@ -3,6 +3,7 @@
 // the play app can step it itself.
 #pragma once
 
+#include <any>
 #include <chrono>
 #include <cstdint>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "singletrack/autopilot.hpp"
 #include "singletrack/body.hpp"
 #include "singletrack/environment.hpp"
 #include "singletrack/lap_timer.hpp"
@@ -48,6 +50,38 @@ struct TrackCache {
   std::shared_ptr<ProbeScene> probes;
 };
 
+// A live-tuning change (play's T panel): from this step on the parameter has this value.
+struct TuningChange {
+  long long step = 0;  // applied before this step
+  std::string key;     // the vehicle file's dotted key (Body::tunables)
+  double value = 0;
+};
+
+// A simulation's whole state after a step (Simulation::save): the Bullet world's bodies and
+// contacts, the body's own state, the input timeline's place, events, laps and autopilot.
+// Restored into a fresh Simulation of the same scenario, stepping on gives the telemetry of the
+// uninterrupted run bit for bit.
+struct SimulationSnapshot {
+  std::string scenario;  // the scenario file it was saved from (restore checks it)
+  std::string vehicle;
+  long long step = 0;
+  Controls controls;
+  std::size_t next_input = 0;
+  bool live = false;
+  std::vector<Event> events;
+  std::size_t events_reported = 0;
+  std::vector<long long> bad_states;
+  std::optional<bool> airborne;
+  long long steps_without_contact = 0;
+  double distance_m = 0, max_speed_mps = 0;
+  Vec3d last_position;
+  LapState laps;
+  std::optional<AutopilotState> autopilot;
+  std::vector<TuningChange> tunings;  // the parameters tuned so far, re-applied on restore
+  DynamicsSnapshot dynamics;
+  std::any body;  // Body::save_state
+};
+
 class Simulation {
  public:
   // Builds the track, world and body. Throws InputError for bad content. With a cache, a track
@@ -68,6 +102,11 @@ class Simulation {
   void set_live_controls(const Controls& controls);
   // Play's R: back to the last checkpoint passed (or the start).
   void reset_to_checkpoint();
+  // Play's tuning panel: sets a tunable parameter of the body from the next step on, and keeps
+  // the change (a recorded replay re-applies it). False, and nothing changed, for a key the
+  // body does not tune or a value outside its range.
+  bool set_tunable(const std::string& key, double value);
+  const std::vector<TuningChange>& tunings() const { return tunings_; }
   Body& mutable_body() { return *body_; }
   const std::string& vehicle_file() const { return vehicle_.file; }
 
@@ -83,9 +122,15 @@ class Simulation {
   // Steps at whose start the guard found a non-finite state (and reset the body).
   const std::vector<long long>& invalid_state_steps() const { return bad_states_; }
 
-  // A hash of the full state (every rigid body, the body's own state): equal states, equal
-  // hashes; replays compare it each simulated second.
+  // A hash of the full state: the step, every rigid body's pose and velocities, and the body's
+  // own state field by field (VehicleState for a bike). Equal states, equal hashes; replays
+  // compare it each simulated second.
   std::uint64_t state_hash() const;
+
+  // The whole state now, and putting a saved one back into this simulation (built from the
+  // same scenario: std::invalid_argument otherwise).
+  SimulationSnapshot save() const;
+  void restore(const SimulationSnapshot& snapshot);
 
   std::vector<std::string> columns() const;
   TelemetryRow row();  // the current state; takes the events since the previous row
@@ -113,6 +158,7 @@ class Simulation {
   std::vector<Event> events_;
   std::size_t events_reported_ = 0;
   std::vector<long long> bad_states_;
+  std::vector<TuningChange> tunings_;
   // Contact state for takeoff/landing events (debounced).
   std::optional<bool> airborne_;
   long long steps_without_contact_ = 0;
@@ -121,12 +167,20 @@ class Simulation {
   Vec3d last_position_;
 };
 
-class ReplayRecorder;
+// What follows a run step by step (the replay recorder is one): told once the simulation is
+// built, after every step, and after a reset to the checkpoint it was asked for.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void begin(const Simulation& sim) = 0;
+  virtual void after_step(const Simulation& sim) = 0;
+  virtual void after_reset(const Simulation& sim) = 0;
+};
 
-// Runs a scenario to its end, writing rows at output_hz (the first at t = 0) into `sink` and,
-// given a recorder, recording the run's replay.
+// Runs a scenario to its end, writing rows at output_hz (the first at t = 0) into `sink` and
+// telling `observer` (a replay recorder, say) of each step.
 RunSummary run_scenario(const Scenario& scenario, TelemetrySink* sink,
-                        ReplayRecorder* recorder = nullptr);
+                        RunObserver* observer = nullptr);
 
 // The summary as JSON text.
 std::string summary_json(const RunSummary& summary);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "singletrack/probe_scene.hpp"
+#include "singletrack/state_hasher.hpp"
 #include "singletrack/track.hpp"
 
 class btHeightfieldTerrainShape;
@@ -38,6 +39,27 @@ struct WorldSettings {
   bool internal_edge_fix = true;
 };
 
+// The changing part of a Bullet world at one instant (World::save_dynamics): each rigid body's
+// pose and velocities, and each contact manifold's points -- their impulses warm-start the
+// next solve, so without them a restored run would leave the original within a step of any
+// contact. Bodies and manifolds are named by their place in the world's collision objects.
+struct DynamicsSnapshot {
+  struct RigidBody {
+    int index = 0;
+    btTransform transform, interpolation_transform;
+    btVector3 linear_velocity, angular_velocity;
+    btVector3 interpolation_linear_velocity, interpolation_angular_velocity;
+    btScalar hit_fraction = 1, deactivation_time = 0;
+    int activation_state = 0;
+  };
+  struct Manifold {
+    int index0 = 0, index1 = 0;
+    std::vector<btManifoldPoint> points;
+  };
+  std::vector<RigidBody> bodies;
+  std::vector<Manifold> manifolds;  // in the dispatcher's order (the solver's)
+};
+
 class World {
  public:
   // `probes`: a probe scene of this track to use (built by an earlier world of the same track:
@@ -60,6 +82,14 @@ class World {
   // callback): where vehicles apply their forces, inside the step. Returns an id for removal.
   int add_pre_step(std::function<void(double dt)> fn);
   void remove_pre_step(int id);
+
+  // The dynamic state, and putting it back into a world built the same way (the same track,
+  // the same bodies added in the same order); throws std::invalid_argument where the saved
+  // bodies do not match this world's.
+  DynamicsSnapshot save_dynamics() const;
+  void restore_dynamics(const DynamicsSnapshot& snapshot);
+  // Every rigid body's pose and velocities, into the state hash.
+  void hash_dynamics(StateHasher& hasher) const;
 
   // First hit of the static ground (terrain and obstacles) along from -> to.
   std::optional<RayHit> ray_cast(const btVector3& from, const btVector3& to) const;

@@ -1,0 +1,55 @@
+// The rider's mount: seed 000's "linear motor" (sec. 4.4), a spring-damper on each of the
+// frame's linear axes with travel limits, the rider's rotations locked to the frame.
+// Bullet's btGeneric6DofSpring2Constraint keeps the locked rotations, the travel limits and the
+// dampers; the springs are forces of our own (docs/ARCHITECTURE.md, "The rider's mount"): an
+// equal and opposite pair from the potential 1/2 k stretch^2 per frame axis. What changes is
+// RiderMountState; the rider lets go (the constraint is off) while he falls.
+#pragma once
+
+#include <memory>
+
+#include "singletrack/world.hpp"
+#include "vehicle/vehicle_params.hpp"
+#include "vehicle/vehicle_state.hpp"
+
+class btGeneric6DofSpring2Constraint;
+
+namespace singletrack {
+
+class RiderMount {
+ public:
+  // rest_in_frame: the rider's centre of mass at rest in the frame body's coordinates.
+  RiderMount(const VehicleParams& params, World& world, btRigidBody& frame, btRigidBody& rider,
+             const btVector3& rest_in_frame, double gravity_mps2);
+  ~RiderMount();
+  RiderMount(const RiderMount&) = delete;
+  RiderMount& operator=(const RiderMount&) = delete;
+
+  // The stiffness the springs act with before the first step: the file's.
+  RiderMountState initial_state() const;
+  // After the file's springs or dampers were tuned: the solver's dampers and the state's
+  // stiffness from them.
+  void apply_params(RiderMountState& state);
+
+  // One step's spring forces on rider and frame (rider_lean moves the rest point forward).
+  void apply_spring_forces(RiderMountState& state, double rider_lean, double dt);
+  // The springs' energy about their equilibrium, J.
+  double stored_energy_j(const RiderMountState& state, double rider_lean) const;
+
+  // The rider holds on (true) or has let go (false).
+  void set_attached(bool attached);
+
+ private:
+  void configure_dampers();
+  btVector3 stretch(const RiderMountState& state, double rider_lean) const;
+
+  const VehicleParams& params_;
+  World& world_;
+  btRigidBody& frame_;
+  btRigidBody& rider_;
+  btVector3 rest_in_frame_;
+  double gravity_mps2_;
+  std::unique_ptr<btGeneric6DofSpring2Constraint> constraint_;
+};
+
+}  // namespace singletrack

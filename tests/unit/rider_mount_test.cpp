@@ -1,0 +1,76 @@
+// The rider's mount (vehicle/rider_mount): its springs are an equal and opposite pair of forces
+// from 1/2 k stretch^2 per frame axis about the equilibrium (the rest point moved forward by the
+// rider's lean and up by his weight's sag), they hold the energy that potential says, and a
+// stiffness one step cannot sample is capped at reduced_mass / (16 dt^2).
+#include "vehicle/rider_mount.hpp"
+
+#include <gtest/gtest.h>
+
+#include "vehicle_fixture.hpp"
+
+namespace singletrack {
+namespace {
+
+constexpr double kDt = 1.0 / 240;
+
+struct Rig {
+  Rig()
+      : world(test::world_on("flat:size_m=50")),
+        frame(*world, 10.0, btVector3(0, 0, 5)),
+        rider(*world, 70.0, btVector3(0, 0, 6)) {
+    params = test::vehicle_params("bicycle");
+    params.frame.mass_kg = 10.0;
+    params.rider.body.mass_kg = 70.0;
+    params.rider.spring_n_per_m = {20000, 15000, 30000};
+    params.rider.lean_shift_m = 0.1;
+    mount = std::make_unique<RiderMount>(params, *world, *frame.body, *rider.body,
+                                         btVector3(0, 0, 1), 9.81);
+  }
+  ~Rig() { mount.reset(); }
+  VehicleParams params;
+  std::unique_ptr<World> world;
+  test::LooseBody frame, rider;
+  std::unique_ptr<RiderMount> mount;
+};
+
+TEST(RiderMount, TheSpringsPushRiderAndFrameEquallyAndOppositelyFromTheirPotential) {
+  Rig rig;
+  RiderMountState s = rig.mount->initial_state();
+  EXPECT_DOUBLE_EQ(s.stiffness_n_per_m[1], 15000);
+  // The rider 1 m above the frame is his rest point; the equilibrium is 0.05 m forward at
+  // rider_lean 0.5 and 70 g / 30000 above it. Displace him 2 cm forward and 1 cm left of that.
+  const double sag = 70.0 * 9.81 / 30000;
+  rig.rider.body->getWorldTransform().setOrigin(btVector3(0.05f + 0.02f, 0.01f, btScalar(6 + sag)));
+  rig.mount->apply_spring_forces(s, 0.5, kDt);
+  const btVector3 on_rider = rig.rider.body->getTotalForce();
+  const btVector3 on_frame = rig.frame.body->getTotalForce();
+  EXPECT_NEAR(double(on_rider.x()), -20000 * 0.02, 0.5);
+  EXPECT_NEAR(double(on_rider.y()), -15000 * 0.01, 0.5);
+  EXPECT_NEAR(double(on_rider.z()), 0.0, 0.5);
+  EXPECT_NEAR(double((on_rider + on_frame).length()), 0.0, 1e-3);
+  // The frame is pushed at the rider's centre of mass: the pair's torque on it is r x F.
+  const btVector3 arm =
+      rig.rider.body->getCenterOfMassPosition() - rig.frame.body->getCenterOfMassPosition();
+  EXPECT_NEAR(double((rig.frame.body->getTotalTorque() - arm.cross(on_frame)).length()), 0.0, 0.05);
+  EXPECT_NEAR(rig.mount->stored_energy_j(s, 0.5),
+              0.5 * 20000 * 0.02 * 0.02 + 0.5 * 15000 * 0.01 * 0.01, 1e-3);
+}
+
+TEST(RiderMount, AStiffnessOneStepCannotSampleIsCapped) {
+  Rig rig;
+  rig.params.rider.spring_n_per_m = {200000, 1000, 200000};  // the tuning panel's top
+  rig.params.frame.mass_kg = 2.0;                            // on a very light frame
+  RiderMountState s = rig.mount->initial_state();
+  rig.mount->apply_spring_forces(s, 0.0, kDt);
+  const double reduced = 2.0 * 70.0 / 72.0;
+  const double cap = reduced / (16 * kDt * kDt);
+  EXPECT_NEAR(s.stiffness_n_per_m[0], cap, 1e-6);
+  EXPECT_NEAR(s.stiffness_n_per_m[2], cap, 1e-6);
+  EXPECT_DOUBLE_EQ(s.stiffness_n_per_m[1], 1000);
+  // Tuned again, the state takes the file's values until the next step caps them.
+  rig.mount->apply_params(s);
+  EXPECT_DOUBLE_EQ(s.stiffness_n_per_m[0], 200000);
+}
+
+}  // namespace
+}  // namespace singletrack
