@@ -2,8 +2,7 @@
 # (singletrack_input) so that it is tested without a display.
 add_library(singletrack_input STATIC input/controls_mapping.cpp input/key_presses.cpp
   play/run_recording.cpp)
-target_include_directories(singletrack_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sim)
-target_compile_definitions(singletrack_input PUBLIC TOML_EXCEPTIONS=1)
+target_include_directories(singletrack_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singletrack_input PUBLIC singletrack::sim)
 singletrack_warnings(singletrack_input)
 

@@ -43,7 +43,9 @@ add_library(singletrack_sim STATIC
   vehicle/tyre.cpp
   vehicle/wheel.cpp
   vehicle/wheel_contact.cpp
+  vehicle/vehicle_param_table.cpp
   vehicle/vehicle_params.cpp
+  vehicle/vehicle_read.cpp
   vehicle/vehicle_file.cpp
   vehicle/vehicle_write.cpp
   scenario/environment.cpp
@@ -64,9 +66,10 @@ target_link_libraries(singletrack_sim PUBLIC PkgConfig::BULLET PkgConfig::TOMLPP
                                               Threads::Threads)
 target_compile_definitions(singletrack_sim PRIVATE
   SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
-  SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}"
-  # toml++ compiled as a header-only library in every user: keep its exceptions on.
-  TOML_EXCEPTIONS=1)
+  SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}")
+# toml++ is compiled header-only in every user of the public config API (toml_reader.hpp):
+# its exceptions on in all of them alike.
+target_compile_definitions(singletrack_sim PUBLIC TOML_EXCEPTIONS=1)
 if(SINGLETRACK_VALIDATE)
   target_compile_definitions(singletrack_sim PUBLIC SINGLETRACK_VALIDATE=1)
 endif()

@@ -43,6 +43,7 @@ singletrack_test(unit_tests
   unit/stabiliser_test.cpp
   unit/surfaces_environment_test.cpp
   unit/track_io_test.cpp
+  unit/vehicle_param_table_test.cpp
   unit/vehicle_parts_test.cpp
   unit/vehicle_test.cpp
   unit/wheel_test.cpp)

@@ -16,9 +16,7 @@ add_library(singletrack_tools STATIC
   make_track/mesh_builders.cpp
   make_track/path.cpp)
 target_include_directories(singletrack_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common
-                                                    ${CMAKE_CURRENT_SOURCE_DIR}/make_track
-                                                    ${CMAKE_SOURCE_DIR}/sim)
-target_compile_definitions(singletrack_tools PUBLIC TOML_EXCEPTIONS=1)
+                                                    ${CMAKE_CURRENT_SOURCE_DIR}/make_track)
 target_link_libraries(singletrack_tools PUBLIC singletrack::sim PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB)
 singletrack_warnings(singletrack_tools)
 

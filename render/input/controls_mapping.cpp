@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack::render {
 

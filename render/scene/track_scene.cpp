@@ -16,18 +16,15 @@ namespace singletrack::render {
 
 namespace {
 
-// Display colours of the surfaces for heightmap-only tracks (linear RGB).
-glm::vec3 surface_colour(const std::string& name) {
-  if (name == "asphalt_dry" || name == "asphalt_wet") return {0.08f, 0.08f, 0.09f};
-  if (name == "concrete") return {0.5f, 0.5f, 0.47f};
-  if (name == "gravel") return {0.36f, 0.32f, 0.25f};
-  if (name == "sand") return {0.7f, 0.58f, 0.32f};
-  if (name == "grass") return {0.1f, 0.26f, 0.05f};
-  if (name == "dirt") return {0.26f, 0.15f, 0.07f};
-  if (name == "ice") return {0.7f, 0.8f, 0.9f};
-  if (name == "wood") return {0.3f, 0.18f, 0.08f};
-  if (name == "rock") return {0.22f, 0.21f, 0.2f};
-  return {0.3f, 0.3f, 0.3f};
+// A surface's display colour (content/surfaces.toml, sRGB 0..255) in the linear RGB the
+// shaders light.
+glm::vec3 surface_colour(const Surface& surface) {
+  glm::vec3 linear;
+  for (int i = 0; i < 3; ++i) {
+    const double c = surface.colour_srgb[std::size_t(i)] / 255.0;
+    linear[i] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+  }
+  return linear;
 }
 
 // Chunk size in cells and LOD switch distances (m).
@@ -62,7 +59,7 @@ TrackScene::TrackScene(const Track& track, const std::filesystem::path& folder) 
     for (const Obstacle& o : track.obstacles) {
       const TriangleMesh t = obstacle_world_triangles(o);
       MeshData d;
-      const glm::vec3 c = surface_colour(SurfaceTable::standard().by_id(o.surface).name);
+      const glm::vec3 c = surface_colour(SurfaceTable::standard().by_id(o.surface));
       for (std::size_t i = 0; i < t.indices.size(); i += 3) {
         glm::vec3 p[3];
         for (int k = 0; k < 3; ++k) {
@@ -207,7 +204,7 @@ void TrackScene::build_chunks(const Track& track) {
             d.vertices.push_back({{x, y, hm.sample(c, r)},
                                   {n.x, n.y, n.z},
                                   {x / 4, y / 4},
-                                  surface_colour(surfaces.by_id(hm.surface(c, r)).name)});
+                                  surface_colour(surfaces.by_id(hm.surface(c, r)))});
           }
         const auto w = std::uint32_t(cols.size());
         for (std::uint32_t j = 0; j + 1 < rows.size(); ++j)

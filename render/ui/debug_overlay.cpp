@@ -7,11 +7,12 @@
 #include <cstdio>
 #include <vector>
 
+#include "singletrack/angles.hpp"
+
 namespace singletrack::render {
 
 namespace {
 constexpr float kNewtonsToMetres = 1.0f / 1000.0f;  // force arrows: 1 m per kN
-constexpr double kRadToDeg = 57.29577951308232;
 
 // World point to screen pixels; false behind the camera.
 bool project(const glm::mat4& vp, const View& v, glm::vec3 p, ImVec2& out) {
@@ -32,8 +33,8 @@ void DebugOverlay::record(double speed, double roll, const BodyPose& pose) {
     if (d.size() > kHistory) d.pop_front();
   };
   push(speed_, speed * 3.6);
-  push(roll_, roll * kRadToDeg);
-  push(steer_, pose.steer_rad * kRadToDeg);
+  push(roll_, roll * kDegPerRad);
+  push(steer_, pose.steer_rad * kDegPerRad);
 }
 
 void DebugOverlay::draw(const BodyPose& pose, const View& view) const {
@@ -70,7 +71,7 @@ void DebugOverlay::draw(const BodyPose& pose, const View& view) const {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
   const float roll = roll_.empty() ? 0 : roll_.back();
-  ImGui::Text("roll %6.1f deg   target %6.1f deg", roll, pose.lean_target_rad * kRadToDeg);
+  ImGui::Text("roll %6.1f deg   target %6.1f deg", roll, pose.lean_target_rad * kDegPerRad);
   const auto plot = [&](const char* label, const std::deque<float>& d) {
     const std::vector<float> v(d.begin(), d.end());
     char overlay[48];

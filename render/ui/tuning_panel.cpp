@@ -19,7 +19,11 @@ void TuningPanel::draw(Simulation& sim, int height) {
     double v = t.value;
     ImGui::PushID(t.key.c_str());
     ImGui::SetNextItemWidth(260 * scale);
-    if (ImGui::SliderScalar(t.key.c_str(), ImGuiDataType_Double, &v, &t.min, &t.max, "%.6g"))
+    // The table's ranges span decades for the springs and dampers: a logarithmic slider keeps
+    // the files' values reachable.
+    const ImGuiSliderFlags flags =
+        t.min >= 0 && t.max >= 1000 ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None;
+    if (ImGui::SliderScalar(t.key.c_str(), ImGuiDataType_Double, &v, &t.min, &t.max, "%.6g", flags))
       sim.set_tunable(t.key, v);  // kept: the run's replay re-applies it
     ImGui::SameLine();
     ImGui::TextUnformatted(t.unit.c_str());

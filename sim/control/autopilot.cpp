@@ -6,10 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "singletrack/angles.hpp"
+
 namespace singletrack {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 // How far along the line the nearest-point search looks each call (points; ~2 m apart at most).
 constexpr std::size_t kSearchWindow = 40;
 // Below this speed the velocity's direction is noise (standing, wobbling): the frame's heading
@@ -111,10 +112,10 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
   const double roll =
       here.jump_flight ? ground_roll : -std::atan(v * v * kappa / g_);  // + = lean right
   const double grip_roll = std::atan(p_.lean_grip_use * mu);
-  const double max_lean = p_.max_lean_deg * kDeg;
+  const double max_lean = p_.max_lean_deg * kRadPerDeg;
   const double lo = std::max(-max_lean, ground_roll - grip_roll);
   const double hi = std::min(max_lean, ground_roll + grip_roll);
-  c.lean_deg = std::clamp(roll, std::min(lo, hi), std::max(lo, hi)) / kDeg;
+  c.lean_deg = std::clamp(roll, std::min(lo, hi), std::max(lo, hi)) / kRadPerDeg;
 
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
   // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)).

@@ -1,9 +1,9 @@
 // The autopilot's tunables: content/autopilot.toml, a scenario's [autopilot] table over it.
 #include "io/overrides.hpp"
-#include "io/toml_reader.hpp"
 #include "singletrack/autopilot.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 

@@ -6,13 +6,13 @@
 #include <numbers>
 
 #include "probe/crash_rules.hpp"
+#include "singletrack/angles.hpp"
 #include "singletrack/autopilot.hpp"
 #include "singletrack/surfaces.hpp"
 
 namespace singletrack {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Curvature is measured over this much line either side of a point (m): centerline points lie
 // up to 2 m apart, and a heading change over one short segment is noise, not a corner.
 constexpr double kCurvatureSpanM = 3.0;
@@ -167,7 +167,7 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
   // (v^2 kappa <= g tan(max lean)) and the grip limit of the banked turn (seed 001 sec. 2.4.1's
   // v_max with grip_use of the friction); on a bank steeper than the friction holds, at least
   // the slowest safe speed with a margin.
-  const double tan_max_lean = std::tan(p.max_lean_deg * kDeg);
+  const double tan_max_lean = std::tan(p.max_lean_deg * kRadPerDeg);
   for (Point& pt : points_) {
     double v = p.speed_mps;
     const double k = std::fabs(pt.curvature);

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack::io {
 

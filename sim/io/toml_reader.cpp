@@ -1,4 +1,4 @@
-#include "io/toml_reader.hpp"
+#include "singletrack/toml_reader.hpp"
 
 #include <cmath>
 #include <fstream>

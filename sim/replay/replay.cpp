@@ -8,9 +8,9 @@
 #include <ostream>
 #include <sstream>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 

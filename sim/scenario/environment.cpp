@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "io/overrides.hpp"
-#include "io/toml_reader.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 

@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/number_format.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 

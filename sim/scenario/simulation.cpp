@@ -7,12 +7,12 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "singletrack/angles.hpp"
 #include "singletrack/error.hpp"
 
 namespace singletrack {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // A body counts as airborne once it has had no ground contact for this long, s: a rolling
 // contact can drop out for a step without anything having left the ground.
 constexpr double kAirborneAfterS = 0.05;
@@ -38,7 +38,7 @@ Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(
   StartState start;
   start.x = scenario_.start_x.value_or(track_->start.x);
   start.y = scenario_.start_y.value_or(track_->start.y);
-  start.heading_rad = scenario_.start_heading_deg ? *scenario_.start_heading_deg / kRadToDeg
+  start.heading_rad = scenario_.start_heading_deg ? *scenario_.start_heading_deg / kDegPerRad
                                                   : track_->start.heading_rad;
   start.speed_mps = scenario_.start_speed_mps;
   start.reset_to_checkpoint = scenario_.reset_to_checkpoint;
@@ -267,9 +267,9 @@ TelemetryRow Simulation::row() {
               s.velocity.y,
               s.velocity.z,
               speed_of(s.velocity),
-              s.heading_rad * kRadToDeg,
-              s.roll_rad * kRadToDeg,
-              s.pitch_rad * kRadToDeg};
+              s.heading_rad * kDegPerRad,
+              s.roll_rad * kDegPerRad,
+              s.pitch_rad * kDegPerRad};
   body_->telemetry_values(r.values, r.texts);
   // 0 stands for "none yet" (no lap time is 0): NaN would make rows compare unequal.
   const LapState& lap = laps_.state();

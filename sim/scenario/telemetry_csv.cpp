@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/surfaces.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "singletrack/angles.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
 #include "singletrack/surfaces.hpp"
@@ -16,8 +17,6 @@
 namespace singletrack {
 
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Side of the square a procedural track covers unless size_m is given, m (issue: 2 km x 2 km).
 constexpr double kDefaultSizeM = 2000.0;
@@ -145,12 +144,12 @@ Track make_procedural_track(const std::string& spec, const std::string& file,
     const double grade = r.number("grade_pct", -100.0, 100.0) / 100.0;
     ground = [grade](double x, double) { return grade * x; };
   } else if (kind == "bank") {
-    const double slope = std::tan(r.number("angle_deg", -60.0, 60.0) * kDegToRad);
+    const double slope = std::tan(r.number("angle_deg", -60.0, 60.0) * kRadPerDeg);
     ground = [slope](double, double y) { return slope * y; };
   } else if (kind == "wall") {
     const double d = r.number("distance_m", 0.0, size / 2);
     const double h = r.number("height_m", 0.01, 1000.0);
-    const double a = r.number("angle_deg", 0.0, 180.0, 90.0) * kDegToRad;
+    const double a = r.number("angle_deg", 0.0, 180.0, 90.0) * kRadPerDeg;
     const double length = r.number("length_m", 1.0, 20000.0, kDefaultWallLengthM);
     if (a <= 0.0 || a >= std::numbers::pi)
       r.fail("parameter 'angle_deg' must lie strictly between 0 and 180");
@@ -171,7 +170,7 @@ Track make_procedural_track(const std::string& spec, const std::string& file,
     ground = [d, drop](double x, double) { return x < d ? 0.0 : -drop; };
   } else if (kind == "ramp") {
     const double d = r.number("distance_m", 0.0, size / 2);
-    const double a = r.number("angle_deg", 0.1, 80.0) * kDegToRad;
+    const double a = r.number("angle_deg", 0.1, 80.0) * kRadPerDeg;
     const double h = r.number("height_m", 0.01, 1000.0);
     const double run = h / std::tan(a);
     ground = [d, a, run](double x, double) {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
 
@@ -28,6 +28,10 @@ SurfaceTable SurfaceTable::load(const std::filesystem::path& file) {
     s.name = entry.string("name");
     s.mu = entry.number("mu", {0.0, 2.0, true});
     s.crr = entry.number("crr", io::between(0.0, 1.0));
+    if (entry.has("colour")) {
+      const std::vector<double> c = entry.numbers("colour", 3, io::between(0.0, 255.0));
+      s.colour_srgb = {c[0], c[1], c[2]};
+    }
     entry.finish();
     if (table.index_[s.id] >= 0) entry.fail("id", "duplicate surface id " + std::to_string(s.id));
     if (table.find(s.name)) entry.fail("name", "duplicate surface name '" + s.name + "'");

@@ -6,15 +6,16 @@
 #include <numbers>
 #include <set>
 
-#include "singletrack/number_format.hpp"
 #include "io/paths.hpp"
-#include "io/toml_reader.hpp"
+#include "singletrack/angles.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
 #include "singletrack/mesh_export.hpp"
 #include "singletrack/mesh_import.hpp"
+#include "singletrack/number_format.hpp"
 #include "singletrack/png_image.hpp"
 #include "singletrack/surfaces.hpp"
+#include "singletrack/toml_reader.hpp"
 #include "singletrack/track.hpp"
 
 namespace singletrack {
@@ -23,7 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr std::uint16_t kHolePixel = 255;  // holes.png: 255 where there is no surface, else 0
 
 // A distance for a message, to the millimetre.
@@ -113,9 +113,9 @@ Obstacle read_obstacle(const io::TableReader& t, const SurfaceTable& surfaces,
   } else {
     t.fail("shape", "unknown obstacle shape '" + shape + "' (known: box, mesh)");
   }
-  o.yaw_rad = t.number_or("yaw_deg", 0.0, io::between(-360.0, 360.0)) * kDegToRad;
-  o.pitch_rad = t.number_or("pitch_deg", 0.0, io::between(-360.0, 360.0)) * kDegToRad;
-  o.roll_rad = t.number_or("roll_deg", 0.0, io::between(-360.0, 360.0)) * kDegToRad;
+  o.yaw_rad = t.number_or("yaw_deg", 0.0, io::between(-360.0, 360.0)) * kRadPerDeg;
+  o.pitch_rad = t.number_or("pitch_deg", 0.0, io::between(-360.0, 360.0)) * kRadPerDeg;
+  o.roll_rad = t.number_or("roll_deg", 0.0, io::between(-360.0, 360.0)) * kRadPerDeg;
   const std::string surface = t.string_or("surface", "concrete");
   const Surface* sp = surfaces.find(surface);
   if (!sp) t.fail("surface", "unknown surface '" + surface + "'");
@@ -191,7 +191,7 @@ void read_layout(const io::TableReader& root, const fs::path& folder, Track& tra
     StartPose p;
     p.x = t.number("x", io::between(-1e7, 1e7));
     p.y = t.number("y", io::between(-1e7, 1e7));
-    p.heading_rad = t.number("heading_deg", io::between(-360.0, 360.0)) * kDegToRad;
+    p.heading_rad = t.number("heading_deg", io::between(-360.0, 360.0)) * kRadPerDeg;
     t.finish();
     return p;
   };
@@ -430,10 +430,10 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
   t << "[start]\n"
     << "x = " << io::toml_float(track.start.x) << "\n"
     << "y = " << io::toml_float(track.start.y) << "\n"
-    << "heading_deg = " << io::toml_float(track.start.heading_rad / kDegToRad) << "\n";
+    << "heading_deg = " << io::toml_float(track.start.heading_rad / kRadPerDeg) << "\n";
   for (const auto& c : track.checkpoints)
     t << "\n[[checkpoint]]\nx = " << io::toml_float(c.x) << "\ny = " << io::toml_float(c.y)
-      << "\nheading_deg = " << io::toml_float(c.heading_rad / kDegToRad) << "\n";
+      << "\nheading_deg = " << io::toml_float(c.heading_rad / kRadPerDeg) << "\n";
   std::set<std::string> written_meshes;
   for (const auto& o : track.obstacles) {
     t << "\n[[obstacle]]\nname = \"" << o.name << "\"\n";
@@ -456,9 +456,9 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
         << "position = " << vec3(o.position) << "  # m\n"
         << "scale = " << vec3(o.scale) << "\n";
     }
-    t << "yaw_deg = " << io::toml_float(o.yaw_rad / kDegToRad) << "\n";
-    if (o.pitch_rad != 0.0) t << "pitch_deg = " << io::toml_float(o.pitch_rad / kDegToRad) << "\n";
-    if (o.roll_rad != 0.0) t << "roll_deg = " << io::toml_float(o.roll_rad / kDegToRad) << "\n";
+    t << "yaw_deg = " << io::toml_float(o.yaw_rad / kRadPerDeg) << "\n";
+    if (o.pitch_rad != 0.0) t << "pitch_deg = " << io::toml_float(o.pitch_rad / kRadPerDeg) << "\n";
+    if (o.roll_rad != 0.0) t << "roll_deg = " << io::toml_float(o.roll_rad / kRadPerDeg) << "\n";
     t << "surface = \"" << SurfaceTable::standard().by_id(o.surface).name << "\"\n";
   }
   if (!t) throw std::runtime_error((folder / "track.toml").string() + ": cannot write");

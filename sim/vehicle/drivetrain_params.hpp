@@ -1,11 +1,10 @@
 // The two sources of propulsion a single-track vehicle can have: a pedalling rider (seed 001
-// sec. 2.7) or a motocross engine with its gearbox. Constant descriptions, read from the
-// vehicle file's [pedalling] or [engine] table.
+// sec. 2.7) or a motocross engine with its gearbox. Constant descriptions (plain data), read
+// from the vehicle file's [pedalling] or [engine] table through the parameter table.
 #pragma once
 
 #include <vector>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/body.hpp"
 
 namespace singletrack {
@@ -24,10 +23,8 @@ struct PedallingParams {
   double auto_shift_band_rpm = 0;  // automatic shifting: a gear must beat the current one by this
   double min_shift_interval_s = 0;
 
-  static PedallingParams read(const io::TableReader& t);
   // Wheel turns per crank turn in a gear (1-based).
   double overall_ratio(int gear) const;
-  void list(ParamList& out) const;
 };
 
 struct EngineParams {
@@ -44,13 +41,11 @@ struct EngineParams {
   double shift_down_rpm = 0;
   double min_shift_interval_s = 0;
 
-  static EngineParams read(const io::TableReader& t);
   // Crank turns per rear-wheel turn in a gear (1-based).
   double overall_ratio(int gear) const;
   // Full-throttle torque at rpm (linear between the curve's points, flat beyond its ends).
   double full_torque_nm(double rpm) const;
   double peak_power_w() const;  // at the crank
-  void list(ParamList& out) const;
 };
 
 }  // namespace singletrack

@@ -4,16 +4,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "singletrack/angles.hpp"
+
 namespace singletrack {
 
-namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-}
+namespace {}
 
 LeanFilter::LeanFilter(const LeanFilterParams& p)
-    : max_accel_(p.max_accel_dps2 * kDeg),
-      max_rate_(p.max_rate_dps * kDeg),
-      window_(p.stop_window_deg * kDeg) {}
+    : max_accel_(p.max_accel_dps2 * kRadPerDeg),
+      max_rate_(p.max_rate_dps * kRadPerDeg),
+      window_(p.stop_window_deg * kRadPerDeg) {}
 
 double LeanFilter::update(LeanFilterState& state, double input, double dt) const {
   const double gap = input - state.value_rad;

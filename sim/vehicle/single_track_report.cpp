@@ -7,6 +7,7 @@
 #include "singletrack/angles.hpp"
 #include "singletrack/surfaces.hpp"
 #include "vehicle/single_track.hpp"
+#include "vehicle/vehicle_read.hpp"
 
 namespace singletrack {
 
@@ -76,7 +77,7 @@ BodyPose SingleTrackBody::pose() const {
 }
 
 void SingleTrackBody::effective_params(ParamList& out) const {
-  params_.list(out);
+  list_vehicle_params(params_, out);
   out["max_fatigue"] = drivetrain_.max_fatigue(state_.drivetrain);
   const Surface& s = SurfaceTable::standard().by_id(state_.rear.surface);
   out["mu"] = s.mu;

@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/body.hpp"
+#include "singletrack/toml_reader.hpp"
 #include "singletrack/world.hpp"
 
 namespace singletrack {

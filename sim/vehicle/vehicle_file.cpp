@@ -1,10 +1,12 @@
 #include "io/overrides.hpp"
-#include "io/toml_reader.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/toml_reader.hpp"
 #include "singletrack/vehicle.hpp"
 #include "vehicle/single_track.hpp"
 #include "vehicle/sphere.hpp"
+#include "vehicle/vehicle_param_table.hpp"
+#include "vehicle/vehicle_read.hpp"
 
 namespace singletrack {
 
@@ -46,6 +48,10 @@ VehicleDescription load_vehicle(const std::string& value, const fs::path& base_d
   return v;
 }
 
+std::string vehicle_parameter_table_markdown() {
+  return vehicle_param_table_markdown();
+}
+
 std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world,
                                 const Environment& environment, const StartState& start) {
   io::TableReader root(vehicle.table, vehicle.file);
@@ -56,8 +62,9 @@ std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world,
     return std::make_unique<SphereBody>(params, world, start);
   }
   if (vehicle.kind == "single_track") {
-    const VehicleParams params = VehicleParams::read(root);
+    const VehicleParams params = read_vehicle_params(root);
     root.finish();
+    validate_vehicle_params(params, environment.gravity_mps2, vehicle.file);
     return std::make_unique<SingleTrackBody>(params, world, environment, start);
   }
   root.fail("kind", "unknown vehicle kind '" + vehicle.kind + "'");

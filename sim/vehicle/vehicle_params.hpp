@@ -1,12 +1,13 @@
 // The constant description of a single-track vehicle (bicycle or motocross bike with its
-// rider), read and validated from content/vehicles/<name>.toml. Body coordinates: x forward,
+// rider): plain data, read and validated from content/vehicles/<name>.toml by
+// vehicle/vehicle_read through the parameter table (vehicle/vehicle_param_table), where each
+// field's key, unit, range and meaning are declared. Body coordinates: x forward,
 // y left, z up, origin at the rear tyre's ground contact with the bike upright at rest.
 #pragma once
 
 #include <optional>
 #include <string>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/body.hpp"
 #include "vehicle/drivetrain_params.hpp"
 
@@ -130,15 +131,11 @@ struct VehicleParams {
   std::optional<PedallingParams> pedalling;
   std::optional<EngineParams> engine;
 
-  static VehicleParams read(const io::TableReader& root);
-
   double total_mass_kg() const { return frame.mass_kg + rider.body.mass_kg; }
   // Combined centre of mass at rest (body frame).
   Vec2 com() const;
   // Caster angle lambda (steering axis from the vertical): the complement of the head angle.
   double caster_rad() const;
-  // Adds every effective parameter to the summary list.
-  void list(ParamList& out) const;
 };
 
 }  // namespace singletrack

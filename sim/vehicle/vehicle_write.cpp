@@ -3,10 +3,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/number_format.hpp"
+#include "singletrack/toml_reader.hpp"
 #include "singletrack/vehicle.hpp"
+#include "vehicle/vehicle_param_table.hpp"
 
 namespace singletrack {
 
@@ -36,6 +37,12 @@ void write_vehicle_values(const std::filesystem::path& file,
     for (std::string l; std::getline(in, l);) lines.push_back(l);
   }
   for (const auto& [key, value] : values) {
+    // Only a parameter the table declares, within its range: the file must still read.
+    const std::optional<ParamKey> param = find_param(key);
+    if (!param || param->spec->kind == ParamKind::flag || param->spec->kind == ParamKind::list)
+      throw InputError(name, key, "not a number parameter of a vehicle file");
+    if (!param_in_range(*param->spec, value))
+      throw InputError(name, key, io::toml_float(value) + " is outside its range");
     // "a.b.c[i]" -> table "a.b", leaf "c", index i.
     std::string path = key;
     int index = -1;

@@ -9,14 +9,13 @@
 #include <set>
 
 #include "bake.hpp"
+#include "singletrack/angles.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/mesh_import.hpp"
 #include "singletrack/track.hpp"
 
 namespace singletrack {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Track load(const std::string& name) {
   return resolve_track(name, ".", "test", "track");
@@ -137,7 +136,7 @@ TEST(Velodrome, LapLengthBankingTransitionsAndLines) {
     const double ox = tg[1], oy = -tg[0];  // outwards: right of travel (counter-clockwise lap)
     const double z1 = t.heightmap.height(p.x + ox * 1.0, p.y + oy * 1.0);
     const double z6 = t.heightmap.height(p.x + ox * 6.0, p.y + oy * 6.0);
-    return std::atan((z6 - z1) / 5.0) / kDeg;
+    return std::atan((z6 - z1) / 5.0) / kRadPerDeg;
   };
   // The middle of the home straight is the start; the turn apex is the line's extreme in x.
   std::size_t straight = 0, apex = 0;
@@ -286,7 +285,7 @@ TEST(MountainRoad, ElevenBendsFourMetresWideAndNothingFloats) {
   std::size_t road_cells = 0, beside_cells = 0;
   // Beside the road the ground carries the edge's height: it may differ from the nearest road
   // cell's only by the road's cross slope and grade over one cell.
-  const double beside_tolerance = 0.05 + hm.cell_m() * (std::tan(6 * kDeg) + 0.10);
+  const double beside_tolerance = 0.05 + hm.cell_m() * (std::tan(6 * kRadPerDeg) + 0.10);
   for (int r = 1; r + 1 < hm.height(); ++r)
     for (int c = 1; c + 1 < hm.width(); ++c) {
       if (is_road(c, r)) {

@@ -5,11 +5,12 @@
 #include <memory>
 #include <string>
 
-#include "io/toml_reader.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/procedural.hpp"
+#include "singletrack/toml_reader.hpp"
 #include "singletrack/world.hpp"
 #include "vehicle/vehicle_params.hpp"
+#include "vehicle/vehicle_read.hpp"
 
 namespace singletrack::test {
 
@@ -17,7 +18,9 @@ inline VehicleParams vehicle_params(const std::string& name) {
   const toml::table doc = io::parse_toml_file(*find_content("vehicles/" + name + ".toml"));
   io::TableReader root(doc, name + ".toml");
   root.accept("kind");
-  return VehicleParams::read(root);
+  VehicleParams p = read_vehicle_params(root);
+  root.finish();
+  return p;
 }
 
 inline std::unique_ptr<World> world_on(const std::string& track_spec) {

@@ -7,21 +7,21 @@
 #include <numbers>
 
 #include "probe/crash_rules.hpp"
+#include "singletrack/angles.hpp"
 #include "singletrack/track.hpp"
 #include "test_support.hpp"
 
 namespace singletrack {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double g = 9.80665;
 
 // --- The formulas ------------------------------------------------------------------------------
 
 TEST(SafeSpeeds, FollowTheBankedTurnFormulas) {
   // Seed 001 sec. 2.4.1 with beta = 40 deg, r = 15 m, mu = 0.75.
-  const double t = std::tan(40 * kDeg);
-  const SafeSpeeds s = safe_speeds(40 * kDeg, 15.0, 0.75, g);
+  const double t = std::tan(40 * kRadPerDeg);
+  const SafeSpeeds s = safe_speeds(40 * kRadPerDeg, 15.0, 0.75, g);
   EXPECT_NEAR(s.v_min_mps, std::sqrt(15 * g * (t - 0.75) / (1 + 0.75 * t)), 1e-12);
   EXPECT_NEAR(s.v_max_mps, std::sqrt(15 * g * (t + 0.75) / (1 - 0.75 * t)), 1e-12);
   EXPECT_NEAR(s.v_min_mps, 2.84, 0.01);
@@ -31,18 +31,18 @@ TEST(SafeSpeeds, FollowTheBankedTurnFormulas) {
   EXPECT_NEAR(flat.v_max_mps, std::sqrt(0.8 * 20.0 * g), 1e-12);
   EXPECT_EQ(flat.v_min_mps, 0.0);
   // tan(beta) <= mu: no minimum; mu tan(beta) >= 1: no maximum.
-  EXPECT_EQ(safe_speeds(30 * kDeg, 15.0, 0.8, g).v_min_mps, 0.0);
-  EXPECT_TRUE(std::isinf(safe_speeds(60 * kDeg, 15.0, 0.8, g).v_max_mps));
+  EXPECT_EQ(safe_speeds(30 * kRadPerDeg, 15.0, 0.8, g).v_min_mps, 0.0);
+  EXPECT_TRUE(std::isinf(safe_speeds(60 * kRadPerDeg, 15.0, 0.8, g).v_max_mps));
   // Cambered away from the turn more steeply than the friction angle: no speed holds it.
-  EXPECT_EQ(safe_speeds(-45 * kDeg, 15.0, 0.8, g).v_max_mps, 0.0);
-  EXPECT_GT(safe_speeds(-30 * kDeg, 15.0, 0.8, g).v_max_mps, 0.0);
+  EXPECT_EQ(safe_speeds(-45 * kRadPerDeg, 15.0, 0.8, g).v_max_mps, 0.0);
+  EXPECT_GT(safe_speeds(-30 * kRadPerDeg, 15.0, 0.8, g).v_max_mps, 0.0);
   // Riding straight: infinite radius.
   EXPECT_TRUE(
       std::isinf(safe_speeds(0.0, std::numeric_limits<double>::infinity(), 0.8, g).v_max_mps));
 }
 
 TEST(SafeSpeeds, LeanDangerIsOneExactlyAtTheLimits) {
-  const double beta = 40 * kDeg, r = 15.0, mu = 0.75;
+  const double beta = 40 * kRadPerDeg, r = 15.0, mu = 0.75;
   const SafeSpeeds s = safe_speeds(beta, r, mu, g);
   EXPECT_NEAR(lean_danger_from_bank(s.v_max_mps, r, beta, mu, g), 1.0, 1e-9);
   EXPECT_NEAR(lean_danger_from_bank(s.v_min_mps, r, beta, mu, g), 1.0, 1e-9);

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "io/toml_reader.hpp"
 #include "probe/crash_rules.hpp"
 #include "singletrack/content_paths.hpp"
+#include "singletrack/toml_reader.hpp"
 #include "test_support.hpp"
 #include "vehicle/engine.hpp"
 #include "vehicle/indicators.hpp"
@@ -22,8 +22,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 PedallingParams bicycle_pedalling() {
-  const toml::table doc = io::parse_toml_file(*find_content("vehicles/bicycle.toml"));
-  return PedallingParams::read(io::TableReader(doc, "bicycle.toml").required_table("pedalling"));
+  return *test::vehicle_params("bicycle").pedalling;
 }
 
 // --- The formulas
@@ -212,9 +211,7 @@ TEST(Engine, ClosedThrottleBrakesWithTheEngine) {
 // throttle holds the bike back as it does rolling forwards (it once pushed a bike rolling back
 // down a hill faster, and a chaos episode gained 1 kJ coasting).
 TEST(Engine, EngineBrakingOpposesTheWheelsTurningEitherWay) {
-  const toml::table doc = io::parse_toml_file(*find_content("vehicles/motocross.toml"));
-  const EngineParams p =
-      EngineParams::read(io::TableReader(doc, "motocross.toml").required_table("engine"));
+  const EngineParams p = *test::vehicle_params("motocross").engine;
   for (const double spin : {30.0, 60.0}) {
     const Engine engine(p);
     EngineState forwards = engine.initial_state(), backwards = engine.initial_state();

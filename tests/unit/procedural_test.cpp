@@ -6,13 +6,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "singletrack/angles.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/surfaces.hpp"
 
 namespace singletrack {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(Procedural, FlatIsTwoKilometresSquareAroundTheOrigin) {
   const Track t = make_procedural_track("flat");
@@ -34,9 +33,9 @@ TEST(Procedural, InclineRisesAlongPlusX) {
 TEST(Procedural, BankRisesTowardsPlusY) {
   const Track t = make_procedural_track("bank:angle_deg=33");
   EXPECT_NEAR(t.heightmap.height(5.0, 10.0) - t.heightmap.height(5.0, 0.0),
-              10 * std::tan(33 * kDeg), 1e-4);
+              10 * std::tan(33 * kRadPerDeg), 1e-4);
   const Vec3d n = t.heightmap.normal(3.0, 4.0);
-  EXPECT_NEAR(std::acos(n.z), 33 * kDeg, 1e-5);
+  EXPECT_NEAR(std::acos(n.z), 33 * kRadPerDeg, 1e-5);
   EXPECT_LT(n.y, 0.0);  // the surface faces down-slope, towards -y
 }
 
@@ -50,10 +49,11 @@ TEST(Procedural, LedgeStepsDownAtTheDistance) {
 TEST(Procedural, RampRisesToItsLipThenDrops) {
   const Track t =
       make_procedural_track("ramp:distance_m=10,angle_deg=20,height_m=1.5,cell_m=0.1,size_m=100");
-  const double run = 1.5 / std::tan(20 * kDeg);
+  const double run = 1.5 / std::tan(20 * kRadPerDeg);
   EXPECT_DOUBLE_EQ(t.heightmap.height(9.0, 0.0), 0.0);
   EXPECT_NEAR(t.heightmap.height(10.0 + run / 2, 0.0), 0.75, 0.01);
-  EXPECT_NEAR(t.heightmap.height(10.0 + run - 0.1, 0.0), 1.5 - 0.1 * std::tan(20 * kDeg), 0.02);
+  EXPECT_NEAR(t.heightmap.height(10.0 + run - 0.1, 0.0), 1.5 - 0.1 * std::tan(20 * kRadPerDeg),
+              0.02);
   EXPECT_DOUBLE_EQ(t.heightmap.height(10.0 + run + 0.2, 0.0), 0.0);
 }
 
@@ -63,7 +63,7 @@ TEST(Procedural, WallIsABoxWhoseFacePassesThroughTheDistanceAtTheAngle) {
         make_procedural_track("wall:distance_m=15,height_m=2,angle_deg=" + std::to_string(angle));
     ASSERT_EQ(t.obstacles.size(), 1u);
     const Obstacle& w = t.obstacles[0];
-    EXPECT_NEAR(w.yaw_rad, angle * kDeg, 1e-12);
+    EXPECT_NEAR(w.yaw_rad, angle * kRadPerDeg, 1e-12);
     // The box's local y axis, (-sin a, cos a) in the world, is the face normal: it points back
     // towards a bike coming along +x, and the face (local y = +half) passes through (15, 0).
     const double ly_x = -std::sin(w.yaw_rad), ly_y = std::cos(w.yaw_rad);

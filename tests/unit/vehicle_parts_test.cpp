@@ -7,6 +7,7 @@
 #include <numbers>
 #include <utility>
 
+#include "singletrack/angles.hpp"
 #include "vehicle/lean_filter.hpp"
 #include "vehicle/steering_law.hpp"
 #include "vehicle/suspension.hpp"
@@ -15,8 +16,6 @@
 
 namespace singletrack {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 LeanFilterParams seed_filter() {
   return {150.0, 50.0, 5.0};
@@ -28,19 +27,19 @@ TEST(LeanFilter, RateAndAccelerationStayWithinTheSeedLimitsAndItNeverOvershoots)
   const double dt = 1.0 / 240;
   double last = 0, last_rate = 0, peak_rate = 0;
   for (int i = 0; i < 240 * 3; ++i) {
-    const double v = f.update(s, 30 * kDeg, dt);
+    const double v = f.update(s, 30 * kRadPerDeg, dt);
     const double rate = (v - last) / dt;
-    EXPECT_LE(rate, 50 * kDeg + 1e-9);  // 50 deg/s
+    EXPECT_LE(rate, 50 * kRadPerDeg + 1e-9);  // 50 deg/s
     if (rate > last_rate) {
-      EXPECT_LE((rate - last_rate) / dt, 150 * kDeg + 1e-6);  // 150 deg/s^2
+      EXPECT_LE((rate - last_rate) / dt, 150 * kRadPerDeg + 1e-6);  // 150 deg/s^2
     }
-    EXPECT_LE(v, 30 * kDeg + 1e-12);  // no overshoot
+    EXPECT_LE(v, 30 * kRadPerDeg + 1e-12);  // no overshoot
     peak_rate = std::max(peak_rate, rate);
     last = v;
     last_rate = rate;
   }
-  EXPECT_NEAR(s.value_rad, 30 * kDeg, 1e-9);
-  EXPECT_NEAR(peak_rate, 50 * kDeg, 1e-6);  // reaches the rate limit on a 30 deg change
+  EXPECT_NEAR(s.value_rad, 30 * kRadPerDeg, 1e-9);
+  EXPECT_NEAR(peak_rate, 50 * kRadPerDeg, 1e-6);  // reaches the rate limit on a 30 deg change
 }
 
 TEST(LeanFilter, ReachingTheRateLimitTakesAThirdOfASecond) {
@@ -48,9 +47,9 @@ TEST(LeanFilter, ReachingTheRateLimitTakesAThirdOfASecond) {
   const LeanFilter f(seed_filter());
   LeanFilterState s;
   const double dt = 1.0 / 1000;
-  for (int i = 0; i < 333; ++i) f.update(s, 40 * kDeg, dt);
-  EXPECT_NEAR(s.value_rad, 8.33 * kDeg, 0.1 * kDeg);
-  EXPECT_NEAR(s.rate_rad_s, 50 * kDeg, 0.5 * kDeg);
+  for (int i = 0; i < 333; ++i) f.update(s, 40 * kRadPerDeg, dt);
+  EXPECT_NEAR(s.value_rad, 8.33 * kRadPerDeg, 0.1 * kRadPerDeg);
+  EXPECT_NEAR(s.rate_rad_s, 50 * kRadPerDeg, 0.5 * kRadPerDeg);
 }
 
 TEST(LeanFilter, StopsOnTheWindowWithOmegaSquaredOverTwoDeltaPhi) {
@@ -59,9 +58,9 @@ TEST(LeanFilter, StopsOnTheWindowWithOmegaSquaredOverTwoDeltaPhi) {
   LeanFilterState s;
   const double dt = 1.0 / 1000;
   int i = 0;
-  while (s.value_rad < 25 * kDeg) f.update(s, 30 * kDeg, dt), ++i;
+  while (s.value_rad < 25 * kRadPerDeg) f.update(s, 30 * kRadPerDeg, dt), ++i;
   const int entered = i;
-  while (s.value_rad < 30 * kDeg - 1e-9) f.update(s, 30 * kDeg, dt), ++i;
+  while (s.value_rad < 30 * kRadPerDeg - 1e-9) f.update(s, 30 * kRadPerDeg, dt), ++i;
   EXPECT_NEAR((i - entered) * dt, 0.2, 0.03);
 }
 
@@ -87,10 +86,10 @@ TEST(SteeringLaw, IsEquationThreeOverSpeed) {
 TEST(SteeringLaw, FloorsTheSpeedAndClampsToTheLock) {
   EXPECT_DOUBLE_EQ(handlebar_angle(steering(), 0.01, 0.0, 0.0, 0.0),
                    handlebar_angle(steering(), 0.01, 0.0, 0.0, 2.0));
-  EXPECT_DOUBLE_EQ(handlebar_angle(steering(), 1.0, 0.0, 0.0, 3.0), 45 * kDeg);
-  EXPECT_DOUBLE_EQ(handlebar_angle(steering(), -1.0, 0.0, 0.0, 3.0), -45 * kDeg);
+  EXPECT_DOUBLE_EQ(handlebar_angle(steering(), 1.0, 0.0, 0.0, 3.0), 45 * kRadPerDeg);
+  EXPECT_DOUBLE_EQ(handlebar_angle(steering(), -1.0, 0.0, 0.0, 3.0), -45 * kRadPerDeg);
   // zeta = delta cos(lambda), seed 001 sec. 2.3.
-  EXPECT_NEAR(ground_steer_angle(0.1, 16 * kDeg), 0.1 * std::cos(16 * kDeg), 1e-15);
+  EXPECT_NEAR(ground_steer_angle(0.1, 16 * kRadPerDeg), 0.1 * std::cos(16 * kRadPerDeg), 1e-15);
 }
 
 // The most bar a rider uses: the tightest turn the grip allows, L mu g / v^2, plus the slip
@@ -100,16 +99,17 @@ TEST(SteeringLaw, ClampsToWhatTheFrontTyreCanUse) {
   p.wheelbase_m = 1.48;
   TyreParams t;
   t.cornering_stiffness_per_rad = 10;
-  const double caster = 27 * kDeg, g = 9.81;
+  const double caster = 27 * kRadPerDeg, g = 9.81;
   const double at_12 = grip_steer_limit(p, t, 0.8, g, caster, 12.0);
   EXPECT_NEAR(at_12, (1.48 * 0.8 * g / 144.0 + 0.08) / std::cos(caster), 1e-12);
-  EXPECT_NEAR(at_12 / kDeg, 10.3, 0.1);
+  EXPECT_NEAR(at_12 / kRadPerDeg, 10.3, 0.1);
   // Faster, less; on ice, less; at walking pace (the speed floored) far past the lock.
   EXPECT_LT(grip_steer_limit(p, t, 0.8, g, caster, 20.0), at_12);
   EXPECT_LT(grip_steer_limit(p, t, 0.1, g, caster, 12.0), at_12);
-  EXPECT_GT(grip_steer_limit(p, t, 0.8, g, caster, 0.5), 45 * kDeg);
+  EXPECT_GT(grip_steer_limit(p, t, 0.8, g, caster, 0.5), 45 * kRadPerDeg);
   EXPECT_DOUBLE_EQ(handlebar_angle(p, -1.0, 0.0, 0.0, 12.0, at_12), -at_12);
-  EXPECT_DOUBLE_EQ(handlebar_angle(p, -1.0, 0.0, 0.0, 3.0, 2.0), -45 * kDeg);  // the lock first
+  EXPECT_DOUBLE_EQ(handlebar_angle(p, -1.0, 0.0, 0.0, 3.0, 2.0),
+                   -45 * kRadPerDeg);  // the lock first
 }
 
 TyreParams tyre() {

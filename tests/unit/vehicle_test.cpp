@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "singletrack/angles.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
@@ -14,8 +15,6 @@
 
 namespace singletrack {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string scenario(const std::string& vehicle, const std::string& track, double duration,
                      double speed, const std::string& inputs = "", double heading = 0.0,
@@ -96,7 +95,7 @@ TEST_P(SteadyTurn, RadiusFollowsTheLeanLaw) {
   int checked = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < 8.0) continue;
-    const double phi = std::fabs(roll[i]) * kDeg;
+    const double phi = std::fabs(roll[i]) * kRadPerDeg;
     const double law = v[i] * v[i] / (g * std::tan(phi));
     EXPECT_NEAR(radius[i], law, 0.05 * law)
         << vehicle << " v=" << speed << " lean=" << lean << " t=" << t[i];
@@ -114,7 +113,7 @@ TEST_P(SteadyTurn, RadiusFollowsTheLeanLaw) {
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] >= 10.0) sum += std::fabs(torque[i]), ++n;
   const double gravity_moment =
-      p.at("mass_total_kg") * g * p.at("com_height_m") * std::sin(std::fabs(lean) * kDeg);
+      p.at("mass_total_kg") * g * p.at("com_height_m") * std::sin(std::fabs(lean) * kRadPerDeg);
   EXPECT_LT(sum / n, 0.03 * gravity_moment);
 }
 

@@ -18,10 +18,10 @@
 #include <thread>
 
 #include "bake.hpp"
-#include "io/toml_reader.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/program.hpp"
 #include "singletrack/surfaces.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace {
 

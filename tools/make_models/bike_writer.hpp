@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "io/toml_reader.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack::tools {
 

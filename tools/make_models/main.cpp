@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "bike_writer.hpp"
-#include "io/toml_reader.hpp"
 #include "rider_writer.hpp"
 #include "singletrack/program.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace {
 

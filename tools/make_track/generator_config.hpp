@@ -2,8 +2,8 @@
 // of the offroad track) and [layout] + [bake].
 #pragma once
 
-#include "io/toml_reader.hpp"
 #include "mesh_builders.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack::tools {
 

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "io/toml_reader.hpp"
+#include "singletrack/toml_reader.hpp"
 
 namespace singletrack::tools {
 

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "singletrack/angles.hpp"
 #include "singletrack/number_format.hpp"
 
 namespace singletrack::tools {
@@ -54,7 +55,6 @@ void write_layout(const std::filesystem::path& dir, const Layout& layout) {
     }
     if (!csv) throw std::runtime_error((dir / "centerline.csv").string() + ": cannot write");
   }
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   std::ofstream t(dir / "layout.toml", std::ios::trunc);
   t << "# Written by make_track: the layout heightmap_bake puts into track.toml.\n"
     << "name = \"" << layout.name << "\"\n"
@@ -63,7 +63,7 @@ void write_layout(const std::filesystem::path& dir, const Layout& layout) {
   const auto pose = [&](const char* table, double s) {
     const PathPoint p = point_at(path, s);
     t << "[" << table << "]\nx = " << toml_float(p.x) << "\ny = " << toml_float(p.y)
-      << "\nheading_deg = " << toml_float(std::remainder(p.heading * kDeg, 360.0)) << "\n\n";
+      << "\nheading_deg = " << toml_float(std::remainder(p.heading * kDegPerRad, 360.0)) << "\n\n";
   };
   pose("start", layout.start_s);
   for (double s : layout.checkpoint_s) pose("[checkpoint]", s);

@@ -11,12 +11,11 @@
 #include "generators.hpp"
 #include "layout.hpp"
 #include "mesh_builders.hpp"
+#include "singletrack/angles.hpp"
 
 namespace singletrack::tools {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Least-squares plane z = a + b x + c y through points.
 std::array<double, 3> fit_plane(const Path& path) {
@@ -62,9 +61,9 @@ void generate_mountain_road(const io::TableReader& config, const std::filesystem
       p.length = seg.number("length_m", io::between(0.1, 20000));
     } else if (kind == "arc") {
       const double r = seg.number("radius_m", io::between(width, 10000));
-      const double angle = seg.number("angle_deg", io::between(-360, 360)) * kDeg;
+      const double angle = seg.number("angle_deg", io::between(-360, 360)) * kRadPerDeg;
       if (angle == 0) seg.fail("angle_deg", "an arc must turn");
-      const double bank = seg.number_or("bank_deg", 0.0, io::between(0, 45)) * kDeg;
+      const double bank = seg.number_or("bank_deg", 0.0, io::between(0, 45)) * kRadPerDeg;
       p.length = r * std::fabs(angle);
       p.k0 = p.k1 = (angle > 0 ? 1 : -1) / r;
       p.bank0 = p.bank1 = angle > 0 ? bank : -bank;  // into the turn: its inside lower
@@ -83,7 +82,8 @@ void generate_mountain_road(const io::TableReader& config, const std::filesystem
   const double noise_amp = terrain.number("noise_amplitude_m", io::between(0, 100));
   const double noise_len = terrain.number("noise_wavelength_m", io::between(1, 10000));
   const int octaves = int(terrain.integer("noise_octaves", 1, 8));
-  const double rock_nz = std::cos(terrain.number("rock_slope_deg", io::between(1, 89)) * kDeg);
+  const double rock_nz =
+      std::cos(terrain.number("rock_slope_deg", io::between(1, 89)) * kRadPerDeg);
   terrain.finish();
   const LayoutSettings layout_settings = read_layout_settings(config);
   const int checkpoints = layout_settings.checkpoints;

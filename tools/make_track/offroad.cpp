@@ -10,13 +10,13 @@
 #include "generators.hpp"
 #include "layout.hpp"
 #include "mesh_builders.hpp"
+#include "singletrack/angles.hpp"
 
 namespace singletrack::tools {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 
 double ease(double u) {  // smoothstep on [0, 1]
   u = std::clamp(u, 0.0, 1.0);
@@ -183,7 +183,7 @@ void generate_offroad(const io::TableReader& config, const std::filesystem::path
       const double from = f.number("search_from_m", io::between(0, span));
       const double to = f.number("search_to_m", io::between(from, span));
       const double len = f.number("length_m", io::between(1, 500));
-      const double b = f.number("bank_deg", io::between(0, 60)) * kDeg;
+      const double b = f.number("bank_deg", io::between(0, 60)) * kRadPerDeg;
       std::size_t apex = 0;
       for (std::size_t i = 0; i < line.points.size(); ++i)
         if (line.points[i].s >= from && line.points[i].s <= to &&

@@ -10,12 +10,11 @@
 #include "generators.hpp"
 #include "layout.hpp"
 #include "mesh_builders.hpp"
+#include "singletrack/angles.hpp"
 
 namespace singletrack::tools {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct VelodromeSpec {
   double lap, radius, transition, bank_straight, bank_turn, width_straight, width_turn;
@@ -34,8 +33,8 @@ VelodromeSpec read_spec(const io::TableReader& c) {
   s.lap = plan.number("lap_length_m", io::between(100, 2000));
   s.radius = plan.number("turn_radius_m", io::between(5, 200));
   s.transition = plan.number("transition_length_m", io::between(0.1, 500));
-  s.bank_straight = plan.number("bank_straight_deg", io::between(0, 60)) * kDeg;
-  s.bank_turn = plan.number("bank_turn_deg", io::between(0, 60)) * kDeg;
+  s.bank_straight = plan.number("bank_straight_deg", io::between(0, 60)) * kRadPerDeg;
+  s.bank_turn = plan.number("bank_turn_deg", io::between(0, 60)) * kRadPerDeg;
   s.width_straight = plan.number("width_straight_m", io::between(2, 30));
   s.width_turn = plan.number("width_turn_m", io::between(2, 30));
   plan.finish();

@@ -25,6 +25,7 @@
 #include "singletrack/replay.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
+#include "singletrack/vehicle.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ struct Options {
   std::vector<std::string> sets, sweeps, diff, tolerances;
   double default_tolerance = 0;
   int jobs = 1;
-  bool quiet = false, force = false, check = false, update_golden = false;
+  bool quiet = false, force = false, check = false, update_golden = false, list_params = false;
 };
 
 // The plot tool beside this program (the build puts them in one folder), else on PATH.
@@ -293,6 +294,9 @@ int run(int argc, char** argv) {
   app.add_option("--default-tolerance", o.default_tolerance, "with --diff: for other columns")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("-q,--quiet", o.quiet, "do not print the summary");
+  app.add_flag("--list-params", o.list_params,
+               "print every vehicle-file parameter (key, unit, range, live, summary name) as "
+               "Markdown");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -300,6 +304,10 @@ int run(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   const bool single_out = !o.out_path.empty() || !o.summary_path.empty();
+  if (o.list_params) {
+    std::cout << vehicle_parameter_table_markdown();
+    return 0;
+  }
   if (!o.diff.empty()) return run_diff(o);
   if (o.check) return run_check(o);
   if (o.update_golden) throw InputError("--update-golden", "--update-golden", "goes with --check");

@@ -19,20 +19,6 @@ namespace {
 
 using namespace singletrack;
 
-// Display colours per surface name (sRGB); unknown names grey.
-std::array<double, 3> surface_colour(const std::string& name) {
-  if (name == "asphalt_dry" || name == "asphalt_wet") return {70, 70, 75};
-  if (name == "concrete") return {190, 188, 180};
-  if (name == "gravel") return {160, 150, 130};
-  if (name == "sand") return {220, 200, 150};
-  if (name == "grass") return {80, 140, 60};
-  if (name == "dirt") return {140, 100, 60};
-  if (name == "ice") return {220, 235, 250};
-  if (name == "wood") return {150, 110, 70};
-  if (name == "rock") return {120, 115, 110};
-  return {128, 128, 128};
-}
-
 int run(int argc, char** argv) {
   CLI::App app{"Top-view PNG of a Singletrack track folder"};
   std::string track_path, out;
@@ -65,7 +51,7 @@ int run(int argc, char** argv) {
       const double x = hm.origin_x() + i * metres_per_px, y = hm.origin_y() + j * metres_per_px;
       const Vec3d n = hm.normal(x, y);
       const double shade = std::clamp(0.35 + 0.65 * (-0.5 * n.x + 0.5 * n.y + 0.7 * n.z), 0.0, 1.2);
-      std::array<double, 3> rgb = surface_colour(surfaces.by_id(hm.surface_at(x, y)).name);
+      std::array<double, 3> rgb = surfaces.by_id(hm.surface_at(x, y)).colour_srgb;
       const int c = int(std::lround((x - hm.origin_x()) / hm.cell_m()));
       const int r = int(std::lround((y - hm.origin_y()) / hm.cell_m()));
       if (!t.holes.empty() && t.holes[std::size_t(r) * std::size_t(hm.width()) + std::size_t(c)])

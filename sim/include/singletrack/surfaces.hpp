@@ -3,6 +3,7 @@
 // a surface map stores one id per heightmap sample.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -15,6 +16,9 @@ struct Surface {
   std::string name;
   double mu = 0.0;   // tyre-ground friction coefficient, dimensionless
   double crr = 0.0;  // rolling-resistance coefficient, dimensionless (force / normal load)
+  // How it is drawn where a track has no textures (the player's terrain, track_preview): sRGB,
+  // 0..255 per channel; a file that gives none draws it mid grey.
+  std::array<double, 3> colour_srgb{128, 128, 128};
 };
 
 class SurfaceTable {

@@ -35,6 +35,11 @@ VehicleDescription load_vehicle(const std::string& value, const std::filesystem:
 std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world,
                                 const Environment& environment, const StartState& start);
 
+// Every parameter of a single-track vehicle file (key, unit, range, live-tunable, summary name,
+// meaning) as a Markdown table: what docs/SCENARIOS.md shows and `singletrack-run --list-params`
+// prints.
+std::string vehicle_parameter_table_markdown();
+
 // Writes tuned values back into a vehicle file in place: each key (dotted table path, [i] for an
 // array element, e.g. "steering.cs", "rider.spring_n_per_m[2]") has its value replaced on its
 // own line, the comments and layout kept. Throws InputError naming a key the file lacks.

@@ -1,6 +1,13 @@
-// Strict reading of TOML content files: every value is type- and range-checked, NaN and Inf
-// are refused, and any key nobody asked for is an error naming it. Errors carry the file and
-// the full dotted key.
+// The configuration API: strict reading of TOML content files, for the simulation and for every
+// program built on it (the player's input settings, the track generators, the bakers). Every
+// value is type- and range-checked, NaN and Inf are refused, and any key nobody asked for is an
+// error naming it: an InputError carrying the file, the full dotted key and the reason.
+//
+//   const toml::table doc = io::parse_toml_file(path);
+//   io::TableReader root(doc, path.string());
+//   const double mass = root.number("mass_kg", io::positive());
+//   const auto gears = root.required_table("engine").number_list("gear_ratios", 1, 10);
+//   root.finish();  // a key in the file that nothing read is an error
 #pragma once
 
 #include <toml++/toml.h>
