@@ -14,16 +14,18 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
-#include <stb_image_write.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
 #include <memory>
 
+#include "app/devices.hpp"
+#include "app/options.hpp"
 #include "app/pose_blend.hpp"
+#include "app/session.hpp"
+#include "app/window.hpp"
 #include "gl/gl.hpp"
 #include "input/controls_mapping.hpp"
 #include "input/key_presses.hpp"
@@ -51,269 +53,15 @@ constexpr double kFixedFrameS = 1.0 / 60;  // frame time of --frames / --bench-f
 // --bench-frames first draws this many frames unmeasured: the one-time work (the probe scene's
 // BVH, shader compiles, first uploads) is not a frame's cost.
 constexpr int kBenchWarmupFrames = 10;
-constexpr double kMaxFrameS = 0.25;          // a stalled frame does not make physics run away
-constexpr double kUnattendedSpeedMps = 8.0;  // the autopilot's speed in --frames runs
-constexpr int kPlayStepHz = 240;             // physics rate of play (the scenarios' default)
-constexpr double kScrubS = 5.0;              // a replay's Left/Right jump, s
-constexpr double kMinReplayRate = 0.125;     // slowest slow motion
-constexpr double kMaxReplayRate = 4.0;       // fastest fast forward
-
-struct Options {
-  std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
-  std::string replay;  // watch this replay instead of riding
-  std::string camera = "chase";
-  int frames = 0, bench_frames = 0, width = 1280, height = 720;
-  bool menu = true, hide_bike = false, hide_hud = false, debug = false, tuning = false;
-};
-
-// A run of play: the simulation, its drawing and the input state; or, watching a replay, the
-// player that re-simulates it.
-struct Session {
-  std::unique_ptr<Simulation> own_sim;
-  std::unique_ptr<ReplayPlayer> player;
-  Simulation& sim() { return player ? player->simulation() : *own_sim; }
-  ReplayRecorder recorder;  // every ridden run is recorded
-  GhostRecorder ghost;      // the best lap's poses
-  std::unique_ptr<TrackScene> scene;
-  std::unique_ptr<RiderModel> rider;
-  std::unique_ptr<BikeModel> bike;
-  std::unique_ptr<ControlsMapper> mapper;
-  BodyPose previous, current;
-  std::vector<std::string> columns;
-  double accumulator = 0;
-  int gear = 0;  // the player's choice: 0 automatic, else 1..n (the vehicle caps it)
-  bool scripted = false;
-  std::string vehicle;
-};
-
-Session start_session(const Options& o) {
-  Session s;
-  Scenario scenario;
-  if (!o.replay.empty()) {
-    s.player = std::make_unique<ReplayPlayer>(load_replay(o.replay), o.replay);
-    scenario = s.player->simulation().scenario();
-    s.scripted = true;
-  } else if (!o.script.empty()) {
-    std::vector<std::string> sets;
-    scenario = load_scenario(o.script, sets);
-    s.scripted = true;
-  } else {
-    scenario = parse_scenario_text(
-        "track = \"" + o.track + "\"\nvehicle = \"" + o.vehicle +
-            "\"\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n",
-        "play");
-    // Unattended frames (--frames, --bench-frames) ride with the autopilot where the track has
-    // a line to follow.
-    if (o.frames > 0 || o.bench_frames > 0) {
-      const Track probe = resolve_track(o.track, ".", "play", "--track");
-      if (probe.centerline.size() >= 2) {
-        scenario.autopilot = true;
-        scenario.autopilot_params =
-            load_autopilot_params(toml::table{{"speed_mps", kUnattendedSpeedMps}}, "play");
-        s.scripted = true;
-      }
-    }
-  }
-  if (!s.player) {
-    s.own_sim = std::make_unique<Simulation>(scenario);
-    s.recorder.begin(*s.own_sim);
-  }
-  const Track& t = s.sim().track();
-  const fs::path folder = fs::is_directory(t.source) ? fs::path(t.source) : fs::path();
-  s.scene = std::make_unique<TrackScene>(t, folder);
-  s.vehicle = scenario.vehicle;
-  // The rider and bike models from content/models (built by make_models, or an artist's
-  // replacements with the same bone and node names); the test sphere is drawn as a ball.
-  const bool single_track = s.sim().body().pose().wheels.size() >= 2;
-  if (single_track) {
-    const auto rider = find_content("models/rider.glb");
-    const auto bike = find_bike_model(scenario.vehicle);
-    if (!rider || !bike)
-      throw InputError(scenario.vehicle, "model",
-                       std::string("no ") + (rider ? "bike" : "rider") +
-                           " model in content/models (the build writes them: cmake --build "
-                           "--preset release)");
-    s.rider = std::make_unique<RiderModel>(*rider);
-    s.bike = std::make_unique<BikeModel>(std::make_unique<BikeRig>(*bike), s.rider.get());
-  } else {
-    s.bike = std::make_unique<BikeModel>(nullptr, nullptr);
-  }
-  std::filesystem::path config;
-  bool written = false;
-  s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));
-  if (written) std::cerr << "singletrack: wrote your input settings to " << config.string() << "\n";
-  s.current = s.previous = s.sim().body().pose();
-  s.columns = s.sim().columns();
-  return s;
-}
-
-int glfw_key(const std::string& name) {
-  if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
-  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
-  static const std::pair<const char*, int> named[] = {{"up", GLFW_KEY_UP},
-                                                      {"down", GLFW_KEY_DOWN},
-                                                      {"left", GLFW_KEY_LEFT},
-                                                      {"right", GLFW_KEY_RIGHT},
-                                                      {"space", GLFW_KEY_SPACE},
-                                                      {"enter", GLFW_KEY_ENTER},
-                                                      {"left_shift", GLFW_KEY_LEFT_SHIFT},
-                                                      {"right_shift", GLFW_KEY_RIGHT_SHIFT},
-                                                      {"left_control", GLFW_KEY_LEFT_CONTROL},
-                                                      {"right_control", GLFW_KEY_RIGHT_CONTROL},
-                                                      {"tab", GLFW_KEY_TAB},
-                                                      {"page_up", GLFW_KEY_PAGE_UP},
-                                                      {"page_down", GLFW_KEY_PAGE_DOWN}};
-  for (const auto& [n, k] : named)
-    if (name == n) return k;
-  return GLFW_KEY_UNKNOWN;
-}
-
-// The keys as bound in the input settings.
-KeyState read_keys(GLFWwindow* w, const InputSettings& settings) {
-  const auto held = [&](const char* action) {
-    const auto it = settings.keys.find(action);
-    if (it == settings.keys.end()) return false;
-    for (const std::string& name : it->second)
-      if (glfwGetKey(w, glfw_key(name)) == GLFW_PRESS) return true;
-    return false;
-  };
-  KeyState k;
-  k.throttle = held("throttle");
-  k.brake = held("brake");
-  k.front_brake = held("front_brake");
-  k.rear_brake = held("rear_brake");
-  k.lean_left = held("lean_left");
-  k.lean_right = held("lean_right");
-  k.rider_forward = held("rider_forward");
-  k.rider_back = held("rider_back");
-  return k;
-}
-
-// The first joystick plugged in (one plugged in later is found the next frame), its raw axes.
-bool read_joystick(std::vector<double>& axes) {
-  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
-    int n = 0;
-    if (!glfwJoystickPresent(j)) continue;
-    const float* a = glfwGetJoystickAxes(j, &n);
-    if (!a) continue;
-    axes.assign(a, a + n);
-    return true;
-  }
-  return false;
-}
-
-bool read_gamepad(GamepadState& pad) {
-  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
-    GLFWgamepadstate st;
-    if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &st)) {
-      pad.lean_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_X];
-      pad.rider_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_Y];
-      pad.throttle_axis = st.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER];
-      pad.brake_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER];
-      return true;
-    }
-  }
-  return false;
-}
-
-void save_screenshot(const std::string& path, int width, int height) {
-  std::vector<unsigned char> px(std::size_t(width) * std::size_t(height) * 3);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_BACK);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, px.data());
-  stbi_flip_vertically_on_write(1);
-  if (!stbi_write_png(path.c_str(), width, height, 3, px.data(), width * 3))
-    throw std::runtime_error(path + ": cannot write the screenshot");
-}
-
-// The start menu: returns true when the player starts a run.
-bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, int height) {
-  const float scale = float(height) / 720.0f;
-  ImGui::GetIO().FontGlobalScale = 1.6f * scale;
-  ImGui::SetNextWindowPos(ImVec2(float(width) / 2, float(height) / 2), 0, ImVec2(0.5f, 0.5f));
-  ImGui::Begin("Singletrack", nullptr,
-               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoSavedSettings);
-  ImGui::TextUnformatted("Vehicle");
-  for (const char* v : {"bicycle", "motocross"})
-    if (ImGui::RadioButton(v, o.vehicle == v)) o.vehicle = v;
-  ImGui::Separator();
-  ImGui::TextUnformatted("Track");
-  for (const std::string& t : tracks)
-    if (ImGui::RadioButton(t.c_str(), o.track == t)) o.track = t;
-  ImGui::Separator();
-  ImGui::TextUnformatted("Input");
-  for (const char* i : {"keyboard", "gamepad", "joystick", "wheel"})
-    if (ImGui::RadioButton(i, o.input == i)) o.input = i;
-  ImGui::Separator();
-  const bool go = ImGui::Button("Ride (Enter)") || ImGui::IsKeyPressed(ImGuiKey_Enter);
-  ImGui::End();
-  return go;
-}
-
-std::vector<std::string> list_tracks() {
-  std::vector<std::string> names = {"velodrome", "mountain_road", "offroad"};
-  for (const fs::path& root : content_search_path()) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(root / "tracks", ec))
-      if (fs::exists(e.path() / "track.toml") &&
-          std::find(names.begin(), names.end(), e.path().filename().string()) == names.end())
-        names.push_back(e.path().filename().string());
-  }
-  return names;
-}
-
-// A ridden run goes to the replay folder when it ends (the last kReplaysKept kept). Returns a
-// line for the player, or "" when there was nothing to keep.
-std::string keep_run(Session& s) {
-  if (s.player || !s.own_sim || s.own_sim->step_index() == 0) return "";
-  char stamp[32];
-  const std::time_t t = std::time(nullptr);
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
-  try {
-    const fs::path file = store_replay(s.recorder.replay(), replay_folder(), stamp);
-    return "replay saved: " + file.string();
-  } catch (const std::exception& e) {
-    return std::string("replay not saved: ") + e.what();
-  }
-}
+constexpr double kMaxFrameS = 0.25;       // a stalled frame does not make physics run away
+constexpr double kScrubS = 5.0;           // a replay's Left/Right jump, s
+constexpr double kMinReplayRate = 0.125;  // slowest slow motion
+constexpr double kMaxReplayRate = 4.0;    // fastest fast forward
 
 int run(int argc, char** argv) {
   Options o;
-  CLI::App app{"Singletrack: ride a bicycle or a motocross bike over real terrain"};
-  auto* track_opt = app.add_option("--track", o.track, "track name or folder (skips the menu)");
-  auto* vehicle_opt =
-      app.add_option("--vehicle", o.vehicle, "bicycle or motocross (skips the menu)");
-  app.add_option("--input", o.input, "keyboard, gamepad, joystick or wheel")
-      ->check(CLI::IsMember({"keyboard", "gamepad", "joystick", "wheel"}));
-  app.add_option("--replay", o.replay,
-                 "watch a replay (P pause, Left/Right 5 s, [ ] slower/faster, Home restart)");
-  app.add_option("--frames", o.frames, "run N frames of 1/60 s, then exit")
-      ->check(CLI::Range(1, 1000000));
-  app.add_option("--screenshot", o.screenshot, "with --frames: save the last frame here (PNG)");
-  app.add_option("--script", o.script,
-                 "drive the bike by this scenario's inputs (its track and vehicle)");
-  app.add_option("--bench-frames", o.bench_frames,
-                 "print per-frame CPU time, draw calls, triangles")
-      ->check(CLI::Range(1, 1000000));
-  app.add_option("--width", o.width, "window width")->check(CLI::Range(320, 7680));
-  app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 4320));
-  app.add_option("--camera", o.camera, "the first camera: chase, first or orbit")
-      ->check(CLI::IsMember({"chase", "first", "orbit"}));
-  app.add_flag("--hide-bike", o.hide_bike, "draw the track only (for comparing renders)");
-  app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
-  app.add_flag("--debug-overlay", o.debug, "start with the debug overlay on (Shift+D / F3)");
-  app.add_flag("--tuning-panel", o.tuning, "start with the tuning panel open (T)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> done = parse_options(argc, argv, o)) return *done;
   const bool scripted_frames = o.frames > 0 || o.bench_frames > 0;
-  o.menu = !(track_opt->count() || vehicle_opt->count() || !o.script.empty() || scripted_frames ||
-             !o.replay.empty());
-  if (!o.screenshot.empty() && o.frames == 0)
-    throw InputError("singletrack", "--screenshot", "needs --frames N");
 
   if (!glfwInit()) throw std::runtime_error("GLFW cannot start (no display? run under Xvfb)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -344,6 +92,12 @@ int run(int argc, char** argv) {
   static_assert(KeyPresses::kPress == GLFW_PRESS && KeyPresses::kRepeat == GLFW_REPEAT &&
                 KeyPresses::kRelease == GLFW_RELEASE);
   KeyPresses key_presses;
+  // The bindings of play's one-shot actions: the user's copy of the input settings.
+  std::filesystem::path input_config;
+  bool input_written = false;
+  const InputSettings play_keys = InputSettings::user(input_config, input_written);
+  if (input_written)
+    std::cerr << "singletrack: wrote your input settings to " << input_config.string() << "\n";
   glfwSetWindowUserPointer(window, &key_presses);
   glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
     static_cast<KeyPresses*>(glfwGetWindowUserPointer(w))->on_key(key, action);
@@ -381,6 +135,14 @@ int run(int argc, char** argv) {
       const double dt = scripted_frames ? kFixedFrameS : std::min(kMaxFrameS, now - last);
       last = now;
       const auto pressed = [&](int key) { return key_presses.pressed(key); };
+      // A one-shot action of [hotkeys] (content/input.toml): any of its keys pressed.
+      const auto action = [&](const char* name) {
+        const auto it = play_keys.hotkeys.find(name);
+        if (it == play_keys.hotkeys.end()) return false;
+        for (const std::string& key : it->second)
+          if (pressed(glfw_key(key))) return true;
+        return false;
+      };
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
 
@@ -406,10 +168,10 @@ int run(int argc, char** argv) {
           ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", message.c_str());
           ImGui::End();
         }
-        if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, 1);
+        if (action("menu")) glfwSetWindowShouldClose(window, 1);
       } else {
         Session& s = *session;
-        if (pressed(GLFW_KEY_ESCAPE)) {
+        if (action("menu")) {
           if (o.menu) {
             message = keep_run(s);
             message_until = now + 5;
@@ -419,23 +181,21 @@ int run(int argc, char** argv) {
           }
           glfwSetWindowShouldClose(window, 1);
         }
-        if (pressed(GLFW_KEY_P)) paused = !paused;
+        if (action("pause")) paused = !paused;
         if (s.player) {
           // Watching: pause, scrub 5 s, slow motion and fast forward, restart.
           s.player->paused = paused;
-          if (pressed(GLFW_KEY_LEFT)) s.player->seek(s.player->time_s() - kScrubS);
-          if (pressed(GLFW_KEY_RIGHT)) s.player->seek(s.player->time_s() + kScrubS);
-          if (pressed(GLFW_KEY_HOME)) s.player->seek(0);
-          if (pressed(GLFW_KEY_LEFT_BRACKET))
-            s.player->rate = std::max(kMinReplayRate, s.player->rate / 2);
-          if (pressed(GLFW_KEY_RIGHT_BRACKET))
-            s.player->rate = std::min(kMaxReplayRate, s.player->rate * 2);
+          if (action("seek_back")) s.player->seek(s.player->time_s() - kScrubS);
+          if (action("seek_forward")) s.player->seek(s.player->time_s() + kScrubS);
+          if (action("restart")) s.player->seek(0);
+          if (action("slower")) s.player->rate = std::max(kMinReplayRate, s.player->rate / 2);
+          if (action("faster")) s.player->rate = std::min(kMaxReplayRate, s.player->rate * 2);
         } else {
-          if (pressed(GLFW_KEY_F5)) {
+          if (action("keep_run")) {
             message = keep_run(s);
             message_until = now + 5;
           }
-          if (pressed(GLFW_KEY_F6)) {
+          if (action("watch_last")) {
             // Watch the last run kept (F5 keeps the one in progress first).
             if (const auto newest = latest_replay(replay_folder())) {
               Options watch = o;
@@ -453,14 +213,14 @@ int run(int argc, char** argv) {
             message_until = now + 5;
           }
         }
-        if (pressed(GLFW_KEY_T)) tuning = !tuning;
-        if (pressed(GLFW_KEY_F1)) help = !help;
+        if (action("tuning")) tuning = !tuning;
+        if (action("help")) help = !help;
         // D leans right in WASD: the overlay is Shift+D (or F3).
         const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                            glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-        if ((pressed(GLFW_KEY_D) && shift) || pressed(GLFW_KEY_F3)) debug = !debug;
-        if (pressed(GLFW_KEY_C)) camera.cycle();
-        if (pressed(GLFW_KEY_R) && !s.player) {
+        if ((pressed(GLFW_KEY_D) && shift) || action("debug_overlay")) debug = !debug;
+        if (action("camera")) camera.cycle();
+        if (action("reset") && !s.player) {
           s.sim().reset_to_checkpoint();
           s.recorder.after_reset(s.sim());
           s.ghost.restart_lap();
@@ -469,9 +229,9 @@ int run(int argc, char** argv) {
         int& gear = s.gear;
         for (int g = 0; g <= 5; ++g)
           if (pressed(GLFW_KEY_0 + g)) gear = g;
-        if (pressed(GLFW_KEY_PAGE_UP)) gear = std::min(gear + 1, 5);
-        if (pressed(GLFW_KEY_PAGE_DOWN)) gear = std::max(gear - 1, 0);
-        const bool shot = pressed(GLFW_KEY_F12);
+        if (action("gear_up")) gear = std::min(gear + 1, 5);
+        if (action("gear_down")) gear = std::max(gear - 1, 0);
+        const bool shot = action("screenshot");
         if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
             !ImGui::GetIO().WantCaptureMouse) {
           double mx, my;
@@ -537,13 +297,7 @@ int run(int argc, char** argv) {
         if (tuning) tuning_panel.draw(s.sim(), fb_h);
         if (!o.hide_hud) {
           HudValues hud;
-          std::vector<double> numeric;
-          std::vector<std::string> text;
-          s.sim().body().telemetry_values(numeric, text);
-          for (std::size_t i = 0; i < numeric.size() && i + 11 < s.columns.size(); ++i)
-            hud.v[s.columns[i + 11]] = numeric[i];
-          const BodyState st = s.sim().body().state();
-          hud.v["speed_mps"] = std::hypot(st.velocity.x, st.velocity.y, st.velocity.z);
+          set_columns(hud, s.columns, s.sim().peek_row());
           hud.vehicle = s.vehicle;
           hud.time_s = s.sim().time_s();
           const LapState& lap = s.sim().laps().state();

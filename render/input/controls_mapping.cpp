@@ -12,15 +12,50 @@ namespace singletrack::render {
 
 bool known_key(const std::string& name) {
   static const char* const named[] = {
-      "up",          "down",         "left",          "right", "space",   "enter",    "left_shift",
-      "right_shift", "left_control", "right_control", "tab",   "page_up", "page_down"};
+      "up",         "down",         "left",         "right",         "space",  "enter",
+      "left_shift", "right_shift",  "left_control", "right_control", "tab",    "page_up",
+      "page_down",  "escape",       "home",         "end",           "insert", "delete",
+      "backspace",  "left_bracket", "right_bracket"};
   if (name.size() == 1 &&
       ((name[0] >= 'a' && name[0] <= 'z') || (name[0] >= '0' && name[0] <= '9')))
     return true;
+  if (name.size() >= 2 && name.size() <= 3 && name[0] == 'f') {  // f1 .. f12
+    const std::string digits = name.substr(1);
+    if (digits.find_first_not_of("0123456789") == std::string::npos && digits[0] != '0') {
+      const int n = std::stoi(digits);
+      return n >= 1 && n <= 12;
+    }
+  }
   for (const char* n : named)
     if (name == n) return true;
   return false;
 }
+
+const std::vector<std::string>& hotkey_actions() {
+  static const std::vector<std::string> actions = {
+      "menu",      "pause",        "help",       "tuning",  "debug_overlay", "camera",
+      "reset",     "keep_run",     "watch_last", "gear_up", "gear_down",     "screenshot",
+      "seek_back", "seek_forward", "restart",    "slower",  "faster"};
+  return actions;
+}
+
+namespace {
+// A [keyboard] or [hotkeys] binding: a list of known key names.
+std::vector<std::string> key_list(const io::TableReader& t, const std::string& action) {
+  const toml::array* a = t.raw()[action].as_array();
+  if (!a) t.fail(action, "missing: a list of key names");
+  std::vector<std::string> keys;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const auto* name = (*a)[i].as_string();
+    if (!name || !known_key(name->get()))
+      t.fail(action,
+             "entry " + std::to_string(i) + " is not a known key name (see the file's header)");
+    keys.push_back(name->get());
+  }
+  t.accept(action);
+  return keys;
+}
+}  // namespace
 
 InputSettings InputSettings::load(const std::filesystem::path& file) {
   const toml::table doc = io::parse_toml_file(file);
@@ -34,19 +69,20 @@ InputSettings InputSettings::load(const std::filesystem::path& file) {
   s.key_brake_rate_s = k.number("brake_rate_per_s", io::between(0.1, 100));
   s.rider_lean_rate_s = k.number("rider_lean_rate_per_s", io::between(0.1, 100));
   for (const char* action : {"throttle", "brake", "front_brake", "rear_brake", "lean_left",
-                             "lean_right", "rider_forward", "rider_back"}) {
-    const toml::array* a = k.raw()[action].as_array();
-    if (!a) k.fail(action, "missing: a list of key names");
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const auto* name = (*a)[i].as_string();
-      if (!name || !known_key(name->get()))
-        k.fail(action,
-               "entry " + std::to_string(i) + " is not a known key name (see the file's header)");
-      s.keys[action].push_back(name->get());
-    }
-    k.accept(action);
-  }
+                             "lean_right", "rider_forward", "rider_back"})
+    s.keys[action] = key_list(k, action);
   k.finish();
+  if (const auto h = root.table("hotkeys")) {
+    for (const std::string& action : hotkey_actions()) s.hotkeys[action] = key_list(*h, action);
+    h->finish();
+  } else {
+    // A copy written before [hotkeys] existed: the shipped bindings.
+    const auto shipped = find_content("input.toml");
+    std::error_code ec;
+    if (!shipped || std::filesystem::equivalent(*shipped, file, ec))
+      root.fail("hotkeys", "missing table");
+    s.hotkeys = load(*shipped).hotkeys;
+  }
   const auto g = root.required_table("gamepad");
   s.gamepad_deadzone = g.number("deadzone", io::between(0, 0.9));
   g.finish();

@@ -24,6 +24,8 @@ struct InputSettings {
   double gamepad_deadzone = 0.12;     // stick travel ignored around the centre, fraction
   // Keyboard bindings: action name -> key names (content/input.toml lists them).
   std::map<std::string, std::vector<std::string>> keys;
+  // Play's one-shot actions ([hotkeys]: screenshot, help, camera, ...) -> key names.
+  std::map<std::string, std::vector<std::string>> hotkeys;
   // Joysticks (seed 001 sec. 3.1).
   bool joystick_four_axis = false;
   double joystick_threshold_deg = 10, joystick_major_deg = 20, joystick_minor_deg = 5;
@@ -42,8 +44,11 @@ struct InputSettings {
   static InputSettings user(std::filesystem::path& path, bool& written);
 };
 
-// Whether a key name is one content/input.toml may bind (a-z, 0-9, arrows, ...).
+// Whether a key name is one content/input.toml may bind (a-z, 0-9, arrows, f1-f12, ...).
 bool known_key(const std::string& name);
+
+// The one-shot actions of play that [hotkeys] binds, each fired once per key press.
+const std::vector<std::string>& hotkey_actions();
 
 // What the keyboard holds at one instant.
 struct KeyState {

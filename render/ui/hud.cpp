@@ -47,6 +47,11 @@ const char* const* key_help_lines() {
   return kHelp;
 }
 
+void set_columns(HudValues& hud, const std::vector<std::string>& columns, const TelemetryRow& row) {
+  for (std::size_t i = 0; i < row.values.size() && i < columns.size(); ++i)
+    hud.v[columns[i]] = row.values[i];
+}
+
 void draw_hud(const HudValues& h, int width, int height) {
   const float scale = float(height) / 720.0f;
   ImGui::GetIO().FontGlobalScale = 1.6f * scale;

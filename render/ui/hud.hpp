@@ -6,6 +6,9 @@
 
 #include <map>
 #include <string>
+#include <vector>
+
+#include "singletrack/telemetry.hpp"
 
 namespace singletrack::render {
 
@@ -23,6 +26,9 @@ struct HudValues {
   std::string camera;
   std::string message;  // e.g. "screenshot saved"
 };
+
+// The numeric telemetry columns of a row (Simulation::columns, Simulation::peek_row) by name.
+void set_columns(HudValues& hud, const std::vector<std::string>& columns, const TelemetryRow& row);
 
 // Inside an ImGui frame.
 void draw_hud(const HudValues& hud, int width, int height);

@@ -20,10 +20,6 @@ constexpr double kTouchGapM = 0.005;
 // A fall's end is due within this of fall_duration_s (its steps add up inexactly), s.
 constexpr double kFallEndSlackS = 1e-9;
 
-btVector3 bt(const Vec3d& v) {
-  return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
-}
-
 // The whole vehicle's centre-of-mass velocity: frame and rider together.
 btVector3 com_velocity(const btRigidBody& frame, const btRigidBody& rider, double frame_mass,
                        double rider_mass) {
@@ -134,10 +130,10 @@ void CrashMonitor::probe_and_classify(CrashState& state, const CrashInput& in,
   const btVector3 rear_hub = in.rear.hub(in.rear_state, in.body);
   const double front_radius = in.front.params().radius_m;
   const btVector3 front_ground = in.front_state.contact
-                                     ? bt(in.front_state.contact_point)
+                                     ? to_bt(in.front_state.contact_point)
                                      : front_hub - btVector3(0, 0, btScalar(front_radius));
   const btVector3 rear_ground =
-      in.rear_state.contact ? bt(in.rear_state.contact_point)
+      in.rear_state.contact ? to_bt(in.rear_state.contact_point)
                             : rear_hub - btVector3(0, 0, btScalar(in.rear.params().radius_m));
   const btVector3 tip = front_hub + ahead * btScalar(front_radius);
   const btVector3 beyond = tip + ahead * btScalar(c.probe_ahead_m);

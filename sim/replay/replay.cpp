@@ -1,3 +1,6 @@
+// Replays: the recorder, the writer, the strict line parser and the re-run. Over 400 lines
+// because the parser validates every entry kind with its own message (each a line of the
+// format in docs/SCENARIOS.md), and it reads best beside the writer it mirrors.
 #include "singletrack/replay.hpp"
 
 #include <algorithm>

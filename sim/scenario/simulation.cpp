@@ -257,6 +257,15 @@ std::vector<std::string> Simulation::columns() const {
 }
 
 TelemetryRow Simulation::row() {
+  TelemetryRow r = peek_row();
+  for (; events_reported_ < events_.size(); ++events_reported_) {
+    if (!r.events.empty()) r.events += ';';
+    r.events += events_[events_reported_].type;
+  }
+  return r;
+}
+
+TelemetryRow Simulation::peek_row() const {
   const BodyState s = body_->state();
   TelemetryRow r;
   r.values = {time_s(),
@@ -279,10 +288,6 @@ TelemetryRow Simulation::row() {
                    or_zero(lap.best_lap_s), or_zero(lap.last_split_s)});
   r.values.insert(r.values.end(), {autopilot_ ? autopilot_->target_speed_mps() : 0.0,
                                    autopilot_ ? autopilot_->line_offset_m() : 0.0});
-  for (; events_reported_ < events_.size(); ++events_reported_) {
-    if (!r.events.empty()) r.events += ';';
-    r.events += events_[events_reported_].type;
-  }
   return r;
 }
 

@@ -1,3 +1,7 @@
+// track.toml: loading a track folder (heightmap, surfaces, obstacles as boxes or meshes,
+// centerline, holes) and saving one. Over 400 lines because every key is validated with its own
+// message and the saver writes the same keys back; splitting load from save would separate the
+// two halves of one format.
 #include <algorithm>
 #include <cmath>
 #include <cstring>

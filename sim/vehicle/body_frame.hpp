@@ -6,7 +6,17 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "singletrack/heightmap.hpp"
+
 namespace singletrack {
+
+// Our vectors (doubles) and Bullet's: a float from Bullet goes to a double and back exactly.
+inline btVector3 to_bt(const Vec3d& v) {
+  return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
+}
+inline Vec3d to_vec(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 class BodyFrame {
  public:

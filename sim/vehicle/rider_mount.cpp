@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "vehicle/body_frame.hpp"
+
 namespace singletrack {
 
 namespace {
@@ -11,9 +13,6 @@ namespace {
 // converges in fewer, and the mount was half the cost of a step (docs/PERFORMANCE.md).
 constexpr int kRiderMountSolverIterations = 5;
 
-btVector3 bt(const Vec3d& v) {
-  return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
-}
 }  // namespace
 
 RiderMount::RiderMount(const VehicleParams& params, World& world, btRigidBody& frame,
@@ -28,8 +27,8 @@ RiderMount::RiderMount(const VehicleParams& params, World& world, btRigidBody& f
   const btTransform in_rider = btTransform::getIdentity();
   constraint_ = std::make_unique<btGeneric6DofSpring2Constraint>(frame, rider, in_frame, in_rider);
   const Vec3d& travel = params_.rider.travel_m;
-  constraint_->setLinearLowerLimit(-bt(travel));
-  constraint_->setLinearUpperLimit(bt(travel));
+  constraint_->setLinearLowerLimit(-to_bt(travel));
+  constraint_->setLinearUpperLimit(to_bt(travel));
   constraint_->setAngularLowerLimit(btVector3(0, 0, 0));
   constraint_->setAngularUpperLimit(btVector3(0, 0, 0));
   configure_dampers();

@@ -18,10 +18,6 @@ constexpr double kYawSlipMinSpeedMps = 0.5;
 // touch them (Bullet multiplies it by the surface's).
 constexpr float kBodyFriction = 0.6f;
 
-btVector3 bt(const Vec3d& v) {
-  return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
-}
-
 // Frame orientation from heading and nose-up pitch.
 btQuaternion orientation(double heading, double pitch) {
   return btQuaternion(btVector3(0, 0, 1), btScalar(heading)) *
@@ -64,7 +60,7 @@ std::unique_ptr<btRigidBody> make_rigid_body(const BodyPart& part, btBoxShape& s
                                              btDefaultMotionState& motion) {
   // Mass and inertia from the parameters, not from the collision box (seed 000 sec. 3.2).
   btRigidBody::btRigidBodyConstructionInfo info(btScalar(part.mass_kg), &motion, &shape,
-                                                bt(part.inertia_kg_m2));
+                                                to_bt(part.inertia_kg_m2));
   info.m_friction = kBodyFriction;
   auto body = std::make_unique<btRigidBody>(info);
   body->setActivationState(DISABLE_DEACTIVATION);
@@ -95,12 +91,12 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
       stabiliser_(params_.stabiliser, world.track().heightmap),
       crash_monitor_(params_, world, environment.gravity_mps2) {
   const Placement at = start_pose(world.track().heightmap, params_.steering.wheelbase_m, start);
-  frame_shape_ = std::make_unique<btBoxShape>(bt(params_.frame.half_size_m));
+  frame_shape_ = std::make_unique<btBoxShape>(to_bt(params_.frame.half_size_m));
   frame_motion_ = std::make_unique<btDefaultMotionState>(
       btTransform(at.orientation, at.origin + quatRotate(at.orientation, frame_com_)));
   frame_ = make_rigid_body(params_.frame, *frame_shape_, *frame_motion_);
   frame_->setLinearVelocity(at.velocity);
-  rider_shape_ = std::make_unique<btBoxShape>(bt(params_.rider.body.half_size_m));
+  rider_shape_ = std::make_unique<btBoxShape>(to_bt(params_.rider.body.half_size_m));
   rider_motion_ = std::make_unique<btDefaultMotionState>(
       btTransform(at.orientation, at.origin + quatRotate(at.orientation, rider_com_)));
   rider_ = make_rigid_body(params_.rider.body, *rider_shape_, *rider_motion_);
@@ -258,7 +254,7 @@ void SingleTrackBody::propel(const btVector3& fwd, double dt) {
   const double mu = SurfaceTable::standard().by_id(state_.rear.surface).mu;
   const double thrust = Drivetrain::thrust_n(force, state_.rear, mu);
   if (state_.rear.contact && force != 0.0) {
-    const btVector3 normal = bt(state_.rear.contact_normal);
+    const btVector3 normal = to_bt(state_.rear.contact_normal);
     btVector3 dir = fwd - normal * fwd.dot(normal);
     dir.safeNormalize();
     const btVector3 at =

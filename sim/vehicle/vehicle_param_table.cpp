@@ -1,3 +1,5 @@
+// The vehicle parameter table itself: one entry per parameter, so it is as long as the vehicle
+// file has keys (about 90); the functions after it are short.
 #include "vehicle/vehicle_param_table.hpp"
 
 #include <charconv>

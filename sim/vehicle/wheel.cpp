@@ -20,12 +20,6 @@ constexpr double kRayStartRadii = 1.0;
 // and fro by it.
 constexpr double kRollingFadeMps = 0.1;
 
-btVector3 bt(const Vec3d& v) {
-  return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
-}
-Vec3d vec(const btVector3& v) {
-  return {v.x(), v.y(), v.z()};
-}
 }  // namespace
 
 Wheel::Wheel(const WheelParams& params, const TyreParams& tyre, const btVector3& mount,
@@ -59,7 +53,7 @@ void Wheel::update(WheelState& st, World& world, btRigidBody& frame, const BodyF
     surface_id = tag ? tag->surface : 0;
     if (tag && tag->is_terrain) {
       const Heightmap& hm = world.track().heightmap;
-      normal = bt(hm.normal(hit->point.x(), hit->point.y()));
+      normal = to_bt(hm.normal(hit->point.x(), hit->point.y()));
       surface_id = hm.surface_at(hit->point.x(), hit->point.y());
     }
   }
@@ -132,9 +126,9 @@ void Wheel::update(WheelState& st, World& world, btRigidBody& frame, const BodyF
   st.f_lat_n = out.f_lat_n;
   st.rolling_n = std::fabs(rolling);
   st.surface = surface_id;
-  st.contact_point = vec(point);
-  st.force = vec(force);
-  st.contact_normal = vec(normal);
+  st.contact_point = to_vec(point);
+  st.force = to_vec(force);
+  st.contact_normal = to_vec(normal);
 }
 
 double Wheel::stored_energy_j(const WheelState& st) const {

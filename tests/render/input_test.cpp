@@ -13,7 +13,9 @@
 #include "play/run_recording.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/simulation.hpp"
 #include "test_support.hpp"
+#include "ui/hud.hpp"
 
 namespace singletrack::render {
 namespace {
@@ -42,6 +44,33 @@ TEST(KeyPresses, ATapInsideOneFrameFiresOnceAndAHeldKeyOnce) {
   keys.on_key(kC, KeyPresses::kRelease);
   keys.on_key(kC, KeyPresses::kPress);  // released and pressed again: a second press
   EXPECT_TRUE(keys.pressed(kC));
+}
+
+// The HUD reads the telemetry by column name: each value it shows is the row's under that name,
+// whatever the column's place (the body's columns sit after the common ones).
+TEST(Hud, TheValuesAreTheTelemetryColumnsByName) {
+  Simulation sim(parse_scenario_text(
+      "track = \"flat\"\nvehicle = \"motocross\"\nduration_s = 5.0\n[start]\nspeed_mps = 6.0\n"
+      "[[input]]\nt = 0.0\nthrottle = 0.6\n",
+      "hud.toml"));
+  for (int i = 0; i < 240; ++i) sim.step();
+  const std::vector<std::string> columns = sim.columns();
+  const TelemetryRow row = sim.peek_row();
+  HudValues hud;
+  set_columns(hud, columns, row);
+  const auto at = [&](const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    EXPECT_NE(it, columns.end()) << name;
+    return row.values[std::size_t(it - columns.begin())];
+  };
+  for (const char* name : {"speed_mps", "power_w", "available_power_w", "gear", "engine_rpm",
+                           "lean_danger", "fatigue", "t"})
+    EXPECT_EQ(hud.v.at(name), at(name)) << name;
+  EXPECT_GT(hud.v.at("speed_mps"), 5.0);
+  EXPECT_GT(hud.v.at("engine_rpm"), 0.0);
+  EXPECT_EQ(hud.v.count("surface"), 0u);  // a text column, not a number
+  // peek_row leaves the events to row().
+  EXPECT_EQ(sim.row().values, row.values);
 }
 
 TEST(Input, AHeldLeanKeyRampsTheTargetAndReleasedItReturns) {
@@ -196,6 +225,43 @@ TEST(Input, BadSettingsFileIsAClearError) {
   expect_error("throttle = [\"w\", \"up\"]", "throttle = [\"w\", \"warp\"]", "keyboard.throttle");
   expect_error("mode = \"2-axis\"", "mode = \"3-axis\"", "joystick.mode");
   expect_error("deadzone = 0.12", "deadzone = nan", "gamepad.deadzone");
+  expect_error("screenshot = [\"f12\"]", "screenshot = [\"f13\"]", "hotkeys.screenshot");
+  expect_error("camera = [\"c\"]", "camera = \"c\"", "hotkeys.camera");
+  expect_error("faster = [\"right_bracket\"]", "", "hotkeys.faster");
+  std::filesystem::remove_all(dir);
+}
+
+// Play's one-shot actions are bindings like the riding keys: each action has keys the window
+// knows, a user's remap is read, and a copy written before [hotkeys] existed gets the shipped
+// bindings.
+TEST(Input, HotkeysAreBoundInTheSettingsAndRemappable) {
+  const InputSettings shipped = InputSettings::standard();
+  for (const std::string& action : hotkey_actions()) {
+    ASSERT_TRUE(shipped.hotkeys.count(action)) << action;
+    EXPECT_FALSE(shipped.hotkeys.at(action).empty()) << action;
+  }
+  EXPECT_EQ(shipped.hotkeys.at("screenshot"), std::vector<std::string>{"f12"});
+  EXPECT_TRUE(known_key("f1") && known_key("f12") && known_key("escape"));
+  EXPECT_FALSE(known_key("f0") || known_key("f13") || known_key("f01"));
+
+  const auto dir = std::filesystem::temp_directory_path() / "singletrack-hotkeys-test";
+  std::filesystem::create_directories(dir);
+  std::string text;
+  {
+    std::ifstream in(find_content("input.toml").value());
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string remapped = text;
+  const std::string shot = "screenshot = [\"f12\"]";
+  remapped.replace(remapped.find(shot), shot.size(), "screenshot = [\"f9\", \"k\"]");
+  std::ofstream(dir / "input.toml") << remapped;
+  EXPECT_EQ(InputSettings::load(dir / "input.toml").hotkeys.at("screenshot"),
+            (std::vector<std::string>{"f9", "k"}));
+  // An old copy without the table.
+  std::string old = text;
+  old.erase(old.find("[hotkeys]"), old.find("[gamepad]") - old.find("[hotkeys]"));
+  std::ofstream(dir / "input.toml", std::ios::trunc) << old;
+  EXPECT_EQ(InputSettings::load(dir / "input.toml").hotkeys, shipped.hotkeys);
   std::filesystem::remove_all(dir);
 }
 

@@ -134,6 +134,8 @@ class Simulation {
 
   std::vector<std::string> columns() const;
   TelemetryRow row();  // the current state; takes the events since the previous row
+  // The current state's values and texts as row() gives them, the events left for row().
+  TelemetryRow peek_row() const;
   RunSummary summary() const;
 
  private:

@@ -1,0 +1,83 @@
+#include "app/devices.hpp"
+
+#include <utility>
+
+namespace singletrack::render {
+
+int glfw_key(const std::string& name) {
+  if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
+  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+  static const std::pair<const char*, int> named[] = {{"up", GLFW_KEY_UP},
+                                                      {"down", GLFW_KEY_DOWN},
+                                                      {"left", GLFW_KEY_LEFT},
+                                                      {"right", GLFW_KEY_RIGHT},
+                                                      {"space", GLFW_KEY_SPACE},
+                                                      {"enter", GLFW_KEY_ENTER},
+                                                      {"left_shift", GLFW_KEY_LEFT_SHIFT},
+                                                      {"right_shift", GLFW_KEY_RIGHT_SHIFT},
+                                                      {"left_control", GLFW_KEY_LEFT_CONTROL},
+                                                      {"right_control", GLFW_KEY_RIGHT_CONTROL},
+                                                      {"tab", GLFW_KEY_TAB},
+                                                      {"page_up", GLFW_KEY_PAGE_UP},
+                                                      {"page_down", GLFW_KEY_PAGE_DOWN},
+                                                      {"escape", GLFW_KEY_ESCAPE},
+                                                      {"home", GLFW_KEY_HOME},
+                                                      {"end", GLFW_KEY_END},
+                                                      {"insert", GLFW_KEY_INSERT},
+                                                      {"delete", GLFW_KEY_DELETE},
+                                                      {"backspace", GLFW_KEY_BACKSPACE},
+                                                      {"left_bracket", GLFW_KEY_LEFT_BRACKET},
+                                                      {"right_bracket", GLFW_KEY_RIGHT_BRACKET}};
+  for (const auto& [n, k] : named)
+    if (name == n) return k;
+  if (name.size() >= 2 && name[0] == 'f') return GLFW_KEY_F1 + std::stoi(name.substr(1)) - 1;
+  return GLFW_KEY_UNKNOWN;
+}
+
+KeyState read_keys(GLFWwindow* w, const InputSettings& settings) {
+  const auto held = [&](const char* action) {
+    const auto it = settings.keys.find(action);
+    if (it == settings.keys.end()) return false;
+    for (const std::string& name : it->second)
+      if (glfwGetKey(w, glfw_key(name)) == GLFW_PRESS) return true;
+    return false;
+  };
+  KeyState k;
+  k.throttle = held("throttle");
+  k.brake = held("brake");
+  k.front_brake = held("front_brake");
+  k.rear_brake = held("rear_brake");
+  k.lean_left = held("lean_left");
+  k.lean_right = held("lean_right");
+  k.rider_forward = held("rider_forward");
+  k.rider_back = held("rider_back");
+  return k;
+}
+
+bool read_joystick(std::vector<double>& axes) {
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+    int n = 0;
+    if (!glfwJoystickPresent(j)) continue;
+    const float* a = glfwGetJoystickAxes(j, &n);
+    if (!a) continue;
+    axes.assign(a, a + n);
+    return true;
+  }
+  return false;
+}
+
+bool read_gamepad(GamepadState& pad) {
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+    GLFWgamepadstate st;
+    if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &st)) {
+      pad.lean_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_X];
+      pad.rider_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_Y];
+      pad.throttle_axis = st.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER];
+      pad.brake_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER];
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace singletrack::render

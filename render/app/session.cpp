@@ -1,0 +1,107 @@
+#include "app/session.hpp"
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "singletrack/autopilot.hpp"
+#include "singletrack/content_paths.hpp"
+#include "singletrack/error.hpp"
+#include "singletrack/scenario.hpp"
+
+namespace singletrack::render {
+
+namespace {
+namespace fs = std::filesystem;
+constexpr double kUnattendedSpeedMps = 8.0;  // the autopilot's speed in --frames runs
+constexpr int kPlayStepHz = 240;             // physics rate of play (the scenarios' default)
+}  // namespace
+
+Session start_session(const Options& o) {
+  Session s;
+  Scenario scenario;
+  if (!o.replay.empty()) {
+    s.player = std::make_unique<ReplayPlayer>(load_replay(o.replay), o.replay);
+    scenario = s.player->simulation().scenario();
+    s.scripted = true;
+  } else if (!o.script.empty()) {
+    std::vector<std::string> sets;
+    scenario = load_scenario(o.script, sets);
+    s.scripted = true;
+  } else {
+    scenario = parse_scenario_text(
+        "track = \"" + o.track + "\"\nvehicle = \"" + o.vehicle +
+            "\"\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n",
+        "play");
+    // Unattended frames (--frames, --bench-frames) ride with the autopilot where the track has
+    // a line to follow.
+    if (o.frames > 0 || o.bench_frames > 0) {
+      const Track probe = resolve_track(o.track, ".", "play", "--track");
+      if (probe.centerline.size() >= 2) {
+        scenario.autopilot = true;
+        scenario.autopilot_params =
+            load_autopilot_params(toml::table{{"speed_mps", kUnattendedSpeedMps}}, "play");
+        s.scripted = true;
+      }
+    }
+  }
+  if (!s.player) {
+    s.own_sim = std::make_unique<Simulation>(scenario);
+    s.recorder.begin(*s.own_sim);
+  }
+  const Track& t = s.sim().track();
+  const fs::path folder = fs::is_directory(t.source) ? fs::path(t.source) : fs::path();
+  s.scene = std::make_unique<TrackScene>(t, folder);
+  s.vehicle = scenario.vehicle;
+  // The rider and bike models from content/models (built by make_models, or an artist's
+  // replacements with the same bone and node names); the test sphere is drawn as a ball.
+  const bool single_track = s.sim().body().pose().wheels.size() >= 2;
+  if (single_track) {
+    const auto rider = find_content("models/rider.glb");
+    const auto bike = find_bike_model(scenario.vehicle);
+    if (!rider || !bike)
+      throw InputError(scenario.vehicle, "model",
+                       std::string("no ") + (rider ? "bike" : "rider") +
+                           " model in content/models (the build writes them: cmake --build "
+                           "--preset release)");
+    s.rider = std::make_unique<RiderModel>(*rider);
+    s.bike = std::make_unique<BikeModel>(std::make_unique<BikeRig>(*bike), s.rider.get());
+  } else {
+    s.bike = std::make_unique<BikeModel>(nullptr, nullptr);
+  }
+  std::filesystem::path config;
+  bool written = false;
+  s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));
+  if (written) std::cerr << "singletrack: wrote your input settings to " << config.string() << "\n";
+  s.current = s.previous = s.sim().body().pose();
+  s.columns = s.sim().columns();
+  return s;
+}
+
+std::vector<std::string> list_tracks() {
+  std::vector<std::string> names = {"velodrome", "mountain_road", "offroad"};
+  for (const fs::path& root : content_search_path()) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(root / "tracks", ec))
+      if (fs::exists(e.path() / "track.toml") &&
+          std::find(names.begin(), names.end(), e.path().filename().string()) == names.end())
+        names.push_back(e.path().filename().string());
+  }
+  return names;
+}
+
+std::string keep_run(Session& s) {
+  if (s.player || !s.own_sim || s.own_sim->step_index() == 0) return "";
+  char stamp[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  try {
+    const fs::path file = store_replay(s.recorder.replay(), replay_folder(), stamp);
+    return "replay saved: " + file.string();
+  } catch (const std::exception& e) {
+    return std::string("replay not saved: ") + e.what();
+  }
+}
+
+}  // namespace singletrack::render
