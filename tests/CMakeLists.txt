@@ -41,6 +41,7 @@ singletrack_test(unit_tests
   unit/snapshot_test.cpp
   unit/sphere_physics_test.cpp
   unit/stabiliser_test.cpp
+  unit/structure_test.cpp
   unit/surfaces_environment_test.cpp
   unit/track_io_test.cpp
   unit/vehicle_param_table_test.cpp
