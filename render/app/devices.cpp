@@ -4,6 +4,11 @@
 
 namespace singletrack::render {
 
+namespace {
+// The throttle of unattended frames on a track with no line for the autopilot: a gentle ride.
+constexpr double kUnattendedThrottle = 0.35;
+}  // namespace
+
 int glfw_key(const std::string& name) {
   if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
   if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
@@ -78,6 +83,21 @@ bool read_gamepad(GamepadState& pad) {
     }
   }
   return false;
+}
+
+Controls sample_controls(GLFWwindow* window, ControlsMapper& mapper, const std::string& input,
+                         bool unattended, double dt) {
+  GamepadState pad;
+  std::vector<double> axes;
+  if (input == "gamepad" && read_gamepad(pad)) return mapper.from_gamepad(pad);
+  if (input == "joystick" && read_joystick(axes)) return mapper.from_joystick(axes);
+  if (input == "wheel" && read_joystick(axes)) return mapper.from_wheel(axes);
+  if (unattended) {
+    Controls c;
+    c.throttle = kUnattendedThrottle;
+    return c;
+  }
+  return mapper.from_keys(read_keys(window, mapper.settings()), dt);
 }
 
 }  // namespace singletrack::render

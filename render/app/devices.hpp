@@ -21,4 +21,9 @@ KeyState read_keys(GLFWwindow* window, const InputSettings& settings);
 bool read_joystick(std::vector<double>& axes);
 bool read_gamepad(GamepadState& pad);
 
+// This frame's controls from the device `input` names (keyboard, gamepad, joystick, wheel),
+// the keyboard's where that device is not plugged in; unattended (--frames) a gentle ride.
+Controls sample_controls(GLFWwindow* window, ControlsMapper& mapper, const std::string& input,
+                         bool unattended, double dt);
+
 }  // namespace singletrack::render

@@ -22,6 +22,7 @@
 #include <memory>
 
 #include "app/devices.hpp"
+#include "app/frame_bench.hpp"
 #include "app/options.hpp"
 #include "app/pose_blend.hpp"
 #include "app/session.hpp"
@@ -50,13 +51,10 @@ using namespace singletrack::render;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kFixedFrameS = 1.0 / 60;  // frame time of --frames / --bench-frames runs
-// --bench-frames first draws this many frames unmeasured: the one-time work (the probe scene's
-// BVH, shader compiles, first uploads) is not a frame's cost.
-constexpr int kBenchWarmupFrames = 10;
-constexpr double kMaxFrameS = 0.25;       // a stalled frame does not make physics run away
-constexpr double kScrubS = 5.0;           // a replay's Left/Right jump, s
-constexpr double kMinReplayRate = 0.125;  // slowest slow motion
-constexpr double kMaxReplayRate = 4.0;    // fastest fast forward
+constexpr double kMaxFrameS = 0.25;        // a stalled frame does not make physics run away
+constexpr double kScrubS = 5.0;            // a replay's Left/Right jump, s
+constexpr double kMinReplayRate = 0.125;   // slowest slow motion
+constexpr double kMaxReplayRate = 4.0;     // fastest fast forward
 
 int run(int argc, char** argv) {
   Options o;
@@ -121,9 +119,7 @@ int run(int argc, char** argv) {
     std::string message;
     double message_until = 0;
     int frame = 0;
-    const auto measuring = [&] { return o.bench_frames == 0 || frame >= kBenchWarmupFrames; };
-    double sim_cpu = 0, draw_cpu = 0;
-    DrawStats totals;
+    FrameBench bench(o.bench_frames);
     double last = glfwGetTime();
     double drag_x = 0, drag_y = 0;
     bool dragging = false;
@@ -247,47 +243,19 @@ int run(int argc, char** argv) {
         if (s.player) {
           if (s.player->advance(dt) > 0 || paused) s.previous = s.current = s.sim().body().pose();
         } else if (!paused) {
-          Controls c;
-          GamepadState pad;
-          std::vector<double> axes;
-          if (o.input == "gamepad" && read_gamepad(pad)) {
-            c = s.mapper->from_gamepad(pad);
-          } else if (o.input == "joystick" && read_joystick(axes)) {
-            c = s.mapper->from_joystick(axes);
-          } else if (o.input == "wheel" && read_joystick(axes)) {
-            c = s.mapper->from_wheel(axes);
-          } else if (scripted_frames) {
-            c.throttle = 0.35;  // a gentle default ride
-          } else {
-            c = s.mapper->from_keys(read_keys(window, s.mapper->settings()), dt);
-          }
-          c.gear = gear;
-          if (!s.scripted) s.sim().set_live_controls(c);
-          s.accumulator += dt;
-          const double step = s.sim().dt();
-          while (s.accumulator >= step) {
-            s.previous = s.current;
-            s.sim().step();
-            s.recorder.after_step(s.sim());
-            s.ghost.after_step(s.sim());
-            s.current = s.sim().body().pose();
-            s.accumulator -= step;
-          }
+          advance(s, sample_controls(window, *s.mapper, o.input, scripted_frames, dt), dt);
         }
         const BodyPose pose =
             s.player ? s.current : blend(s.previous, s.current, s.accumulator / s.sim().dt());
         const double lap_time = s.sim().time_s() - s.sim().laps().state().lap_start_s;
         const std::optional<BodyPose> ghost = s.player ? std::nullopt : s.ghost.pose_at(lap_time);
-        if (measuring()) sim_cpu += std::chrono::duration<double>(Clock::now() - t_sim).count();
+        bench.add_simulation(frame, Clock::now() - t_sim);
 
         const auto t_draw = Clock::now();
         View view = camera.view(pose, fb_w, fb_h, dt);
         const DrawStats stats = renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(),
                                               &pose, s.rider.get(), ghost ? &*ghost : nullptr);
-        if (measuring()) {
-          totals.draw_calls += stats.draw_calls;
-          totals.triangles += stats.triangles;
-        }
+        bench.add_stats(frame, stats);
         {
           const BodyState st = s.sim().body().state();
           overlay.record(std::hypot(st.velocity.x, st.velocity.y, st.velocity.z), st.roll_rad,
@@ -296,41 +264,15 @@ int run(int argc, char** argv) {
         if (debug) overlay.draw(pose, view);
         if (tuning) tuning_panel.draw(s.sim(), fb_h);
         if (!o.hide_hud) {
-          HudValues hud;
-          set_columns(hud, s.columns, s.sim().peek_row());
-          hud.vehicle = s.vehicle;
-          hud.time_s = s.sim().time_s();
-          const LapState& lap = s.sim().laps().state();
-          hud.laps = !s.sim().track().checkpoints.empty();
-          hud.finish_line = !s.sim().laps().closed();
-          hud.lap_s = s.sim().time_s() - lap.lap_start_s;
-          hud.laps_done = lap.laps;
-          hud.finished = lap.finished;
-          const auto or_zero = [](double v) { return std::isnan(v) ? 0.0 : v; };
-          hud.last_lap_s = or_zero(lap.last_lap_s);
-          hud.best_lap_s = or_zero(lap.best_lap_s);
-          hud.split_s = or_zero(lap.last_split_s);
-          hud.paused = paused;
-          hud.help = help;
-          hud.camera = camera.mode() == CameraMode::chase          ? "chase"
-                       : camera.mode() == CameraMode::first_person ? "first person"
-                                                                   : "orbit";
-          if (now < message_until) hud.message = message;
-          if (s.player) {
-            char line[160];
-            std::snprintf(line, sizeof line,
-                          "REPLAY %.1f / %.1f s  x%g%s  (P pause, Left/Right 5 s, [ ] speed, Home)",
-                          s.player->time_s(), s.player->duration_s(), s.player->rate,
-                          s.player->paused ? "  paused" : "");
-            hud.message = line;
-          } else if (s.ghost.has_ghost()) {
-            char line[64];
-            std::snprintf(line, sizeof line, "ghost: best lap %.2f s", s.ghost.ghost_lap_s());
-            if (hud.message.empty()) hud.message = line;
-          }
+          const HudValues hud =
+              session_hud(s,
+                          camera.mode() == CameraMode::chase          ? "chase"
+                          : camera.mode() == CameraMode::first_person ? "first person"
+                                                                      : "orbit",
+                          paused, help, now < message_until ? message : "");
           draw_hud(hud, fb_w, fb_h);
         }
-        if (measuring()) draw_cpu += std::chrono::duration<double>(Clock::now() - t_draw).count();
+        bench.add_drawing(frame, Clock::now() - t_draw);
         if (shot) {
           ImGui::Render();
           ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -351,14 +293,8 @@ int run(int argc, char** argv) {
         if (!o.screenshot.empty()) save_screenshot(o.screenshot, fb_w, fb_h);
         break;
       }
-      if (o.bench_frames > 0 && frame >= kBenchWarmupFrames + o.bench_frames) {
-        const int n = o.bench_frames;
-        std::printf("frames: %d at %dx%d (after %d unmeasured)\n", n, fb_w, fb_h,
-                    kBenchWarmupFrames);
-        std::printf("cpu per frame: simulation %.3f ms, culling + submission %.3f ms\n",
-                    1e3 * sim_cpu / n, 1e3 * draw_cpu / n);
-        std::printf("draw calls per frame: %.1f\ntriangles per frame: %.0f\n",
-                    double(totals.draw_calls) / n, double(totals.triangles) / n);
+      if (bench.done(frame)) {
+        bench.report(fb_w, fb_h);
         break;
       }
       glfwSwapBuffers(window);

@@ -1,6 +1,8 @@
 #include "app/session.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -77,6 +79,56 @@ Session start_session(const Options& o) {
   s.current = s.previous = s.sim().body().pose();
   s.columns = s.sim().columns();
   return s;
+}
+
+void advance(Session& s, Controls c, double frame_s) {
+  c.gear = s.gear;
+  if (!s.scripted) s.sim().set_live_controls(c);
+  s.accumulator += frame_s;
+  const double step = s.sim().dt();
+  while (s.accumulator >= step) {
+    s.previous = s.current;
+    s.sim().step();
+    s.recorder.after_step(s.sim());
+    s.ghost.after_step(s.sim());
+    s.current = s.sim().body().pose();
+    s.accumulator -= step;
+  }
+}
+
+HudValues session_hud(Session& s, const std::string& camera, bool paused, bool help,
+                      const std::string& message) {
+  HudValues hud;
+  set_columns(hud, s.columns, s.sim().peek_row());
+  hud.vehicle = s.vehicle;
+  hud.time_s = s.sim().time_s();
+  const LapState& lap = s.sim().laps().state();
+  hud.laps = !s.sim().track().checkpoints.empty();
+  hud.finish_line = !s.sim().laps().closed();
+  hud.lap_s = s.sim().time_s() - lap.lap_start_s;
+  hud.laps_done = lap.laps;
+  hud.finished = lap.finished;
+  const auto or_zero = [](double v) { return std::isnan(v) ? 0.0 : v; };
+  hud.last_lap_s = or_zero(lap.last_lap_s);
+  hud.best_lap_s = or_zero(lap.best_lap_s);
+  hud.split_s = or_zero(lap.last_split_s);
+  hud.paused = paused;
+  hud.help = help;
+  hud.camera = camera;
+  hud.message = message;
+  if (s.player) {
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "REPLAY %.1f / %.1f s  x%g%s  (P pause, Left/Right 5 s, [ ] speed, Home)",
+                  s.player->time_s(), s.player->duration_s(), s.player->rate,
+                  s.player->paused ? "  paused" : "");
+    hud.message = line;
+  } else if (s.ghost.has_ghost()) {
+    char line[64];
+    std::snprintf(line, sizeof line, "ghost: best lap %.2f s", s.ghost.ghost_lap_s());
+    if (hud.message.empty()) hud.message = line;
+  }
+  return hud;
 }
 
 std::vector<std::string> list_tracks() {

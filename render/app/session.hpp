@@ -14,6 +14,7 @@
 #include "scene/track_scene.hpp"
 #include "singletrack/replay.hpp"
 #include "singletrack/simulation.hpp"
+#include "ui/hud.hpp"
 
 namespace singletrack::render {
 
@@ -40,6 +41,16 @@ struct Session {
 // Builds the run the options ask for: a replay watched, a script, or the track ridden (with the
 // autopilot in unattended --frames runs where the track has a line). Throws InputError.
 Session start_session(const Options& o);
+
+// Update: this frame's controls (with the player's gear) act from now on -- unless the run is
+// scripted -- and physics steps at its fixed rate for the frame's time; the poses drawn are
+// the last two steps'.
+void advance(Session& s, Controls controls, double frame_s);
+
+// The HUD's values for this frame: the telemetry by column name, laps, and the line to show
+// (the replay's transport, the ghost's lap, or `message`).
+HudValues session_hud(Session& s, const std::string& camera, bool paused, bool help,
+                      const std::string& message);
 
 // The tracks the menu offers: the generated three, then any folder on the content path.
 std::vector<std::string> list_tracks();
