@@ -25,7 +25,7 @@ target_link_libraries(singletrack_render PUBLIC singletrack_input PkgConfig::GLE
                                                  PkgConfig::STB assimp::assimp OpenGL::GL glfw)
 singletrack_warnings(singletrack_render)
 
-add_executable(singletrack app/main.cpp app/devices.cpp app/frame_bench.cpp app/options.cpp
-  app/session.cpp app/window.cpp)
+add_executable(singletrack app/main.cpp app/devices.cpp app/frame_bench.cpp app/hotkeys.cpp
+  app/options.cpp app/session.cpp app/window.cpp)
 target_link_libraries(singletrack PRIVATE singletrack_render PkgConfig::CLI11)
 singletrack_warnings(singletrack)

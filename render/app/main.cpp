@@ -23,6 +23,7 @@
 
 #include "app/devices.hpp"
 #include "app/frame_bench.hpp"
+#include "app/hotkeys.hpp"
 #include "app/options.hpp"
 #include "app/pose_blend.hpp"
 #include "app/session.hpp"
@@ -113,11 +114,11 @@ int run(int argc, char** argv) {
     std::optional<Session> session;
     if (!o.menu) session = start_session(o);
     const std::vector<std::string> tracks = list_tracks();
-    bool paused = false, help = false, debug = o.debug, tuning = o.tuning;
+    PlayFlags flags;
+    flags.debug = o.debug;
+    flags.tuning = o.tuning;
     TuningPanel tuning_panel;
     DebugOverlay overlay;
-    std::string message;
-    double message_until = 0;
     int frame = 0;
     FrameBench bench(o.bench_frames);
     double last = glfwGetTime();
@@ -130,15 +131,7 @@ int run(int argc, char** argv) {
       const double now = glfwGetTime();
       const double dt = scripted_frames ? kFixedFrameS : std::min(kMaxFrameS, now - last);
       last = now;
-      const auto pressed = [&](int key) { return key_presses.pressed(key); };
-      // A one-shot action of [hotkeys] (content/input.toml): any of its keys pressed.
-      const auto action = [&](const char* name) {
-        const auto it = play_keys.hotkeys.find(name);
-        if (it == play_keys.hotkeys.end()) return false;
-        for (const std::string& key : it->second)
-          if (pressed(glfw_key(key))) return true;
-        return false;
-      };
+      const Hotkeys keys(key_presses, play_keys);
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
 
@@ -154,80 +147,25 @@ int run(int argc, char** argv) {
           try {
             session = start_session(o);
           } catch (const InputError& e) {
-            message = e.what();  // back to the menu with the reason
+            flags.message = e.what();  // back to the menu with the reason
           }
         }
-        if (!message.empty()) {
+        if (!flags.message.empty()) {
           ImGui::SetNextWindowPos(ImVec2(10, float(fb_h) - 10), 0, ImVec2(0, 1));
           ImGui::Begin("error", nullptr,
                        ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize);
-          ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", message.c_str());
+          ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", flags.message.c_str());
           ImGui::End();
         }
-        if (action("menu")) glfwSetWindowShouldClose(window, 1);
+        if (keys.action("menu")) glfwSetWindowShouldClose(window, 1);
       } else {
+        bool shot = false;
+        if (ride_hotkeys(keys, window, o, session, camera, flags, now, shot) ==
+            AfterHotkeys::new_frame) {
+          ImGui::EndFrame();
+          continue;
+        }
         Session& s = *session;
-        if (action("menu")) {
-          if (o.menu) {
-            message = keep_run(s);
-            message_until = now + 5;
-            session.reset();
-            ImGui::EndFrame();
-            continue;
-          }
-          glfwSetWindowShouldClose(window, 1);
-        }
-        if (action("pause")) paused = !paused;
-        if (s.player) {
-          // Watching: pause, scrub 5 s, slow motion and fast forward, restart.
-          s.player->paused = paused;
-          if (action("seek_back")) s.player->seek(s.player->time_s() - kScrubS);
-          if (action("seek_forward")) s.player->seek(s.player->time_s() + kScrubS);
-          if (action("restart")) s.player->seek(0);
-          if (action("slower")) s.player->rate = std::max(kMinReplayRate, s.player->rate / 2);
-          if (action("faster")) s.player->rate = std::min(kMaxReplayRate, s.player->rate * 2);
-        } else {
-          if (action("keep_run")) {
-            message = keep_run(s);
-            message_until = now + 5;
-          }
-          if (action("watch_last")) {
-            // Watch the last run kept (F5 keeps the one in progress first).
-            if (const auto newest = latest_replay(replay_folder())) {
-              Options watch = o;
-              watch.replay = newest->string();
-              try {
-                session = start_session(watch);
-              } catch (const InputError& e) {
-                message = e.what();
-                message_until = now + 5;
-              }
-              ImGui::EndFrame();
-              continue;
-            }
-            message = "no replay kept yet (F5 keeps this run)";
-            message_until = now + 5;
-          }
-        }
-        if (action("tuning")) tuning = !tuning;
-        if (action("help")) help = !help;
-        // D leans right in WASD: the overlay is Shift+D (or F3).
-        const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                           glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-        if ((pressed(GLFW_KEY_D) && shift) || action("debug_overlay")) debug = !debug;
-        if (action("camera")) camera.cycle();
-        if (action("reset") && !s.player) {
-          s.sim().reset_to_checkpoint();
-          s.recorder.after_reset(s.sim());
-          s.ghost.restart_lap();
-          s.previous = s.current = s.sim().body().pose();
-        }
-        int& gear = s.gear;
-        for (int g = 0; g <= 5; ++g)
-          if (pressed(GLFW_KEY_0 + g)) gear = g;
-        if (action("gear_up")) gear = std::min(gear + 1, 5);
-        if (action("gear_down")) gear = std::max(gear - 1, 0);
-        const bool shot = action("screenshot");
         if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
             !ImGui::GetIO().WantCaptureMouse) {
           double mx, my;
@@ -241,8 +179,9 @@ int run(int argc, char** argv) {
         // Physics at its fixed step; the controls sampled once per frame.
         const auto t_sim = Clock::now();
         if (s.player) {
-          if (s.player->advance(dt) > 0 || paused) s.previous = s.current = s.sim().body().pose();
-        } else if (!paused) {
+          if (s.player->advance(dt) > 0 || flags.paused)
+            s.previous = s.current = s.sim().body().pose();
+        } else if (!flags.paused) {
           advance(s, sample_controls(window, *s.mapper, o.input, scripted_frames, dt), dt);
         }
         const BodyPose pose =
@@ -261,15 +200,15 @@ int run(int argc, char** argv) {
           overlay.record(std::hypot(st.velocity.x, st.velocity.y, st.velocity.z), st.roll_rad,
                          pose);
         }
-        if (debug) overlay.draw(pose, view);
-        if (tuning) tuning_panel.draw(s.sim(), fb_h);
+        if (flags.debug) overlay.draw(pose, view);
+        if (flags.tuning) tuning_panel.draw(s.sim(), fb_h);
         if (!o.hide_hud) {
           const HudValues hud =
               session_hud(s,
                           camera.mode() == CameraMode::chase          ? "chase"
                           : camera.mode() == CameraMode::first_person ? "first person"
                                                                       : "orbit",
-                          paused, help, now < message_until ? message : "");
+                          flags.paused, flags.help, now < flags.message_until ? flags.message : "");
           draw_hud(hud, fb_w, fb_h);
         }
         bench.add_drawing(frame, Clock::now() - t_draw);
@@ -280,8 +219,8 @@ int run(int argc, char** argv) {
           const std::time_t t = std::time(nullptr);
           std::strftime(name, sizeof name, "singletrack-%Y%m%d-%H%M%S.png", std::localtime(&t));
           save_screenshot(name, fb_w, fb_h);
-          message = std::string("saved ") + name;
-          message_until = now + 3;
+          flags.message = std::string("saved ") + name;
+          flags.message_until = now + 3;
           glfwSwapBuffers(window);
           continue;
         }
