@@ -62,34 +62,7 @@ int run(int argc, char** argv) {
   if (const std::optional<int> done = parse_options(argc, argv, o)) return *done;
   const bool scripted_frames = o.frames > 0 || o.bench_frames > 0;
 
-  if (!glfwInit()) throw std::runtime_error("GLFW cannot start (no display? run under Xvfb)");
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_RESIZABLE, scripted_frames ? GLFW_FALSE : GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "Singletrack", nullptr, nullptr);
-  if (!window) {
-    glfwTerminate();
-    throw std::runtime_error("cannot open an OpenGL 3.3 core window");
-  }
-  glfwMakeContextCurrent(window);
-  glewExperimental = GL_TRUE;
-  if (glewInit() != GLEW_OK) throw std::runtime_error("GLEW cannot load OpenGL");
-  glGetError();  // GLEW's init may leave one behind
-  glfwSwapInterval(scripted_frames ? 0 : 1);
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  // The menu answers the keyboard (arrows, space, Enter) and a gamepad (d-pad, A) as well.
-  ImGui::GetIO().ConfigFlags |=
-      ImGuiConfigFlags_NavEnableKeyboard | ImGuiConfigFlags_NavEnableGamepad;
-  ImGui::StyleColorsDark();
-  // Our key callback goes in before ImGui's, which chains to it: presses are queued as they
-  // come (input/key_presses.hpp), so a tap between two frames is not lost.
-  static_assert(KeyPresses::kPress == GLFW_PRESS && KeyPresses::kRepeat == GLFW_REPEAT &&
-                KeyPresses::kRelease == GLFW_RELEASE);
+  GLFWwindow* window = open_window(o.width, o.height, scripted_frames);
   KeyPresses key_presses;
   // The bindings of play's one-shot actions: the user's copy of the input settings.
   std::filesystem::path input_config;
@@ -97,12 +70,7 @@ int run(int argc, char** argv) {
   const InputSettings play_keys = InputSettings::user(input_config, input_written);
   if (input_written)
     std::cerr << "singletrack: wrote your input settings to " << input_config.string() << "\n";
-  glfwSetWindowUserPointer(window, &key_presses);
-  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
-    static_cast<KeyPresses*>(glfwGetWindowUserPointer(w))->on_key(key, action);
-  });
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330");
+  start_ui(window, key_presses);
 
   int result = 0;
   {
@@ -244,11 +212,7 @@ int run(int argc, char** argv) {
       if (!kept.empty()) std::cerr << "singletrack: " << kept << "\n";
     }
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
+  close_window(window);
   return result;
 }
 

@@ -1,5 +1,7 @@
 #include "app/window.hpp"
 
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 #include <stb_image_write.h>
 
@@ -8,6 +10,54 @@
 #include "gl/gl.hpp"
 
 namespace singletrack::render {
+
+GLFWwindow* open_window(int width, int height, bool unattended) {
+  if (!glfwInit()) throw std::runtime_error("GLFW cannot start (no display? run under Xvfb)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, unattended ? GLFW_FALSE : GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(width, height, "Singletrack", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    throw std::runtime_error("cannot open an OpenGL 3.3 core window");
+  }
+  glfwMakeContextCurrent(window);
+  glewExperimental = GL_TRUE;
+  if (glewInit() != GLEW_OK) throw std::runtime_error("GLEW cannot load OpenGL");
+  glGetError();  // GLEW's init may leave one behind
+  glfwSwapInterval(unattended ? 0 : 1);
+  return window;
+}
+
+void start_ui(GLFWwindow* window, KeyPresses& presses) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  // The menu answers the keyboard (arrows, space, Enter) and a gamepad (d-pad, A) as well.
+  ImGui::GetIO().ConfigFlags |=
+      ImGuiConfigFlags_NavEnableKeyboard | ImGuiConfigFlags_NavEnableGamepad;
+  ImGui::StyleColorsDark();
+  // Our key callback goes in before ImGui's, which chains to it: presses are queued as they
+  // come (input/key_presses.hpp), so a tap between two frames is not lost.
+  static_assert(KeyPresses::kPress == GLFW_PRESS && KeyPresses::kRepeat == GLFW_REPEAT &&
+                KeyPresses::kRelease == GLFW_RELEASE);
+  glfwSetWindowUserPointer(window, &presses);
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+    static_cast<KeyPresses*>(glfwGetWindowUserPointer(w))->on_key(key, action);
+  });
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+}
+
+void close_window(GLFWwindow* window) {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+}
 
 void save_screenshot(const std::string& path, int width, int height) {
   std::vector<unsigned char> px(std::size_t(width) * std::size_t(height) * 3);
