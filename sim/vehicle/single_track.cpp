@@ -155,9 +155,9 @@ btVector3 SingleTrackBody::com_world() const {
          (mf + mr);
 }
 
-btVector3 SingleTrackBody::front_heading(const btVector3& fwd, const btVector3& left) const {
+btVector3 SingleTrackBody::front_heading(const btVector3& fwd, const btVector3& left,
+                                         double zeta) const {
   // Bars to the right turn the front wheel's heading clockwise about the frame's up axis.
-  const double zeta = ground_steer_angle(state_.steer_rad, params_.caster_rad());
   return fwd * btScalar(std::cos(zeta)) - left * btScalar(std::sin(zeta));
 }
 
@@ -178,7 +178,10 @@ void SingleTrackBody::pre_step(double dt) {
   const BodyState pose = state();
   state_.yaw_rate_rad_s = frame_->getAngularVelocity().z();
 
-  steer(pose, dt);
+  // The frame's speed, read once: nothing before the crash monitor changes a velocity.
+  const double speed = double(v.length());
+  steer(pose, speed, dt);
+  const double zeta = ground_steer_angle(state_.steer_rad, params_.caster_rad());
   rider_mount_->apply_spring_forces(state_.rider_mount, state_.controls.rider_lean, dt);
 
   // Wheels: casts, suspension, tyres.
@@ -192,18 +195,18 @@ void SingleTrackBody::pre_step(double dt) {
   rear_.update(state_.rear, world_, *frame_, body, fwd,
                controls.brake_rear * params_.rear.max_brake_torque_nm,
                state_.rear.contact ? params_.drive.anti_squat * std::max(transfer, 0.0) : 0.0, dt);
-  front_.update(state_.front, world_, *frame_, body, front_heading(fwd, left),
+  front_.update(state_.front, world_, *frame_, body, front_heading(fwd, left, zeta),
                 controls.brake_front * params_.front.max_brake_torque_nm, 0.0, dt);
 
-  propel(fwd, dt);
-  apply_drag_and_gyroscopic(fwd, left);
+  propel(fwd, speed, dt);
+  apply_drag_and_gyroscopic(fwd, left, zeta, speed);
 
   // Stabiliser (seed 000 sec. 4.3).
   StabiliserInput in;
   in.roll_rad = pose.roll_rad;
   in.pitch_rad = pose.pitch_rad;
   in.lean_target_rad = state_.lean_target_rad;
-  in.speed_mps = double(v.length());
+  in.speed_mps = speed;
   in.velocity = v;
   in.forward = fwd;
   in.left = left;
@@ -223,7 +226,7 @@ void SingleTrackBody::pre_step(double dt) {
   if (state_.crash.falling) rider_mount_->set_attached(false);
 }
 
-void SingleTrackBody::steer(const BodyState& pose, double dt) {
+void SingleTrackBody::steer(const BodyState& pose, double speed, double dt) {
   // Rider input -> gradual leaning (seed 001 sec. 3.4) -> steering law (seed 000 eq. 3).
   state_.lean_target_rad =
       lean_filter_.update(state_.lean_filter, state_.controls.lean_deg * kRadPerDeg, dt);
@@ -237,7 +240,6 @@ void SingleTrackBody::steer(const BodyState& pose, double dt) {
           ? wrap_angle(pose.heading_rad -
                        std::atan2(double(bike_velocity.y()), double(bike_velocity.x())))
           : 0.0;
-  const double speed = double(frame_->getLinearVelocity().length());
   const double front_mu = SurfaceTable::standard().by_id(state_.front.surface).mu;
   const double grip_lock = grip_steer_limit(params_.steering, params_.tyre, front_mu,
                                             environment_.gravity_mps2, params_.caster_rad(), speed);
@@ -245,10 +247,9 @@ void SingleTrackBody::steer(const BodyState& pose, double dt) {
                                      yaw_slip, speed, grip_lock);
 }
 
-void SingleTrackBody::propel(const btVector3& fwd, double dt) {
+void SingleTrackBody::propel(const btVector3& fwd, double speed, double dt) {
   // Propulsion (seed 000 sec. 4.2, seed 001 sec. 2.6.1): F = P CB / v on the frame at the
   // thrust point, capped by what the rear tyre can transmit (vehicle/drivetrain.hpp).
-  const double speed = double(frame_->getLinearVelocity().length());
   const double force = drivetrain_.drive_force_n(state_.drivetrain, state_.controls,
                                                  state_.rear.spin_rad_s, speed, dt);
   const double mu = SurfaceTable::standard().by_id(state_.rear.surface).mu;
@@ -264,10 +265,10 @@ void SingleTrackBody::propel(const btVector3& fwd, double dt) {
   state_.drivetrain.thrust_n = thrust;
 }
 
-void SingleTrackBody::apply_drag_and_gyroscopic(const btVector3& fwd, const btVector3& left) {
+void SingleTrackBody::apply_drag_and_gyroscopic(const btVector3& fwd, const btVector3& left,
+                                                double zeta, double speed) {
   // Air drag (seed 001 sec. 2.5.4): 1/2 rho Cd S v^2 against the motion, at the centre of mass.
   const btVector3 v = frame_->getLinearVelocity();
-  const double speed = double(v.length());
   const double rho = environment_.air_density();
   const double drag = 0.5 * rho * params_.aero.cd * params_.aero.frontal_area_m2 * speed * speed;
   if (speed > 0)
@@ -277,7 +278,6 @@ void SingleTrackBody::apply_drag_and_gyroscopic(const btVector3& fwd, const btVe
 
   // Gyroscopic reaction of the spinning wheels (seed 000 sec. 2): tau = L x Omega on the frame,
   // L = I omega along each axle (the front axle turned by the steer angle).
-  const double zeta = ground_steer_angle(state_.steer_rad, params_.caster_rad());
   const btVector3 front_axle = left * btScalar(std::cos(zeta)) + fwd * btScalar(std::sin(zeta));
   const btVector3 momentum =
       left * btScalar(params_.rear.spin_inertia_kg_m2 * state_.rear.spin_rad_s) +

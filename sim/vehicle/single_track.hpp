@@ -60,15 +60,17 @@ class SingleTrackBody : public Body {
 
  private:
   void pre_step(double dt);
-  void steer(const BodyState& pose, double dt);
-  void propel(const btVector3& forward, double dt);
-  void apply_drag_and_gyroscopic(const btVector3& forward, const btVector3& left);
+  // speed_mps: the frame's; zeta: the front wheel's steer angle on the ground.
+  void steer(const BodyState& pose, double speed_mps, double dt);
+  void propel(const btVector3& forward, double speed_mps, double dt);
+  void apply_drag_and_gyroscopic(const btVector3& forward, const btVector3& left, double zeta,
+                                 double speed_mps);
   void place(const StartState& start);
   void reset_after_fall();
   BodyFrame body_frame() const { return BodyFrame(*frame_, frame_com_); }
   btVector3 com_world() const;
   btVector3 com_velocity() const;
-  btVector3 front_heading(const btVector3& forward, const btVector3& left) const;
+  btVector3 front_heading(const btVector3& forward, const btVector3& left, double zeta) const;
 
   VehicleParams params_;
   World& world_;
