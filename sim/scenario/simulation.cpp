@@ -224,6 +224,7 @@ void Simulation::restore(const SimulationSnapshot& s) {
     if (!set_tunable(t.key, t.value))
       throw std::invalid_argument("snapshot: tuning " + t.key + " = " + std::to_string(t.value) +
                                   " does not apply to this simulation's body");
+  tunings_ = s.tunings;  // with the steps they were made at, not this restore's
   world_->restore_dynamics(s.dynamics);
   body_->restore_state(s.body);
   step_ = s.step;

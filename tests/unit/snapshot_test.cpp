@@ -164,6 +164,8 @@ TEST(Snapshot, ATunedRunRestoresWithItsTuning) {
   EXPECT_EQ(saved.tunings.size(), 2u);
   Simulation restored(scenario);
   restored.restore(saved);
+  ASSERT_EQ(restored.tunings().size(), 2u);
+  EXPECT_EQ(restored.tunings()[0].step, 300);  // kept as made, for a replay recorded on
   std::vector<std::string> rest;
   while (!restored.done()) {
     restored.step();
