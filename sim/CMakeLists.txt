@@ -29,8 +29,10 @@ add_library(singletrack_sim STATIC
   vehicle/drivetrain.cpp
   vehicle/drivetrain_params.cpp
   vehicle/engine.cpp
+  vehicle/front_assembly.cpp
   vehicle/indicators.cpp
   vehicle/lean_filter.cpp
+  vehicle/mass_properties.cpp
   vehicle/pedalling.cpp
   vehicle/rider_mount.cpp
   vehicle/single_track.cpp

@@ -49,6 +49,11 @@ singletrack_test(unit_tests
   unit/vehicle_test.cpp
   unit/wheel_test.cpp)
 
+# The physics held against published results (the Meijaard benchmark bicycle).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+singletrack_test(physics_tests physics/benchmark_bicycle_test.cpp)
+target_link_libraries(physics_tests PRIVATE Eigen3::Eigen)
+
 # The content pipeline: heightmap_bake's core and the track generators.
 singletrack_test(content_tests
   content/bake_test.cpp

@@ -16,6 +16,7 @@ packages=(
   libstb-dev             # image helpers
   libimgui-dev           # HUD, menus and panels of play
   libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev          # eigenvalues and least squares in the physics tests
   clang-format
   xvfb xauth libgl1-mesa-dri mesa-utils  # headless rendering tests
   gnuplot-nox            # tools/plot_telemetry

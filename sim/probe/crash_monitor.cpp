@@ -20,12 +20,6 @@ constexpr double kTouchGapM = 0.005;
 // A fall's end is due within this of fall_duration_s (its steps add up inexactly), s.
 constexpr double kFallEndSlackS = 1e-9;
 
-// The whole vehicle's centre-of-mass velocity: frame and rider together.
-btVector3 com_velocity(const btRigidBody& frame, const btRigidBody& rider, double frame_mass,
-                       double rider_mass) {
-  const btScalar mf = btScalar(frame_mass), mr = btScalar(rider_mass);
-  return (frame.getLinearVelocity() * mf + rider.getLinearVelocity() * mr) / (mf + mr);
-}
 }  // namespace
 
 CrashMonitor::CrashMonitor(const VehicleParams& params, World& world, double gravity_mps2)
@@ -64,8 +58,7 @@ void CrashMonitor::clear_after_reset(CrashState& state) {
 }
 
 void CrashMonitor::apply_com_velocity_change(const CrashInput& in, const btVector3& dv) const {
-  in.frame.applyCentralImpulse(dv * btScalar(params_.frame.mass_kg));
-  in.rider.applyCentralImpulse(dv * btScalar(params_.rider.body.mass_kg));
+  in.bodies.apply_velocity_change(dv);
 }
 
 void CrashMonitor::update(CrashState& state, const CrashInput& in,
@@ -126,8 +119,8 @@ void CrashMonitor::probe_and_classify(CrashState& state, const CrashInput& in,
   // have just found them), the front wheel's furthest tip, the ground just beyond it, and either
   // side of the rear wheel; the two side probes at +- the side angle only when the tip meets
   // something. One Embree batch per step.
-  const btVector3 front_hub = in.front.hub(in.front_state, in.body);
-  const btVector3 rear_hub = in.rear.hub(in.rear_state, in.body);
+  const btVector3 front_hub = in.front.hub(in.front_state, in.front_body, in.front_down);
+  const btVector3 rear_hub = in.rear.hub(in.rear_state, in.body, in.rear_down);
   const double front_radius = in.front.params().radius_m;
   const btVector3 front_ground = in.front_state.contact
                                      ? to_bt(in.front_state.contact_point)
@@ -162,8 +155,7 @@ void CrashMonitor::probe_and_classify(CrashState& state, const CrashInput& in,
   // Banking and the safe speeds of the present turn (seed 001 sec. 2.4.1, 6.2.3). The turn is
   // the one the bike's lean asks for, tan(phi) = v^2 / (g r): in a balanced turn that is the
   // path's; once the tyres saturate the path can no longer follow it, which is the slide.
-  const btVector3 cv =
-      com_velocity(in.frame, in.rider, params_.frame.mass_kg, params_.rider.body.mass_kg);
+  const btVector3 cv = in.bodies.com_velocity();
   const double speed = std::hypot(double(cv.x()), double(cv.y()));
   const double lean = in.roll_rad;
   const double tan_lean = std::fabs(std::tan(lean));
@@ -188,9 +180,10 @@ void CrashMonitor::probe_and_classify(CrashState& state, const CrashInput& in,
   const double rise = z_tip - z_front;
   const double drop = z_front - std::min(z_tip, z_beyond);
   const double towards = double(cv.dot(ahead));
-  std::optional<btVector3> touch =
-      obstacle_contact_normal(world_.dynamics(), &in.frame, kTouchGapM);
-  if (!touch) touch = obstacle_contact_normal(world_.dynamics(), &in.rider, kTouchGapM);
+  std::optional<btVector3> touch;
+  in.bodies.for_each([&](const btRigidBody& b, btScalar) {
+    if (!touch) touch = obstacle_contact_normal(world_.dynamics(), &b, kTouchGapM);
+  });
   if (state.encounter_latched) {
     if (!touch && rise < 0.5 * c.step_height_m && drop < c.drop_height_m)
       state.encounter_latched = false;

@@ -15,6 +15,7 @@
 
 #include "singletrack/world.hpp"
 #include "vehicle/body_frame.hpp"
+#include "vehicle/vehicle_bodies.hpp"
 #include "vehicle/vehicle_params.hpp"
 #include "vehicle/vehicle_state.hpp"
 #include "vehicle/wheel.hpp"
@@ -23,13 +24,15 @@ namespace singletrack {
 
 // What the monitor reads of the vehicle in one step.
 struct CrashInput {
-  btRigidBody& frame;
-  btRigidBody& rider;
+  const VehicleBodies& bodies;
   const BodyFrame& body;
   const Wheel& front;
   const Wheel& rear;
   const WheelState& front_state;
   const WheelState& rear_state;
+  // Each wheel's hub: its carrier's body frame and suspension line (vehicle/wheel.hpp).
+  const BodyFrame& front_body;
+  btVector3 front_down, rear_down;
   btVector3 forward;  // the frame's forward axis
   double roll_rad = 0, pitch_rad = 0;
   double dt = 0;

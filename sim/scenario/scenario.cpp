@@ -13,13 +13,14 @@ namespace fs = std::filesystem;
 
 const std::vector<ControlSpec>& control_specs() {
   static const std::vector<ControlSpec> specs = {
-      {"throttle", 0.0, 1.0},     // fraction of the power available
-      {"power_w", 0.0, 1e6},      // fixed propulsion power, W (overrides throttle)
-      {"brake_front", 0.0, 1.0},  // fraction of the front brake's grip-limited force
-      {"brake_rear", 0.0, 1.0},   // likewise, rear
-      {"lean_deg", -80.0, 80.0},  // target roll, + = lean right
-      {"rider_lean", -1.0, 1.0},  // rider's weight back (-1) .. forward (+1)
-      {"gear", 0.0, 30.0},        // 1..n selects a gear, 0 = automatic (whole numbers)
+      {"throttle", 0.0, 1.0},              // fraction of the power available
+      {"power_w", 0.0, 1e6},               // fixed propulsion power, W (overrides throttle)
+      {"brake_front", 0.0, 1.0},           // fraction of the front brake's grip-limited force
+      {"brake_rear", 0.0, 1.0},            // likewise, rear
+      {"lean_deg", -80.0, 80.0},           // target roll, + = lean right
+      {"rider_lean", -1.0, 1.0},           // rider's weight back (-1) .. forward (+1)
+      {"gear", 0.0, 30.0},                 // 1..n selects a gear, 0 = automatic (whole numbers)
+      {"steer_torque_nm", -500.0, 500.0},  // the rider's torque on the bars, + = right
   };
   return specs;
 }
@@ -40,6 +41,8 @@ void apply_input(const InputEntry& entry, Controls& c) {
       c.rider_lean = v;
     else if (name == "gear")
       c.gear = v;
+    else if (name == "steer_torque_nm")
+      c.steer_torque_nm = v;
   }
 }
 
@@ -65,8 +68,8 @@ void apply_assignment(toml::table& doc, const std::string& assignment) {
   const std::string head = key.substr(0, dot);
   static const std::vector<std::string> scalars = {"track", "vehicle", "duration_s", "step_hz",
                                                    "output_hz"};
-  static const std::vector<std::string> tables = {"start", "environment", "params", "falls",
-                                                  "autopilot"};
+  static const std::vector<std::string> tables = {"start", "environment", "params",
+                                                  "falls", "autopilot",   "assist"};
   if (dot == std::string::npos) {
     if (std::find(scalars.begin(), scalars.end(), head) == scalars.end())
       throw InputError("--set", key, "unknown scenario key");
@@ -109,6 +112,10 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
     if (start->has("heading_deg"))
       s.start_heading_deg = start->number("heading_deg", io::between(-360.0, 360.0));
     s.start_speed_mps = start->number_or("speed_mps", 0.0, io::between(0.0, 200.0));
+    s.start_roll_deg = start->number_or("roll_deg", 0.0, io::between(-80.0, 80.0));
+    s.start_roll_rate_dps = start->number_or("roll_rate_dps", 0.0, io::between(-1000.0, 1000.0));
+    s.start_steer_deg = start->number_or("steer_deg", 0.0, io::between(-80.0, 80.0));
+    s.start_steer_rate_dps = start->number_or("steer_rate_dps", 0.0, io::between(-2000.0, 2000.0));
     start->finish();
   }
   if (auto ap = r.table("autopilot")) {
@@ -130,6 +137,15 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
   if (auto params = r.table("params")) {
     s.params = params->raw();
     for (const auto& [k, v] : params->raw()) params->accept(std::string(k.str()));
+  }
+  // [assist]: the stabiliser's level per axis, 0 (off) .. 1 -- the vehicle file's
+  // stabiliser.<axis>.assist for this run.
+  if (auto assist = r.table("assist")) {
+    for (const char* axis : {"roll", "pitch"})
+      if (assist->has(axis))
+        s.params.insert_or_assign(std::string("stabiliser.") + axis + ".assist",
+                                  assist->number(axis, io::between(0.0, 1.0)));
+    assist->finish();
   }
 
   // A regression case's expectations (sim/scenario/expectations.cpp reads them for --check);

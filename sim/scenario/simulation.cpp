@@ -41,6 +41,10 @@ Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(
   start.heading_rad = scenario_.start_heading_deg ? *scenario_.start_heading_deg / kDegPerRad
                                                   : track_->start.heading_rad;
   start.speed_mps = scenario_.start_speed_mps;
+  start.roll_rad = scenario_.start_roll_deg * kRadPerDeg;
+  start.roll_rate_rad_s = scenario_.start_roll_rate_dps * kRadPerDeg;
+  start.steer_rad = scenario_.start_steer_deg * kRadPerDeg;
+  start.steer_rate_rad_s = scenario_.start_steer_rate_dps * kRadPerDeg;
   start.reset_to_checkpoint = scenario_.reset_to_checkpoint;
   if (!track_->heightmap.contains(start.x, start.y))
     throw InputError(scenario_.file, "start", "start point lies outside the track's terrain");

@@ -1,7 +1,8 @@
-// The vehicle's body frame on the frame's rigid body: body coordinates (x forward of the rear
+// The vehicle's body frame on one of its rigid bodies: body coordinates (x forward of the rear
 // tyre's ground contact at rest, y left, z up; vehicle_params.hpp) to world points. The rigid
-// body sits at the frame's centre of mass, so a body point is its offset from that centre
-// carried by the body's transform.
+// body sits at the part's centre of mass with its principal axes (vehicle/mass_properties.hpp),
+// so a body point is its offset from that centre, turned into the principal axes, carried by
+// the body's transform. A front assembly's body frame is the vehicle's with the bars straight.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>
@@ -20,19 +21,38 @@ inline Vec3d to_vec(const btVector3& v) {
 
 class BodyFrame {
  public:
-  // frame_com: the frame body's centre of mass in body coordinates.
-  BodyFrame(const btRigidBody& frame, const btVector3& frame_com)
-      : frame_(frame), com_(frame_com) {}
+  // com: the body's centre of mass in body coordinates; axes: its principal axes there (the
+  // columns), identity for a body without a product of inertia.
+  BodyFrame(const btRigidBody& body, const btVector3& com,
+            const btMatrix3x3& axes = btMatrix3x3::getIdentity(), bool identity = true)
+      : body_(body), com_(com), axes_(axes), identity_(identity) {}
 
   btVector3 point(double x, double y, double z) const {
-    return frame_.getWorldTransform() * (btVector3(btScalar(x), btScalar(y), btScalar(z)) - com_);
+    return body_.getWorldTransform() *
+           local(btVector3(btScalar(x), btScalar(y), btScalar(z)) - com_);
   }
   btVector3 point(const btVector3& p) const { return point(p.x(), p.y(), p.z()); }
-  btVector3 up() const { return frame_.getWorldTransform().getBasis().getColumn(2); }
+  // The body's axes in the world: columns forward, left, up.
+  btMatrix3x3 basis() const {
+    const btMatrix3x3& b = body_.getWorldTransform().getBasis();
+    return identity_ ? b : b * axes_.transpose();
+  }
+  btVector3 up() const {
+    return identity_ ? body_.getWorldTransform().getBasis().getColumn(2) : basis().getColumn(2);
+  }
+  // A body-coordinate offset (a direction, or a point less the centre of mass) in the rigid
+  // body's own coordinates, and a body direction in the world.
+  btVector3 local(const btVector3& v) const { return identity_ ? v : axes_.transpose() * v; }
+  const btVector3& com() const { return com_; }
+  btVector3 direction(const btVector3& v) const {
+    return body_.getWorldTransform().getBasis() * local(v);
+  }
 
  private:
-  const btRigidBody& frame_;
+  const btRigidBody& body_;
   btVector3 com_;
+  btMatrix3x3 axes_;
+  bool identity_;
 };
 
 }  // namespace singletrack

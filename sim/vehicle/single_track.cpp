@@ -25,25 +25,52 @@ btQuaternion orientation(double heading, double pitch) {
 }
 
 // Where the bike stands at a start: rear contact at the start point, nose along the heading,
-// pitched with the ground between the two contacts; moving along the heading at its speed.
+// pitched with the ground between the two contacts, leaned by the start's roll about the line
+// of its contacts; moving along the heading at its speed and rolling at the start's rate.
 struct Placement {
   btQuaternion orientation;
   btVector3 origin;  // the body frame's origin (the rear contact), world
   btVector3 velocity;
+  btVector3 roll_rate;  // angular velocity, world
 };
 Placement start_pose(const Heightmap& hm, double wheelbase_m, const StartState& start) {
   const double L = wheelbase_m;
   const double c = std::cos(start.heading_rad), s = std::sin(start.heading_rad);
   const double h_rear = hm.height(start.x, start.y);
   const double pitch = std::atan2(hm.height(start.x + L * c, start.y + L * s) - h_rear, L);
-  const btQuaternion q = orientation(start.heading_rad, pitch);
+  btQuaternion q = orientation(start.heading_rad, pitch);
+  // A lean to the right turns the up axis towards -y: + about the forward axis.
+  if (start.roll_rad != 0.0) q = q * btQuaternion(btVector3(1, 0, 0), btScalar(start.roll_rad));
+  const btVector3 forward = quatRotate(q, btVector3(1, 0, 0));
   return {q, btVector3(btScalar(start.x), btScalar(start.y), btScalar(h_rear)),
-          quatRotate(q, btVector3(1, 0, 0)) * btScalar(start.speed_mps)};
+          forward * btScalar(start.speed_mps), forward * btScalar(start.roll_rate_rad_s)};
+}
+
+// A rigid body's transform for a part whose centre of mass and principal axes are given in body
+// coordinates, with the body frame at `at`.
+btTransform part_transform(const Placement& at, const btTransform& in_body,
+                           const PrincipalAxes& axes) {
+  btTransform xf(at.orientation, at.origin);
+  xf = xf * in_body;
+  if (!axes.identity) xf.setBasis(xf.getBasis() * axes.axes);
+  return xf;
+}
+
+void set_motion(btRigidBody& body, const btTransform& xf, const btVector3& v, const btVector3& w) {
+  body.setWorldTransform(xf);
+  body.setInterpolationWorldTransform(xf);
+  body.getMotionState()->setWorldTransform(xf);
+  body.setLinearVelocity(v);
+  body.setAngularVelocity(w);
+  body.setInterpolationLinearVelocity(v);
+  body.setInterpolationAngularVelocity(w);
+  body.clearForces();
 }
 
 // A wheel's suspension mount: with the static loads (the rear carries m g (L - x_com) / L) each
 // spring sags so that the hubs sit one radius above the ground at rest, as the vehicle file
-// describes.
+// describes. (The front's mount, in body coordinates with the bars straight, is where the front
+// assembly carries it on a free-steering vehicle.)
 Wheel make_wheel(const VehicleParams& p, bool front, double g) {
   const double L = p.steering.wheelbase_m;
   const Vec2 com = p.com();
@@ -56,11 +83,12 @@ Wheel make_wheel(const VehicleParams& p, bool front, double g) {
   return Wheel(w, p.tyre, mount, load / g);
 }
 
-std::unique_ptr<btRigidBody> make_rigid_body(const BodyPart& part, btBoxShape& shape,
+std::unique_ptr<btRigidBody> make_rigid_body(const BodyPart& part, const MassProperties& mass,
+                                             const PrincipalAxes& axes, btBoxShape& shape,
                                              btDefaultMotionState& motion) {
   // Mass and inertia from the parameters, not from the collision box (seed 000 sec. 3.2).
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(part.mass_kg), &motion, &shape,
-                                                to_bt(part.inertia_kg_m2));
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass.mass_kg), &motion, &shape,
+                                                axes.moments);
   info.m_friction = kBodyFriction;
   auto body = std::make_unique<btRigidBody>(info);
   body->setActivationState(DISABLE_DEACTIVATION);
@@ -74,6 +102,13 @@ std::unique_ptr<btRigidBody> make_rigid_body(const BodyPart& part, btBoxShape& s
   return body;
 }
 
+// The frame body: on a free-steering vehicle the rear wheel's mass rides on it.
+MassProperties frame_mass_properties(const VehicleParams& p) {
+  const MassProperties frame = mass_properties(p.frame);
+  if (!p.front_assembly) return frame;
+  return combine(frame, wheel_mass_properties(p.rear, 0.0, p.rear.radius_m));
+}
+
 }  // namespace
 
 SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
@@ -82,58 +117,89 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
       world_(world),
       environment_(environment),
       start_(start),
-      frame_com_(btScalar(params_.frame.com.x), 0, btScalar(params_.frame.com.z)),
       rider_com_(btScalar(params_.rider.body.com.x), 0, btScalar(params_.rider.body.com.z)),
+      frame_mass_(frame_mass_properties(params_)),
+      frame_axes_(principal_axes(frame_mass_)),
       lean_filter_(params_.lean_filter),
       front_(make_wheel(params_, true, environment.gravity_mps2)),
       rear_(make_wheel(params_, false, environment.gravity_mps2)),
       drivetrain_(params_),
       stabiliser_(params_.stabiliser, world.track().heightmap),
       crash_monitor_(params_, world, environment.gravity_mps2) {
+  frame_com_ = btVector3(btScalar(frame_mass_.x), 0, btScalar(frame_mass_.z));
   const Placement at = start_pose(world.track().heightmap, params_.steering.wheelbase_m, start);
   frame_shape_ = std::make_unique<btBoxShape>(to_bt(params_.frame.half_size_m));
   frame_motion_ = std::make_unique<btDefaultMotionState>(
       btTransform(at.orientation, at.origin + quatRotate(at.orientation, frame_com_)));
-  frame_ = make_rigid_body(params_.frame, *frame_shape_, *frame_motion_);
+  frame_ = make_rigid_body(params_.frame, frame_mass_, frame_axes_, *frame_shape_, *frame_motion_);
   frame_->setLinearVelocity(at.velocity);
-  rider_shape_ = std::make_unique<btBoxShape>(to_bt(params_.rider.body.half_size_m));
-  rider_motion_ = std::make_unique<btDefaultMotionState>(
-      btTransform(at.orientation, at.origin + quatRotate(at.orientation, rider_com_)));
-  rider_ = make_rigid_body(params_.rider.body, *rider_shape_, *rider_motion_);
-  rider_->setLinearVelocity(at.velocity);
   world.dynamics().addRigidBody(frame_.get());
-  world.dynamics().addRigidBody(rider_.get());
-
-  // The rider's mount, its rest point where the vehicle file puts the rider.
-  rider_mount_ = std::make_unique<RiderMount>(params_, world, *frame_, *rider_,
-                                              rider_com_ - frame_com_, environment.gravity_mps2);
-  state_.rider_mount = rider_mount_->initial_state();
+  if (params_.has_rider) {
+    rider_shape_ = std::make_unique<btBoxShape>(to_bt(params_.rider.body.half_size_m));
+    rider_motion_ = std::make_unique<btDefaultMotionState>(
+        btTransform(at.orientation, at.origin + quatRotate(at.orientation, rider_com_)));
+    rider_ = make_rigid_body(params_.rider.body, mass_properties(params_.rider.body),
+                             principal_axes(mass_properties(params_.rider.body)), *rider_shape_,
+                             *rider_motion_);
+    rider_->setLinearVelocity(at.velocity);
+    world.dynamics().addRigidBody(rider_.get());
+    // The rider's mount, its rest point where the vehicle file puts the rider.
+    rider_mount_ = std::make_unique<RiderMount>(params_, world, *frame_, *rider_,
+                                                body_frame().local(rider_com_ - frame_com_),
+                                                environment.gravity_mps2);
+    state_.rider_mount = rider_mount_->initial_state();
+  }
+  if (params_.front_assembly)
+    front_assembly_ = std::make_unique<FrontAssembly>(params_, world, *frame_, body_frame());
   state_.drivetrain = drivetrain_.initial_state();
-  state_.rear.spin_rad_s = start.speed_mps / params_.rear.radius_m;
-  state_.front.spin_rad_s = start.speed_mps / params_.front.radius_m;
+  place(start);
   pre_step_id_ = world.add_pre_step([this](double dt) { pre_step(dt); });
 }
 
 SingleTrackBody::~SingleTrackBody() {
   world_.remove_pre_step(pre_step_id_);
+  front_assembly_.reset();
   rider_mount_.reset();
-  world_.dynamics().removeRigidBody(rider_.get());
+  if (rider_) world_.dynamics().removeRigidBody(rider_.get());
   world_.dynamics().removeRigidBody(frame_.get());
+}
+
+VehicleBodies SingleTrackBody::bodies() const {
+  VehicleBodies b;
+  b.frame = frame_.get();
+  b.frame_mass = btScalar(frame_mass_.mass_kg);
+  if (rider_) {
+    b.rider = rider_.get();
+    b.rider_mass = btScalar(params_.rider.body.mass_kg);
+  }
+  if (front_assembly_) {
+    b.front = &front_assembly_->body();
+    b.front_mass = btScalar(front_assembly_->mass_kg());
+  }
+  return b;
 }
 
 void SingleTrackBody::place(const StartState& start) {
   const Placement at = start_pose(world_.track().heightmap, params_.steering.wheelbase_m, start);
-  for (auto [body, com] :
-       {std::pair{frame_.get(), frame_com_}, std::pair{rider_.get(), rider_com_}}) {
-    const btTransform xf(at.orientation, at.origin + quatRotate(at.orientation, com));
-    body->setWorldTransform(xf);
-    body->setInterpolationWorldTransform(xf);
-    body->getMotionState()->setWorldTransform(xf);
-    body->setLinearVelocity(at.velocity);
-    body->setAngularVelocity(btVector3(0, 0, 0));
-    body->setInterpolationLinearVelocity(at.velocity);
-    body->setInterpolationAngularVelocity(btVector3(0, 0, 0));
-    body->clearForces();
+  // Each body's centre moves with the roll about the rear contact's forward line.
+  const auto velocity_at = [&](const btVector3& com_world) {
+    return at.velocity + at.roll_rate.cross(com_world - at.origin);
+  };
+  const auto place_part = [&](btRigidBody& body, const btVector3& com, const PrincipalAxes& axes) {
+    const btTransform xf = part_transform(at, btTransform(btQuaternion::getIdentity(), com), axes);
+    set_motion(body, xf, velocity_at(xf.getOrigin()), at.roll_rate);
+  };
+  place_part(*frame_, frame_com_, frame_axes_);
+  if (rider_) place_part(*rider_, rider_com_, PrincipalAxes{});
+  if (front_assembly_) {
+    // The bars at the start's angle, turning at its rate about the head axis.
+    FrontAssembly& fa = *front_assembly_;
+    const btTransform xf = part_transform(at, fa.pose_in_body(start.steer_rad), fa.axes());
+    const btVector3 axis = quatRotate(at.orientation, fa.axis().direction);
+    const btVector3 axis_point = at.origin + quatRotate(at.orientation, fa.axis().ground_point);
+    const btVector3 turn = axis * btScalar(start.steer_rate_rad_s);
+    set_motion(fa.body(), xf, velocity_at(xf.getOrigin()) + turn.cross(xf.getOrigin() - axis_point),
+               at.roll_rate + turn);
   }
   state_.front = WheelState{};
   state_.rear = WheelState{};
@@ -142,23 +208,6 @@ void SingleTrackBody::place(const StartState& start) {
   state_.lean_filter = LeanFilterState{};
   state_.stabiliser.roll_washout_rad = 0;
   state_.stabiliser.has_last_angles = false;
-}
-
-btVector3 SingleTrackBody::com_velocity() const {
-  const btScalar mf = btScalar(params_.frame.mass_kg), mr = btScalar(params_.rider.body.mass_kg);
-  return (frame_->getLinearVelocity() * mf + rider_->getLinearVelocity() * mr) / (mf + mr);
-}
-
-btVector3 SingleTrackBody::com_world() const {
-  const btScalar mf = btScalar(params_.frame.mass_kg), mr = btScalar(params_.rider.body.mass_kg);
-  return (frame_->getCenterOfMassPosition() * mf + rider_->getCenterOfMassPosition() * mr) /
-         (mf + mr);
-}
-
-btVector3 SingleTrackBody::front_heading(const btVector3& fwd, const btVector3& left,
-                                         double zeta) const {
-  // Bars to the right turn the front wheel's heading clockwise about the frame's up axis.
-  return fwd * btScalar(std::cos(zeta)) - left * btScalar(std::sin(zeta));
 }
 
 // One step, in the order of docs/ARCHITECTURE.md: the rider's lean and the bars, the rider's
@@ -172,7 +221,8 @@ void SingleTrackBody::pre_step(double dt) {
     if (crash_monitor_.tumble(state_.crash, dt)) reset_after_fall();
     return;
   }
-  const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
+  const BodyFrame body = body_frame();
+  const btMatrix3x3 basis = body.basis();
   const btVector3 fwd = basis.getColumn(0), left = basis.getColumn(1);
   const btVector3 v = frame_->getLinearVelocity();
   const BodyState pose = state();
@@ -181,25 +231,26 @@ void SingleTrackBody::pre_step(double dt) {
   // The frame's speed, read once: nothing before the crash monitor changes a velocity.
   const double speed = double(v.length());
   steer(pose, speed, dt);
-  const double zeta = ground_steer_angle(state_.steer_rad, params_.caster_rad());
-  rider_mount_->apply_spring_forces(state_.rider_mount, state_.controls.rider_lean, dt);
+  const double zeta =
+      front_assembly_ ? 0.0 : ground_steer_angle(state_.steer_rad, params_.caster_rad());
+  if (rider_mount_)
+    rider_mount_->apply_spring_forces(state_.rider_mount, state_.controls.rider_lean, dt);
 
   // Wheels: casts, suspension, tyres.
   // Anti-squat: the swingarm and chain carry this share of the rear load transfer under thrust,
   // F (h - h_t) / L, straight to the frame (the previous step's thrust; it lags by one step).
-  const BodyFrame body = body_frame();
   const Vec2 com = params_.com();
   const double transfer = state_.drivetrain.thrust_n * (com.z - params_.drive.thrust_point.z) /
                           params_.steering.wheelbase_m;
   const Controls& controls = state_.controls;
-  rear_.update(state_.rear, world_, *frame_, body, fwd,
-               controls.brake_rear * params_.rear.max_brake_torque_nm,
+  const WheelCarrier rear = rear_carrier(body), front = front_carrier(body, zeta);
+  rear_.update(state_.rear, world_, rear, controls.brake_rear * params_.rear.max_brake_torque_nm,
                state_.rear.contact ? params_.drive.anti_squat * std::max(transfer, 0.0) : 0.0, dt);
-  front_.update(state_.front, world_, *frame_, body, front_heading(fwd, left, zeta),
+  front_.update(state_.front, world_, front,
                 controls.brake_front * params_.front.max_brake_torque_nm, 0.0, dt);
 
   propel(fwd, speed, dt);
-  apply_drag_and_gyroscopic(fwd, left, zeta, speed);
+  apply_drag_and_gyroscopic(front, rear);
 
   // Stabiliser (seed 000 sec. 4.3).
   StabiliserInput in;
@@ -219,11 +270,31 @@ void SingleTrackBody::pre_step(double dt) {
   frame_->applyTorque(stabiliser_.torque(state_.stabiliser, in));
 
   // Probes and the crash rules; a fall lets the rider go.
+  const VehicleBodies all = bodies();
   crash_monitor_.update(state_.crash,
-                        {*frame_, *rider_, body, front_, rear_, state_.front, state_.rear, fwd,
-                         pose.roll_rad, pose.pitch_rad, dt},
+                        {all, body, front_, rear_, state_.front, state_.rear, front.frame,
+                         front.down, rear.down, fwd, pose.roll_rad, pose.pitch_rad, dt},
                         pending_events_);
-  if (state_.crash.falling) rider_mount_->set_attached(false);
+  if (state_.crash.falling && rider_mount_) rider_mount_->set_attached(false);
+}
+
+WheelCarrier SingleTrackBody::rear_carrier(const BodyFrame& body) const {
+  const btVector3 axle = body.basis().getColumn(1);
+  return {*frame_, body, axle, front_assembly_ ? wheel_plane_down(axle) : -body.up()};
+}
+
+WheelCarrier SingleTrackBody::front_carrier(const BodyFrame& body, double zeta) const {
+  if (front_assembly_) {
+    const BodyFrame fork = front_assembly_->body_frame();
+    const btVector3 axle = fork.basis().getColumn(1);
+    return {front_assembly_->body(), fork, axle, wheel_plane_down(axle)};
+  }
+  // Eq. 3's bars on the frame: the front axle turned by the ground steer angle about the
+  // frame's up axis (bars to the right turn it clockwise).
+  const btMatrix3x3 basis = body.basis();
+  const btVector3 axle =
+      basis.getColumn(1) * btScalar(std::cos(zeta)) + basis.getColumn(0) * btScalar(std::sin(zeta));
+  return {*frame_, body, axle, -body.up()};
 }
 
 void SingleTrackBody::steer(const BodyState& pose, double speed, double dt) {
@@ -243,8 +314,23 @@ void SingleTrackBody::steer(const BodyState& pose, double speed, double dt) {
   const double front_mu = SurfaceTable::standard().by_id(state_.front.surface).mu;
   const double grip_lock = grip_steer_limit(params_.steering, params_.tyre, front_mu,
                                             environment_.gravity_mps2, params_.caster_rad(), speed);
-  state_.steer_rad = handlebar_angle(params_.steering, pose.roll_rad, state_.lean_target_rad,
-                                     yaw_slip, speed, grip_lock);
+  state_.bar_target_rad = handlebar_angle(params_.steering, pose.roll_rad, state_.lean_target_rad,
+                                          yaw_slip, speed, grip_lock);
+  if (!front_assembly_) {
+    state_.steer_rad = state_.bar_target_rad;
+    return;
+  }
+  // A free front: the bars are where the joint is; the rider's arms pull them towards eq. 3's
+  // angle, and his own torque (a control) adds to theirs.
+  const BodyFrame body = body_frame();
+  state_.steer_rad = front_assembly_->steer_rad(body);
+  state_.steer_rate_rad_s = front_assembly_->steer_rate_rad_s(body);
+  // The last step's torque over the step just run, at the rate it ended with.
+  state_.steer_work_j += state_.steer_torque_nm * state_.steer_rate_rad_s * dt;
+  state_.steer_torque_nm = rider_steer_torque(*params_.front_assembly, state_.bar_target_rad,
+                                              state_.steer_rad, state_.steer_rate_rad_s) +
+                           state_.controls.steer_torque_nm;
+  front_assembly_->apply_steer_torque(body, state_.steer_torque_nm);
 }
 
 void SingleTrackBody::propel(const btVector3& fwd, double speed, double dt) {
@@ -265,10 +351,11 @@ void SingleTrackBody::propel(const btVector3& fwd, double speed, double dt) {
   state_.drivetrain.thrust_n = thrust;
 }
 
-void SingleTrackBody::apply_drag_and_gyroscopic(const btVector3& fwd, const btVector3& left,
-                                                double zeta, double speed) {
+void SingleTrackBody::apply_drag_and_gyroscopic(const WheelCarrier& front,
+                                                const WheelCarrier& rear) {
   // Air drag (seed 001 sec. 2.5.4): 1/2 rho Cd S v^2 against the motion, at the centre of mass.
   const btVector3 v = frame_->getLinearVelocity();
+  const double speed = double(v.length());
   const double rho = environment_.air_density();
   const double drag = 0.5 * rho * params_.aero.cd * params_.aero.frontal_area_m2 * speed * speed;
   if (speed > 0)
@@ -276,18 +363,27 @@ void SingleTrackBody::apply_drag_and_gyroscopic(const btVector3& fwd, const btVe
                        com_world() - frame_->getCenterOfMassPosition());
   state_.drag_n = drag;
 
-  // Gyroscopic reaction of the spinning wheels (seed 000 sec. 2): tau = L x Omega on the frame,
-  // L = I omega along each axle (the front axle turned by the steer angle).
-  const btVector3 front_axle = left * btScalar(std::cos(zeta)) + fwd * btScalar(std::sin(zeta));
-  const btVector3 momentum =
-      left * btScalar(params_.rear.spin_inertia_kg_m2 * state_.rear.spin_rad_s) +
-      front_axle * btScalar(params_.front.spin_inertia_kg_m2 * state_.front.spin_rad_s);
-  frame_->applyTorque(momentum.cross(frame_->getAngularVelocity()));
+  // Gyroscopic reaction of the spinning wheels (seed 000 sec. 2): tau = L x Omega on the body
+  // that carries each wheel, L = I omega along its axle. The carriers' own inertia holds the
+  // wheels' other moments; only the spin relative to them is added here, once.
+  const btVector3 rear_momentum =
+      rear.axle * btScalar(params_.rear.spin_inertia_kg_m2 * state_.rear.spin_rad_s);
+  const btVector3 front_momentum =
+      front.axle * btScalar(params_.front.spin_inertia_kg_m2 * state_.front.spin_rad_s);
+  if (&front.body == &rear.body) {
+    frame_->applyTorque((rear_momentum + front_momentum).cross(frame_->getAngularVelocity()));
+  } else {
+    rear.body.applyTorque(rear_momentum.cross(rear.body.getAngularVelocity()));
+    front.body.applyTorque(front_momentum.cross(front.body.getAngularVelocity()));
+  }
 }
 
 void SingleTrackBody::reset_after_fall() {
-  place(crash_monitor_.reset_point(state_.crash, start_));
-  rider_mount_->set_attached(true);
+  // Upright and still on the bars: the start's kick was for the start.
+  StartState at = crash_monitor_.reset_point(state_.crash, start_);
+  at.roll_rad = at.roll_rate_rad_s = at.steer_rad = at.steer_rate_rad_s = 0.0;
+  place(at);
+  if (rider_mount_) rider_mount_->set_attached(true);
   CrashMonitor::clear_after_reset(state_.crash);
   pending_events_.push_back("reset");
 }
@@ -302,7 +398,7 @@ void SingleTrackBody::reset_to_checkpoint() {
 
 void SingleTrackBody::restore_state(const std::any& saved) {
   state_ = std::any_cast<const VehicleState&>(saved);
-  rider_mount_->set_attached(!state_.crash.falling);
+  if (rider_mount_) rider_mount_->set_attached(!state_.crash.falling);
 }
 
 double SingleTrackBody::stabiliser_work_j() const {
@@ -312,7 +408,7 @@ double SingleTrackBody::stabiliser_work_j() const {
 double SingleTrackBody::stored_energy_j() const {
   double e = front_.stored_energy_j(state_.front) + rear_.stored_energy_j(state_.rear);
   // The rider's mount: a spring per axis about its equilibrium, while the rider holds on.
-  if (!state_.crash.falling)
+  if (!state_.crash.falling && rider_mount_)
     e += rider_mount_->stored_energy_j(state_.rider_mount, state_.controls.rider_lean);
   return e;
 }
@@ -323,7 +419,7 @@ std::vector<Tunable> SingleTrackBody::tunables() const {
 
 bool SingleTrackBody::set_tunable(const std::string& key, double value) {
   if (!set_vehicle_tunable(params_, key, value)) return false;
-  if (key.rfind("rider.", 0) == 0) rider_mount_->apply_params(state_.rider_mount);
+  if (key.rfind("rider.", 0) == 0 && rider_mount_) rider_mount_->apply_params(state_.rider_mount);
   return true;
 }
 

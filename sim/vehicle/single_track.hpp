@@ -1,14 +1,18 @@
 // The single-track vehicle: a frame rigid body (mass and inertia from parameters, seed 000 sec.
-// 3.2), a rider body on his mount (seed 000 sec. 4.4), and two in-line raycast wheels of our
-// own, run inside Bullet's step. Every motion comes from forces: suspension and tyre forces at
-// the contacts, thrust at the thrust point, drag, gyroscopic torque and the stabiliser's
-// bounded torques. Its parts each have their own file: vehicle/wheel, vehicle/rider_mount,
-// vehicle/drivetrain, vehicle/stabiliser, probe/crash_monitor; what changes is VehicleState
+// 3.2), a rider body on his mount (seed 000 sec. 4.4) unless he is part of the frame, a front
+// assembly on its steering joint where the vehicle file has one (vehicle/front_assembly; else
+// eq. 3 sets the bars on the frame), and two in-line raycast wheels of our own, run inside
+// Bullet's step. Every motion comes from forces: suspension and tyre forces at the contacts,
+// thrust at the thrust point, drag, the wheels' gyroscopic torques, the rider's steer torque
+// and the stabiliser's bounded, assist-scaled torques. Its parts each have their own file:
+// vehicle/wheel, vehicle/rider_mount, vehicle/front_assembly, vehicle/drivetrain,
+// vehicle/stabiliser, probe/crash_monitor; what changes is VehicleState
 // (vehicle/vehicle_state.hpp), one value.
 #pragma once
 
 #include <any>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,9 +21,12 @@
 #include "singletrack/environment.hpp"
 #include "singletrack/world.hpp"
 #include "vehicle/drivetrain.hpp"
+#include "vehicle/front_assembly.hpp"
 #include "vehicle/lean_filter.hpp"
+#include "vehicle/mass_properties.hpp"
 #include "vehicle/rider_mount.hpp"
 #include "vehicle/stabiliser.hpp"
+#include "vehicle/vehicle_bodies.hpp"
 #include "vehicle/vehicle_params.hpp"
 #include "vehicle/vehicle_state.hpp"
 #include "vehicle/wheel.hpp"
@@ -55,22 +62,33 @@ class SingleTrackBody : public Body {
   RiderEffort effort() const override { return drivetrain_.effort(state_.drivetrain); }
   double stored_energy_j() const override;
   double stabiliser_work_j() const override;
+  double rider_steer_work_j() const override { return state_.steer_work_j; }
   const btRigidBody& frame() const { return *frame_; }
-  const btRigidBody& rider() const { return *rider_; }
+  const btRigidBody* rider() const { return rider_.get(); }
+  const FrontAssembly* front_assembly() const { return front_assembly_.get(); }
+  // A free front's steering joint: how far apart the solver lets it come (none: no joint).
+  std::optional<FrontAssembly::JointDrift> steering_joint_drift() const {
+    if (!front_assembly_) return std::nullopt;
+    return front_assembly_->joint_drift(body_frame());
+  }
 
  private:
   void pre_step(double dt);
-  // speed_mps: the frame's; zeta: the front wheel's steer angle on the ground.
+  // speed_mps: the frame's.
   void steer(const BodyState& pose, double speed_mps, double dt);
   void propel(const btVector3& forward, double speed_mps, double dt);
-  void apply_drag_and_gyroscopic(const btVector3& forward, const btVector3& left, double zeta,
-                                 double speed_mps);
+  void apply_drag_and_gyroscopic(const WheelCarrier& front, const WheelCarrier& rear);
   void place(const StartState& start);
   void reset_after_fall();
-  BodyFrame body_frame() const { return BodyFrame(*frame_, frame_com_); }
-  btVector3 com_world() const;
-  btVector3 com_velocity() const;
-  btVector3 front_heading(const btVector3& forward, const btVector3& left, double zeta) const;
+  BodyFrame body_frame() const {
+    return BodyFrame(*frame_, frame_com_, frame_axes_.axes, frame_axes_.identity);
+  }
+  VehicleBodies bodies() const;
+  btVector3 com_world() const { return bodies().com_position(); }
+  btVector3 com_velocity() const { return bodies().com_velocity(); }
+  // Where each wheel hangs this step (vehicle/wheel.hpp).
+  WheelCarrier front_carrier(const BodyFrame& body, double zeta) const;
+  WheelCarrier rear_carrier(const BodyFrame& body) const;
 
   VehicleParams params_;
   World& world_;
@@ -80,11 +98,15 @@ class SingleTrackBody : public Body {
   std::vector<std::string> pending_events_;
   int pre_step_id_ = -1;
 
-  // Where the frame's and the rider's centres of mass sit in body coordinates.
+  // Where the frame's and the rider's centres of mass sit in body coordinates, and the frame
+  // body's mass and principal axes (with the rear wheel on a free-steering vehicle).
   btVector3 frame_com_, rider_com_;
+  MassProperties frame_mass_;
+  PrincipalAxes frame_axes_;
   std::unique_ptr<btBoxShape> frame_shape_, rider_shape_;
   std::unique_ptr<btDefaultMotionState> frame_motion_, rider_motion_;
   std::unique_ptr<btRigidBody> frame_, rider_;
+  std::unique_ptr<FrontAssembly> front_assembly_;
 
   // The parts (constant but for what live tuning changes in params_).
   LeanFilter lean_filter_;

@@ -3,10 +3,12 @@
 // VehicleState and the bodies; changes nothing.
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "singletrack/angles.hpp"
 #include "singletrack/surfaces.hpp"
 #include "vehicle/single_track.hpp"
+#include "vehicle/steering_law.hpp"
 #include "vehicle/vehicle_read.hpp"
 
 namespace singletrack {
@@ -24,7 +26,7 @@ RigidPose rigid_pose(const btRigidBody& b) {
 
 BodyState SingleTrackBody::state() const {
   BodyState s;
-  const btMatrix3x3& basis = frame_->getWorldTransform().getBasis();
+  const btMatrix3x3 basis = body_frame().basis();
   const btVector3 fwd = basis.getColumn(0), up = basis.getColumn(2);
   const btVector3 origin = body_frame().point(0, 0, 0);
   // Position: the frame origin; velocity: the whole vehicle's centre of mass, the velocity the
@@ -49,15 +51,31 @@ BodyState SingleTrackBody::state() const {
 
 BodyPose SingleTrackBody::pose() const {
   BodyPose p;
-  p.frame = rigid_pose(*frame_);
-  p.frame_com = {params_.frame.com.x, 0, params_.frame.com.z};
-  p.has_rider = true;
-  p.rider = rigid_pose(*rider_);
+  // The frame's pose as its body frame sits (without the principal axes' turn).
   const BodyFrame body = body_frame();
-  for (const auto& [wheel, ws] :
-       {std::pair<const Wheel*, const WheelState*>{&front_, &state_.front},
-        std::pair<const Wheel*, const WheelState*>{&rear_, &state_.rear}}) {
-    const btVector3 hub = wheel->hub(*ws, body);
+  p.frame = rigid_pose(*frame_);
+  if (!frame_axes_.identity) {
+    const btQuaternion q = [&] {
+      btQuaternion r;
+      body.basis().getRotation(r);
+      return r;
+    }();
+    p.frame.qx = q.x(), p.frame.qy = q.y(), p.frame.qz = q.z(), p.frame.qw = q.w();
+  }
+  p.frame_com = {frame_com_.x(), 0, frame_com_.z()};
+  p.has_rider = rider_ != nullptr;
+  if (rider_) p.rider = rigid_pose(*rider_);
+  const WheelCarrier rear = rear_carrier(body),
+                     front = front_carrier(
+                         body, front_assembly_
+                                   ? 0.0
+                                   : ground_steer_angle(state_.steer_rad, params_.caster_rad()));
+  for (const auto& [wheel, ws, carrier] :
+       {std::tuple<const Wheel*, const WheelState*, const WheelCarrier*>{&front_, &state_.front,
+                                                                         &front},
+        std::tuple<const Wheel*, const WheelState*, const WheelCarrier*>{&rear_, &state_.rear,
+                                                                         &rear}}) {
+    const btVector3 hub = wheel->hub(*ws, carrier->frame, carrier->down);
     WheelPose w_pose;
     w_pose.hub = {hub.x(), hub.y(), hub.z()};
     w_pose.radius_m = wheel->params().radius_m;
@@ -87,6 +105,9 @@ void SingleTrackBody::effective_params(ParamList& out) const {
 void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
                                         std::vector<std::string>& text) const {
   for (const char* c : {"steer_deg",
+                        "steer_rate_dps",
+                        "steer_torque_nm",
+                        "rider_steer_target_deg",
                         "lean_target_deg",
                         "yaw_rate_dps",
                         "turn_radius_m",
@@ -143,6 +164,9 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
   const VehicleState& s = state_;
   const DrivetrainState& d = s.drivetrain;
   v.insert(v.end(), {s.steer_rad / kRadPerDeg,
+                     s.steer_rate_rad_s / kRadPerDeg,
+                     s.steer_torque_nm,
+                     s.bar_target_rad / kRadPerDeg,
                      s.lean_target_rad / kRadPerDeg,
                      yaw / kRadPerDeg,
                      radius,

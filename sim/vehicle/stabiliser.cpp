@@ -48,8 +48,16 @@ btVector3 Stabiliser::torque(StabiliserState& s, const StabiliserInput& in) cons
   s.has_last_angles = true;
   const double roll_error = roll_washout(params_.roll_washout_m, s.roll_washout_rad,
                                          in.lean_target_rad - in.roll_rad, in.speed_mps, dt);
+  // The assist's level scales the roll torque; a foot down below foot_down_speed_mps holds
+  // the bike at full strength at a standstill, fading out as the speed reaches it.
+  const double foot = params_.foot_down_speed_mps > 0
+                          ? std::clamp(1.0 - in.speed_mps / params_.foot_down_speed_mps, 0.0, 1.0)
+                          : 0.0;
+  const double roll_level = std::max(params_.roll.assist, foot);
   const double roll_torque =
-      roll_stabiliser_torque(params_.roll, roll_error, roll_rate, in.pitch_rad);
+      roll_level == 0.0
+          ? 0.0
+          : roll_level * roll_stabiliser_torque(params_.roll, roll_error, roll_rate, in.pitch_rad);
 
   const btVector3& rear = in.rear_ground;
   const btVector3& front = in.front_ground;
@@ -77,7 +85,10 @@ btVector3 Stabiliser::torque(StabiliserState& s, const StabiliserInput& in) cons
   // works once a wheel is off the ground -- in a wheelie, a stoppie, in the air.
   const bool both_down = in.front_contact && in.rear_contact;
   const double pitch_torque =
-      both_down ? 0.0 : stabiliser_torque(params_.pitch, pitch_target, in.pitch_rad, pitch_rate);
+      both_down || params_.pitch.assist == 0.0
+          ? 0.0
+          : params_.pitch.assist *
+                stabiliser_torque(params_.pitch, pitch_target, in.pitch_rad, pitch_rate);
   const btVector3 torque = in.forward * btScalar(roll_torque) - in.left * btScalar(pitch_torque);
   s.torque_nm = {torque.x(), torque.y(), torque.z()};
   s.torque_dt_s = dt;

@@ -8,7 +8,7 @@ std::vector<Tunable> vehicle_tunables(const VehicleParams& params) {
   std::vector<Tunable> out;
   VehicleParams copy = params;  // the table's accessors take it mutable
   for (const ParamSpec& s : vehicle_param_table()) {
-    if (!s.live) continue;
+    if (!s.live || !in_group(s.group, params)) continue;
     const ParamField f = s.field(copy);
     const std::size_t n = s.kind == ParamKind::vector ? s.count : 1;
     for (std::size_t i = 0; i < n; ++i) {
@@ -22,7 +22,8 @@ std::vector<Tunable> vehicle_tunables(const VehicleParams& params) {
 
 bool set_vehicle_tunable(VehicleParams& params, const std::string& key, double value) {
   const std::optional<ParamKey> k = find_param(key);
-  if (!k || !k->spec->live || !param_in_range(*k->spec, value)) return false;
+  if (!k || !k->spec->live || !in_group(k->spec->group, params) || !param_in_range(*k->spec, value))
+    return false;
   *k->spec->field(params).numbers[std::size_t(k->index)] = value;
   return true;
 }

@@ -85,7 +85,9 @@ ParamSpec in(ParamGroup group, ParamSpec s) {
 }
 
 std::vector<ParamSpec> make_table() {
-  constexpr ParamGroup pedalling = ParamGroup::pedalling, engine = ParamGroup::engine;
+  constexpr ParamGroup pedalling = ParamGroup::pedalling, engine = ParamGroup::engine,
+                       rider = ParamGroup::rider, free = ParamGroup::free_steer,
+                       prescribed = ParamGroup::prescribed_steer;
   return {
       // [frame]: frame, fork and wheels as one rigid body (seed 000 sec. 3.2).
       number(
@@ -95,35 +97,39 @@ std::vector<ParamSpec> make_table() {
              "centre of mass at rest: forward of the rear contact, height",
              [](VehicleParams& p) { return two(p.frame.com); }),
       vector("frame.inertia_kg_m2", 3, above(0, 1e5), "kg m^2",
-             "principal moments about its centre of mass (roll, pitch, yaw axes)",
+             "moments about its centre of mass (roll, pitch, yaw axes)",
              [](VehicleParams& p) { return three(p.frame.inertia_kg_m2); }),
+      in(free, number("frame.inertia_xz_kg_m2", between(-1e5, 1e5), "kg m^2",
+                      "the inertia tensor's xz element (x forward, z up)",
+                      [](VehicleParams& p) { return one(p.frame.inertia_xz_kg_m2); })),
       vector("frame.half_size_m", 3, above(0, 5), "m", "collision box half sizes (falls only)",
              [](VehicleParams& p) { return three(p.frame.half_size_m); }),
       // [rider]: his body on the mount (seed 000 sec. 4.4).
-      number(
-          "rider.mass_kg", above(0, 1e4), "kg", "the rider",
-          [](VehicleParams& p) { return one(p.rider.body.mass_kg); }, "rider_mass_kg"),
-      vector("rider.com_m", 2, between(-5, 5), "m",
-             "his centre of mass at rest: forward of the rear contact, height",
-             [](VehicleParams& p) { return two(p.rider.body.com); }),
-      vector("rider.inertia_kg_m2", 3, above(0, 1e5), "kg m^2",
-             "principal moments about his centre of mass",
-             [](VehicleParams& p) { return three(p.rider.body.inertia_kg_m2); }),
-      vector("rider.half_size_m", 3, above(0, 5), "m", "collision box half sizes",
-             [](VehicleParams& p) { return three(p.rider.body.half_size_m); }),
-      vector(
-          "rider.spring_n_per_m", 3, above(0, 1e6), "N/m",
-          "the mount's spring along each frame axis (seed 000's linear motor)",
-          [](VehicleParams& p) { return three(p.rider.spring_n_per_m); }, true),
-      vector(
-          "rider.damping_n_s_per_m", 3, between(0, 1e5), "N s/m",
-          "the mount's damper along each frame axis",
-          [](VehicleParams& p) { return three(p.rider.damping_n_s_per_m); }, true),
-      vector("rider.travel_m", 3, above(0, 2), "m", "the mount's travel, +- along each axis",
-             [](VehicleParams& p) { return three(p.rider.travel_m); }),
-      number("rider.lean_shift_m", between(0, 1), "m",
-             "rider_lean +1 moves his rest point this far forward",
-             [](VehicleParams& p) { return one(p.rider.lean_shift_m); }),
+      in(rider, number(
+                    "rider.mass_kg", above(0, 1e4), "kg", "the rider",
+                    [](VehicleParams& p) { return one(p.rider.body.mass_kg); }, "rider_mass_kg")),
+      in(rider, vector("rider.com_m", 2, between(-5, 5), "m",
+                       "his centre of mass at rest: forward of the rear contact, height",
+                       [](VehicleParams& p) { return two(p.rider.body.com); })),
+      in(rider, vector("rider.inertia_kg_m2", 3, above(0, 1e5), "kg m^2",
+                       "principal moments about his centre of mass",
+                       [](VehicleParams& p) { return three(p.rider.body.inertia_kg_m2); })),
+      in(rider, vector("rider.half_size_m", 3, above(0, 5), "m", "collision box half sizes",
+                       [](VehicleParams& p) { return three(p.rider.body.half_size_m); })),
+      in(rider, vector(
+                    "rider.spring_n_per_m", 3, above(0, 1e6), "N/m",
+                    "the mount's spring along each frame axis (seed 000's linear motor)",
+                    [](VehicleParams& p) { return three(p.rider.spring_n_per_m); }, true)),
+      in(rider, vector(
+                    "rider.damping_n_s_per_m", 3, between(0, 1e5), "N s/m",
+                    "the mount's damper along each frame axis",
+                    [](VehicleParams& p) { return three(p.rider.damping_n_s_per_m); }, true)),
+      in(rider,
+         vector("rider.travel_m", 3, above(0, 2), "m", "the mount's travel, +- along each axis",
+                [](VehicleParams& p) { return three(p.rider.travel_m); })),
+      in(rider, number("rider.lean_shift_m", between(0, 1), "m",
+                       "rider_lean +1 moves his rest point this far forward",
+                       [](VehicleParams& p) { return one(p.rider.lean_shift_m); })),
       // [front_wheel], [rear_wheel]: the raycast wheels and their suspension.
       number(
           "front_wheel.radius_m", between(0.05, 2), "m", "rolling radius",
@@ -148,6 +154,12 @@ std::vector<ParamSpec> make_table() {
           "front_wheel.max_brake_torque_nm", between(0, 1e5), "N m", "at brake input 1",
           [](VehicleParams& p) { return one(p.front.max_brake_torque_nm); },
           "front_max_brake_torque_nm"),
+      in(free, number("front_wheel.mass_kg", above(0, 1e3), "kg",
+                      "the wheel (on the body that carries it)",
+                      [](VehicleParams& p) { return one(p.front.mass_kg); })),
+      in(free, number("front_wheel.diametral_inertia_kg_m2", above(0, 100), "kg m^2",
+                      "about a diameter (the disc's roll and yaw)",
+                      [](VehicleParams& p) { return one(p.front.diametral_inertia_kg_m2); })),
       number(
           "rear_wheel.radius_m", between(0.05, 2), "m", "rolling radius",
           [](VehicleParams& p) { return one(p.rear.radius_m); }, "rear_radius_m"),
@@ -171,6 +183,12 @@ std::vector<ParamSpec> make_table() {
           "rear_wheel.max_brake_torque_nm", between(0, 1e5), "N m", "at brake input 1",
           [](VehicleParams& p) { return one(p.rear.max_brake_torque_nm); },
           "rear_max_brake_torque_nm"),
+      in(free, number("rear_wheel.mass_kg", above(0, 1e3), "kg",
+                      "the wheel (on the body that carries it)",
+                      [](VehicleParams& p) { return one(p.rear.mass_kg); })),
+      in(free, number("rear_wheel.diametral_inertia_kg_m2", above(0, 100), "kg m^2",
+                      "about a diameter (the disc's roll and yaw)",
+                      [](VehicleParams& p) { return one(p.rear.diametral_inertia_kg_m2); })),
       // [tyre]: the slip forces (vehicle/tyre.hpp), both wheels.
       number(
           "tyre.cornering_stiffness_per_rad", above(0, 1000), "1/rad",
@@ -196,9 +214,10 @@ std::vector<ParamSpec> make_table() {
           "steering.head_angle_deg", between(45, 90), "deg",
           "steering axis from the horizontal (seed 001 table 2.1)",
           [](VehicleParams& p) { return one(p.steering.head_angle_deg); }, "head_angle_deg"),
-      number(
-          "steering.trail_m", between(-0.5, 0.5), "m", "ground trail",
-          [](VehicleParams& p) { return one(p.steering.trail_m); }, "trail_m"),
+      in(prescribed, number(
+                         "steering.trail_m", between(-0.5, 0.5), "m",
+                         "ground trail (a front assembly's follows from its fork offset)",
+                         [](VehicleParams& p) { return one(p.steering.trail_m); }, "trail_m")),
       number(
           "steering.steer_lock_deg", above(0, 90), "deg", "the bars against the frame",
           [](VehicleParams& p) { return one(p.steering.steer_lock_deg); }, "steer_lock_deg"),
@@ -214,6 +233,43 @@ std::vector<ParamSpec> make_table() {
           [](VehicleParams& p) { return one(p.steering.cy); }, "cy", true),
       number("steering.min_speed_mps", above(0, 50), "m/s", "floor of v in eq. 3",
              [](VehicleParams& p) { return one(p.steering.min_speed_mps); }),
+      // [front_assembly]: fork, bars and hub on the head axis, and the rider's arms on the bars.
+      in(free, number("front_assembly.mass_kg", above(0, 1e3), "kg", "fork, bars and front hub",
+                      [](VehicleParams& p) { return one(p.front_assembly->body.mass_kg); })),
+      in(free, vector("front_assembly.com_m", 2, between(-5, 5), "m",
+                      "its centre of mass at rest: forward of the rear contact, height",
+                      [](VehicleParams& p) { return two(p.front_assembly->body.com); })),
+      in(free,
+         vector("front_assembly.inertia_kg_m2", 3, above(0, 1e4), "kg m^2",
+                "moments about its centre of mass (roll, pitch, yaw axes)",
+                [](VehicleParams& p) { return three(p.front_assembly->body.inertia_kg_m2); })),
+      in(free,
+         number("front_assembly.inertia_xz_kg_m2", between(-1e4, 1e4), "kg m^2",
+                "the inertia tensor's xz element (x forward, z up)",
+                [](VehicleParams& p) { return one(p.front_assembly->body.inertia_xz_kg_m2); })),
+      in(free, vector("front_assembly.half_size_m", 3, above(0, 5), "m",
+                      "collision box half sizes (falls only)",
+                      [](VehicleParams& p) { return three(p.front_assembly->body.half_size_m); })),
+      in(free, number(
+                   "front_assembly.fork_offset_m", between(-0.5, 0.5), "m",
+                   "the front hub ahead of the steering axis, square to it (sets the trail)",
+                   [](VehicleParams& p) { return one(p.front_assembly->fork_offset_m); },
+                   "fork_offset_m")),
+      in(free, number(
+                   "front_assembly.arm_stiffness_nm_per_rad", between(0, 1e5), "N m/rad",
+                   "the rider's arms towards eq. 3's bar angle (0: hands off)",
+                   [](VehicleParams& p) { return one(p.front_assembly->arm_stiffness_nm_per_rad); },
+                   "arm_stiffness_nm_per_rad", true)),
+      in(free, number(
+                   "front_assembly.arm_damping_nm_s_per_rad", between(0, 1e4), "N m s/rad",
+                   "the arms against the steer rate",
+                   [](VehicleParams& p) { return one(p.front_assembly->arm_damping_nm_s_per_rad); },
+                   "arm_damping_nm_s_per_rad", true)),
+      in(free, number(
+                   "front_assembly.arm_max_torque_nm", between(0, 1e4), "N m",
+                   "the most steer torque the arms give",
+                   [](VehicleParams& p) { return one(p.front_assembly->arm_max_torque_nm); },
+                   "arm_max_torque_nm", true)),
       // [lean_filter]: gradual leaning (seed 001 sec. 3.4).
       number("lean_filter.max_accel_dps2", above(0, 1e5), "deg/s^2", "lean acceleration limit",
              [](VehicleParams& p) { return one(p.lean_filter.max_accel_dps2); }),
@@ -228,6 +284,10 @@ std::vector<ParamSpec> make_table() {
           [](VehicleParams& p) { return flag_of(p.stabiliser.roll.enabled); },
           "stabiliser_roll_enabled"),
       number(
+          "stabiliser.roll.assist", between(0, 1), "",
+          "the assist's level: the share of the torque applied (0: off)",
+          [](VehicleParams& p) { return one(p.stabiliser.roll.assist); }, "assist_roll", true),
+      number(
           "stabiliser.roll.spring_nm_per_rad", between(0, 1e6), "N m/rad",
           "pulls the roll towards the target",
           [](VehicleParams& p) { return one(p.stabiliser.roll.spring_nm_per_rad); }, "", true),
@@ -241,6 +301,10 @@ std::vector<ParamSpec> make_table() {
           "stabiliser.pitch.enabled", "pitch axis on (off: it flips under thrust)",
           [](VehicleParams& p) { return flag_of(p.stabiliser.pitch.enabled); },
           "stabiliser_pitch_enabled"),
+      number(
+          "stabiliser.pitch.assist", between(0, 1), "",
+          "the assist's level: the share of the torque applied (0: off)",
+          [](VehicleParams& p) { return one(p.stabiliser.pitch.assist); }, "assist_pitch", true),
       number(
           "stabiliser.pitch.spring_nm_per_rad", between(0, 1e6), "N m/rad",
           "pulls the pitch towards the ground's",
@@ -261,6 +325,11 @@ std::vector<ParamSpec> make_table() {
       number("stabiliser.landing_blend_m", above(0, 100), "m",
              "in the air, below this height the pitch turns from the flight path to the ground",
              [](VehicleParams& p) { return one(p.stabiliser.landing_blend_m); }),
+      number(
+          "stabiliser.foot_down_speed_mps", between(0, 20), "m/s",
+          "a foot holds the roll below this speed, fading out towards it (0: never)",
+          [](VehicleParams& p) { return one(p.stabiliser.foot_down_speed_mps); },
+          "foot_down_speed_mps"),
       // [drive]: the thrust law (seed 000 sec. 4.2, seed 001 sec. 2.6.1).
       number(
           "drive.drivetrain_efficiency", above(0, 1), "", "CB, seed 001 sec. 2.5.1",
@@ -438,6 +507,24 @@ std::vector<ParamSpec> make_table() {
 
 }  // namespace
 
+bool in_group(ParamGroup group, const VehicleParams& p) {
+  switch (group) {
+    case ParamGroup::always:
+      return true;
+    case ParamGroup::pedalling:
+      return bool(p.pedalling);
+    case ParamGroup::engine:
+      return bool(p.engine);
+    case ParamGroup::rider:
+      return p.has_rider;
+    case ParamGroup::free_steer:
+      return bool(p.front_assembly);
+    case ParamGroup::prescribed_steer:
+      return !p.front_assembly;
+  }
+  return false;
+}
+
 const std::vector<ParamSpec>& vehicle_param_table() {
   static const std::vector<ParamSpec> table = make_table();
   return table;
@@ -494,6 +581,24 @@ std::string range_end(double v) {
 }
 }  // namespace
 
+static const char* group_note(ParamGroup g) {
+  switch (g) {
+    case ParamGroup::pedalling:
+      return " (pedalled bikes)";
+    case ParamGroup::engine:
+      return " (engined bikes)";
+    case ParamGroup::rider:
+      return " (a separate rider)";
+    case ParamGroup::free_steer:
+      return " (free-steering bikes)";
+    case ParamGroup::prescribed_steer:
+      return " (prescribed steering)";
+    case ParamGroup::always:
+      break;
+  }
+  return "";
+}
+
 std::string vehicle_param_table_markdown() {
   std::ostringstream out;
   out << "| key | unit | range | live | summary | what it is |\n";
@@ -524,11 +629,7 @@ std::string vehicle_param_table_markdown() {
     out << "| `" << s.key << "` | " << (s.unit.empty() ? "-" : s.unit) << " | " << range << " | "
         << (s.live ? "yes" : "") << " | ";
     if (!s.summary.empty()) out << '`' << s.summary << '`';
-    out << " | " << s.description
-        << (s.group == ParamGroup::pedalling ? " (pedalled bikes)"
-            : s.group == ParamGroup::engine  ? " (engined bikes)"
-                                             : "")
-        << " |\n";
+    out << " | " << s.description << group_note(s.group) << " |\n";
   }
   return out.str();
 }

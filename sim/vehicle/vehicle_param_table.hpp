@@ -24,8 +24,12 @@ enum class ParamKind {
   list,    // count..max_count numbers
 };
 
-// Which vehicles have it: every one, or only those with that source of propulsion.
-enum class ParamGroup { always, pedalling, engine };
+// Which vehicles have it: every one; those with that source of propulsion; those with a
+// separate rider ([rider]); free-steering ones ([front_assembly]) or the others.
+enum class ParamGroup { always, pedalling, engine, rider, free_steer, prescribed_steer };
+
+// Whether a vehicle of these params has the group's parameters.
+bool in_group(ParamGroup group, const VehicleParams& params);
 
 // Where a parameter's value lives in a VehicleParams.
 struct ParamField {

@@ -26,6 +26,10 @@ struct WheelParams {
   double spring_preload_n = 0;  // spring force already at full extension, N
   double damping_n_s_per_m = 0;
   double max_brake_torque_nm = 0;  // at brake input 1
+  // Free-steering vehicles (a [front_assembly]) carry each wheel's mass on the body that holds
+  // it: the rear on the frame, the front on the front assembly.
+  double mass_kg = 0;
+  double diametral_inertia_kg_m2 = 0;  // about a diameter (the disc's roll and yaw axes)
 };
 
 struct TyreParams {
@@ -38,7 +42,7 @@ struct TyreParams {
 struct SteeringParams {
   double wheelbase_m = 0;
   double head_angle_deg = 0;  // steering axis from the horizontal (seed 001 table 2.1)
-  double trail_m = 0;
+  double trail_m = 0;         // prescribed steering only; a front assembly's follows from it
   double steer_lock_deg = 0;
   double cs = 0, cn = 0, cy = 0;  // seed 000 eq. 3 gains, m/s
   double min_speed_mps = 0;       // speed floor in eq. 3 (it divides by v)
@@ -55,6 +59,7 @@ struct StabiliserAxis {
   double spring_nm_per_rad = 0;
   double damping_nm_s_per_rad = 0;
   double max_torque_nm = 0;
+  double assist = 1;  // 0..1: the share of the torque applied (0: off)
 };
 
 struct StabiliserParams {
@@ -62,13 +67,28 @@ struct StabiliserParams {
   double rider_lean_pitch_deg = 0;  // pitch target offset at rider_lean = +1 (nose down)
   double roll_washout_m = 0;        // travel over which a standing roll error is forgotten
   double landing_blend_m = 0;       // in the air: below this height the pitch turns to the ground
+  // Below this speed a foot goes down: the roll axis holds the bike at full strength whatever
+  // its assist, fading to nothing at this speed (0: no foot).
+  double foot_down_speed_mps = 0;
 };
 
 struct BodyPart {
   double mass_kg = 0;
-  Vec2 com;             // at rest
-  Vec3d inertia_kg_m2;  // principal moments about its COM, body axes
-  Vec3d half_size_m;    // collision box half sizes
+  Vec2 com;                     // at rest
+  Vec3d inertia_kg_m2;          // moments about its COM, body axes (roll, pitch, yaw)
+  double inertia_xz_kg_m2 = 0;  // the inertia tensor's xz element, body axes (a front assembly's)
+  Vec3d half_size_m;            // collision box half sizes
+};
+
+// The front assembly of a free-steering vehicle: fork, bars and front hub, one body on the head
+// axis; the front wheel's mass rides on it. The rider's arms turn the bars towards eq. 3's
+// angle with a finite stiffness, damping and torque.
+struct FrontAssemblyParams {
+  BodyPart body;
+  double fork_offset_m = 0;  // the front hub's distance ahead of the steering axis
+  double arm_stiffness_nm_per_rad = 0;
+  double arm_damping_nm_s_per_rad = 0;
+  double arm_max_torque_nm = 0;
 };
 
 struct RiderParams {
@@ -130,12 +150,21 @@ struct VehicleParams {
   // Exactly one source of propulsion.
   std::optional<PedallingParams> pedalling;
   std::optional<EngineParams> engine;
+  // A steering front on its own body (absent: the bars are set by eq. 3 on the frame).
+  std::optional<FrontAssemblyParams> front_assembly;
+  // No [rider]: the rider is rigidly part of the frame (the benchmark bicycle's rear body).
+  bool has_rider = true;
 
-  double total_mass_kg() const { return frame.mass_kg + rider.body.mass_kg; }
+  // Every body and, on a free-steering vehicle, the wheels.
+  double total_mass_kg() const;
   // Combined centre of mass at rest (body frame).
   Vec2 com() const;
   // Caster angle lambda (steering axis from the vertical): the complement of the head angle.
   double caster_rad() const;
+  // Ground trail: given on a prescribed-steering vehicle; from the front wheel's radius, the
+  // steering axis and the fork offset on a free-steering one,
+  //   c = (R sin(lambda) - d) / cos(lambda).
+  double trail_m() const;
 };
 
 }  // namespace singletrack

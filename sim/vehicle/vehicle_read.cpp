@@ -1,6 +1,7 @@
 #include "vehicle/vehicle_read.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "singletrack/error.hpp"
@@ -89,6 +90,8 @@ VehicleParams read_vehicle_params(const io::TableReader& root) {
   p.name = root.string("name");
   if (root.has("pedalling")) p.pedalling.emplace();
   if (root.has("engine")) p.engine.emplace();
+  if (root.has("front_assembly")) p.front_assembly.emplace();
+  p.has_rider = root.has("rider");
   Sections sections(root);
   // Each table is finished (no unknown keys) and checked as the reading leaves it.
   std::vector<std::string> open;
@@ -101,9 +104,7 @@ VehicleParams read_vehicle_params(const io::TableReader& root) {
     }
   };
   for (const ParamSpec& s : vehicle_param_table()) {
-    if ((s.group == ParamGroup::pedalling && !p.pedalling) ||
-        (s.group == ParamGroup::engine && !p.engine))
-      continue;
+    if (!in_group(s.group, p)) continue;
     const std::string_view table = s.table();
     leave_until(table);
     // Open the table and those it sits in, outermost first.
@@ -120,7 +121,44 @@ VehicleParams read_vehicle_params(const io::TableReader& root) {
   return p;
 }
 
+namespace {
+
+// A rigid body's inertia is physical when its principal moments are positive and each is at
+// most the sum of the other two (the mass lies somewhere, not on a negative-mass shell).
+void check_inertia(const BodyPart& b, const std::string& file, const std::string& table) {
+  const double ixx = b.inertia_kg_m2.x, iyy = b.inertia_kg_m2.y, izz = b.inertia_kg_m2.z;
+  const double ixz = b.inertia_xz_kg_m2;
+  // Principal moments of the xz block; y is one already.
+  const double mean = 0.5 * (ixx + izz), half = std::hypot(0.5 * (ixx - izz), ixz);
+  const double i1 = mean + half, i3 = mean - half;
+  const std::string key = table + (ixz != 0.0 ? ".inertia_xz_kg_m2" : ".inertia_kg_m2");
+  if (!(i3 > 0)) throw InputError(file, key, "the inertia tensor is not positive definite");
+  const double tol = 1e-9 * (i1 + iyy + i3);
+  if (i1 > iyy + i3 + tol || iyy > i1 + i3 + tol || i3 > i1 + iyy + tol)
+    throw InputError(file, key,
+                     "principal moments break the triangle inequality (each must be at most the "
+                     "sum of the other two)");
+}
+
+}  // namespace
+
 void validate_vehicle_params(const VehicleParams& p, double g, const std::string& file) {
+  check_inertia(p.frame, file, "frame");
+  if (p.has_rider) check_inertia(p.rider.body, file, "rider");
+  if (p.front_assembly) {
+    check_inertia(p.front_assembly->body, file, "front_assembly");
+    for (const auto& [w, table] :
+         {std::pair{&p.front, "front_wheel"}, std::pair{&p.rear, "rear_wheel"}})
+      // A disc's moment about its axle is at most the sum of those about two diameters.
+      if (w->spin_inertia_kg_m2 > 2.0 * w->diametral_inertia_kg_m2 * (1.0 + 1e-9))
+        throw InputError(file, std::string(table) + ".spin_inertia_kg_m2",
+                         "more than twice diametral_inertia_kg_m2: no wheel has that");
+    const double trail = p.trail_m();
+    if (!(std::fabs(trail) <= 0.5))
+      throw InputError(file, "front_assembly.fork_offset_m",
+                       "puts the trail at " + std::to_string(trail) +
+                           " m: beyond +-0.5 m no front wheel follows its steering axis");
+  }
   // The springs must carry the static load within their travel.
   const Vec2 c = p.com();
   const double L = p.steering.wheelbase_m;
@@ -148,10 +186,7 @@ void validate_vehicle_params(const VehicleParams& p, double g, const std::string
 void list_vehicle_params(const VehicleParams& params, ParamList& out) {
   VehicleParams p = params;  // the table's accessors take it mutable
   for (const ParamSpec& s : vehicle_param_table()) {
-    if (s.summary.empty()) continue;
-    if ((s.group == ParamGroup::pedalling && !p.pedalling) ||
-        (s.group == ParamGroup::engine && !p.engine))
-      continue;
+    if (s.summary.empty() || !in_group(s.group, p)) continue;
     const ParamField f = s.field(p);
     out[std::string(s.summary)] = f.flag ? (*f.flag ? 1.0 : 0.0) : *f.numbers[0];
   }
@@ -162,6 +197,8 @@ void list_vehicle_params(const VehicleParams& params, ParamList& out) {
   out["com_to_rear_contact_m"] = c.x;
   out["com_to_front_contact_m"] = p.steering.wheelbase_m - c.x;
   out["thrust_point_height_m"] = p.drive.thrust_point.z;
+  out["trail_m"] = p.trail_m();
+  out["free_steering"] = p.front_assembly ? 1.0 : 0.0;
   if (p.pedalling) {
     out["max_power_w"] = p.pedalling->p_max_w;
     out["gears"] = double(p.pedalling->hub_ratios.size());

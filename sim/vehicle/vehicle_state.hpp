@@ -138,8 +138,12 @@ struct CrashState {
 struct VehicleState {
   Controls controls;  // the controls of the present step
   LeanFilterState lean_filter;
-  double lean_target_rad = 0;  // the filtered target roll
-  double steer_rad = 0;        // handlebar angle, + = right
+  double lean_target_rad = 0;   // the filtered target roll
+  double steer_rad = 0;         // handlebar angle, + = right (a free front: the joint's)
+  double steer_rate_rad_s = 0;  // a free front's, about the head axis
+  double bar_target_rad = 0;    // eq. 3's bar angle: what the rider wants
+  double steer_torque_nm = 0;   // the rider's torque on the bars, + = right
+  double steer_work_j = 0;      // what that torque has put into the bars since the start, J
   double yaw_rate_rad_s = 0;
   double drag_n = 0;
   WheelState front, rear;
@@ -149,8 +153,9 @@ struct VehicleState {
   CrashState crash;
 
   auto fields() const {
-    return std::tie(controls, lean_filter, lean_target_rad, steer_rad, yaw_rate_rad_s, drag_n,
-                    front, rear, rider_mount, drivetrain, stabiliser, crash);
+    return std::tie(controls, lean_filter, lean_target_rad, steer_rad, steer_rate_rad_s,
+                    bar_target_rad, steer_torque_nm, steer_work_j, yaw_rate_rad_s, drag_n, front,
+                    rear, rider_mount, drivetrain, stabiliser, crash);
   }
 };
 

@@ -26,16 +26,29 @@ Wheel::Wheel(const WheelParams& params, const TyreParams& tyre, const btVector3&
              double end_mass_kg)
     : params_(params), tyre_(tyre), mount_(mount), end_mass_kg_(end_mass_kg) {}
 
-btVector3 Wheel::hub(const WheelState& state, const BodyFrame& body) const {
-  return body.point(mount_.x(), 0, mount_.z()) - body.up() * btScalar(state.suspension_m);
+btVector3 rolling_direction(const btVector3& axle, const btVector3& normal) {
+  btVector3 along = axle.cross(normal);
+  along.safeNormalize();
+  return along;
 }
 
-void Wheel::update(WheelState& st, World& world, btRigidBody& frame, const BodyFrame& body,
-                   const btVector3& heading_dir, double brake_torque, double extra_load_n,
-                   double dt) const {
+btVector3 wheel_plane_down(const btVector3& axle) {
+  const btVector3 up(0, 0, 1);
+  btVector3 down = axle * axle.dot(up) - up;
+  down.safeNormalize();
+  return down;
+}
+
+btVector3 Wheel::hub(const WheelState& state, const BodyFrame& body, const btVector3& down) const {
+  return body.point(mount_.x(), 0, mount_.z()) + down * btScalar(state.suspension_m);
+}
+
+void Wheel::update(WheelState& st, World& world, const WheelCarrier& carrier, double brake_torque,
+                   double extra_load_n, double dt) const {
   const WheelParams& p = params_;
-  const btVector3 up = body.up();
-  const btVector3 mount = body.point(mount_);
+  btRigidBody& frame = carrier.body;
+  const btVector3 up = -carrier.down;
+  const btVector3 mount = carrier.frame.point(mount_);
   const double above = kRayStartRadii * p.radius_m;
   const btVector3 from = mount + up * btScalar(above);
   const btVector3 to = mount - up * btScalar(p.suspension_length_m + p.radius_m);
@@ -87,9 +100,8 @@ void Wheel::update(WheelState& st, World& world, btRigidBody& frame, const BodyF
   const btVector3 point = hit->point;
   const Surface& surface = SurfaceTable::standard().by_id(surface_id);
 
-  // Tyre frame on the ground: along the wheel's heading, and across it (+ = left).
-  btVector3 along = heading_dir - normal * heading_dir.dot(normal);
-  along.safeNormalize();
+  // Tyre frame on the ground: along the line the wheel's plane meets it, and across (+ = left).
+  const btVector3 along = rolling_direction(carrier.axle, normal);
   const btVector3 across = normal.cross(along);
 
   TyreInput in;

@@ -1,8 +1,8 @@
 // One raycast wheel of the single-track vehicle (the wheel model of docs/ARCHITECTURE.md): the
-// ray along the frame's suspension axis, the rule for what is ground (vehicle/wheel_contact),
-// the suspension's load (vehicle/suspension), the tyre's slip forces (vehicle/tyre), rolling
-// resistance and the wheel's spin. It pushes the frame at the contact; what changes is
-// WheelState.
+// ray along the suspension, the rule for what is ground (vehicle/wheel_contact), the
+// suspension's load (vehicle/suspension), the tyre's slip forces (vehicle/tyre), rolling
+// resistance and the wheel's spin. It pushes the body that carries it at the contact; what
+// changes is WheelState.
 #pragma once
 
 #include "singletrack/world.hpp"
@@ -12,22 +12,41 @@
 
 namespace singletrack {
 
+// The body a wheel hangs on and how it sits this step.
+struct WheelCarrier {
+  btRigidBody& body;
+  BodyFrame frame;
+  btVector3 axle;  // the wheel's axle in the world, unit (+ = left)
+  // The suspension's line from its mount through the hub to the ground, unit: the frame's down
+  // axis on a prescribed-steering vehicle; a free-steering one's knife-edge wheel meets the
+  // ground straight below its hub in the wheel's plane (wheel_plane_down).
+  btVector3 down;
+};
+
+// The direction a wheel rolls on the ground: along the line where its plane meets the ground,
+// axle x normal. A leaned, steered wheel's heading D on level ground thus obeys
+// tan(D) = tan(zeta) / cos(phi) for a steer zeta about the leaned frame's up axis (Cossalter,
+// "Motorcycle Dynamics", the kinematic steering angle), not the projection tan(zeta) cos(phi).
+btVector3 rolling_direction(const btVector3& axle, const btVector3& normal);
+// In the wheel's plane, the direction from the hub to its lowest point: -up less its part
+// along the axle (where a disc of the wheel's radius touches a level ground).
+btVector3 wheel_plane_down(const btVector3& axle);
+
 class Wheel {
  public:
-  // mount: the suspension's mount in body coordinates; end_mass_kg: the share of the vehicle's
-  // mass this wheel carries at rest (the suspension's rigid stop is sized by it).
+  // mount: the suspension's mount in the carrier's body coordinates; end_mass_kg: the share of the
+  // vehicle's mass this wheel carries at rest (the suspension's rigid stop is sized by it).
   Wheel(const WheelParams& params, const TyreParams& tyre, const btVector3& mount,
         double end_mass_kg);
 
   // One step: casts the ray, and on ground applies the contact's load, tyre and rolling forces
-  // to the frame; in the air the wheel hangs at full extension and spins on, slowed by its
-  // brake. heading: the wheel's heading (the frame's forward axis turned by the steer angle).
-  void update(WheelState& state, World& world, btRigidBody& frame, const BodyFrame& body,
-              const btVector3& heading, double brake_torque_nm, double extra_load_n,
-              double dt) const;
+  // to the carrier; in the air the wheel hangs at full extension and spins on, slowed by its
+  // brake.
+  void update(WheelState& state, World& world, const WheelCarrier& carrier, double brake_torque_nm,
+              double extra_load_n, double dt) const;
 
   // The hub's world position at the state's suspension length.
-  btVector3 hub(const WheelState& state, const BodyFrame& body) const;
+  btVector3 hub(const WheelState& state, const BodyFrame& body, const btVector3& down) const;
   // Spin, spring and tyre carcass energy, J (Body::stored_energy_j).
   double stored_energy_j(const WheelState& state) const;
 

@@ -36,8 +36,7 @@ VehicleParams read_doc(const toml::table& doc, const std::string& name) {
 }
 
 bool applies(const ParamSpec& s, const VehicleParams& p) {
-  return s.group == ParamGroup::always || (s.group == ParamGroup::pedalling && p.pedalling) ||
-         (s.group == ParamGroup::engine && p.engine);
+  return in_group(s.group, p);
 }
 
 // Every leaf key of a TOML table, dotted (arrays are leaves).
@@ -118,8 +117,17 @@ TEST(VehicleParamTable, TheTuningPanelOffersTheLiveOnesWithTheirRanges) {
   const std::vector<Tunable> tunables = vehicle_tunables(p);
   std::size_t expected = 0;
   for (const ParamSpec& s : vehicle_param_table())
-    if (s.live) expected += s.kind == ParamKind::vector ? s.count : 1;
+    if (s.live && in_group(s.group, p)) expected += s.kind == ParamKind::vector ? s.count : 1;
   ASSERT_EQ(tunables.size(), expected);
+  // A free-steering vehicle offers its rider's arms; one without a separate rider no mount.
+  const VehicleParams benchmark = test::vehicle_params("meijaard_benchmark");
+  bool arms = false, mount = false;
+  for (const Tunable& t : vehicle_tunables(benchmark)) {
+    arms = arms || t.key == "front_assembly.arm_stiffness_nm_per_rad";
+    mount = mount || t.key.rfind("rider.", 0) == 0;
+  }
+  EXPECT_TRUE(arms);
+  EXPECT_FALSE(mount);
   for (const Tunable& t : tunables) {
     const auto k = find_param(t.key);
     ASSERT_TRUE(k) << t.key;

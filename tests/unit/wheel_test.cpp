@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "singletrack/angles.hpp"
 #include "singletrack/surfaces.hpp"
 #include "vehicle_fixture.hpp"
 
@@ -46,6 +47,8 @@ struct Rig {
   test::LooseBody frame;
   BodyFrame body;
   Wheel wheel;
+  // Upright and straight: the axle along +y, the suspension straight down.
+  WheelCarrier carrier() { return {*frame.body, body, btVector3(0, 1, 0), btVector3(0, 0, -1)}; }
 };
 
 TEST(Wheel, OnFlatGroundTheRayGivesTheCompressionAndTheSpringTheLoad) {
@@ -53,7 +56,7 @@ TEST(Wheel, OnFlatGroundTheRayGivesTheCompressionAndTheSpringTheLoad) {
   // and the spring 0.07 m long, 0.03 m shorter than at full extension.
   Rig rig(0.02);
   WheelState s;
-  rig.wheel.update(s, *rig.world, *rig.frame.body, rig.body, btVector3(1, 0, 0), 0.0, 0.0, kDt);
+  rig.wheel.update(s, *rig.world, rig.carrier(), 0.0, 0.0, kDt);
   ASSERT_TRUE(s.contact);
   const double compression = 0.10 - (0.42 - 0.35);
   EXPECT_NEAR(s.compression_m, compression, 1e-5);
@@ -70,13 +73,13 @@ TEST(Wheel, OnFlatGroundTheRayGivesTheCompressionAndTheSpringTheLoad) {
   EXPECT_EQ(s.surface, SurfaceTable::standard().find("asphalt_dry")->id);
 
   // The hub: the suspension's length below the mount.
-  const btVector3 hub = rig.wheel.hub(s, rig.body);
+  const btVector3 hub = rig.wheel.hub(s, rig.body, btVector3(0, 0, -1));
   EXPECT_NEAR(double(hub.z()), 0.42 - s.suspension_m, 1e-6);
   EXPECT_NEAR(double(hub.z()), 0.35, 1e-5);
 
   // A second step at the same place: the compression's rate is zero, the damper adds nothing.
   const double load = s.load_n;
-  rig.wheel.update(s, *rig.world, *rig.frame.body, rig.body, btVector3(1, 0, 0), 0.0, 0.0, kDt);
+  rig.wheel.update(s, *rig.world, rig.carrier(), 0.0, 0.0, kDt);
   EXPECT_NEAR(s.load_n, load, 1e-6);
 }
 
@@ -85,7 +88,7 @@ TEST(Wheel, InTheAirItHangsAtFullExtensionAndTheBrakeSlowsItsSpin) {
   WheelState s;
   s.spin_rad_s = 20.0;
   s.carcass_slip_rad = 0.1;
-  rig.wheel.update(s, *rig.world, *rig.frame.body, rig.body, btVector3(1, 0, 0), 10.0, 0.0, kDt);
+  rig.wheel.update(s, *rig.world, rig.carrier(), 10.0, 0.0, kDt);
   EXPECT_FALSE(s.contact);
   EXPECT_DOUBLE_EQ(s.suspension_m, 0.10);
   EXPECT_DOUBLE_EQ(s.load_n, 0.0);
@@ -96,18 +99,55 @@ TEST(Wheel, InTheAirItHangsAtFullExtensionAndTheBrakeSlowsItsSpin) {
   // Its energy is the spin's alone.
   EXPECT_NEAR(rig.wheel.stored_energy_j(s), 0.5 * 0.1 * s.spin_rad_s * s.spin_rad_s, 1e-12);
   // A brake stops a wheel; it never turns it backwards.
-  for (int i = 0; i < 1000; ++i)
-    rig.wheel.update(s, *rig.world, *rig.frame.body, rig.body, btVector3(1, 0, 0), 50.0, 0.0, kDt);
+  for (int i = 0; i < 1000; ++i) rig.wheel.update(s, *rig.world, rig.carrier(), 50.0, 0.0, kDt);
   EXPECT_DOUBLE_EQ(s.spin_rad_s, 0.0);
 }
 
 TEST(Wheel, ExtraLoadIsPassedToTheGround) {
   Rig rig(0.02);
   WheelState plain, loaded;
-  rig.wheel.update(plain, *rig.world, *rig.frame.body, rig.body, btVector3(1, 0, 0), 0, 0, kDt);
+  rig.wheel.update(plain, *rig.world, rig.carrier(), 0, 0, kDt);
   rig.frame.body->clearForces();
-  rig.wheel.update(loaded, *rig.world, *rig.frame.body, rig.body, btVector3(1, 0, 0), 0, 75, kDt);
+  rig.wheel.update(loaded, *rig.world, rig.carrier(), 0, 75, kDt);
   EXPECT_NEAR(loaded.load_n - plain.load_n, 75.0, 1e-9);
+}
+
+// The front axle of a frame leaned by phi (+ = right) with the wheel steered by zeta about the
+// frame's up axis (+ = right), as prescribed steering turns it.
+btVector3 steered_axle(double phi, double zeta) {
+  const btVector3 fwd(1, 0, 0);
+  const btVector3 left(0, btScalar(std::cos(phi)), btScalar(std::sin(phi)));
+  return left * btScalar(std::cos(zeta)) + fwd * btScalar(std::sin(zeta));
+}
+
+TEST(Wheel, ALeanedSteeredWheelRollsAlongItsPlanesLineOnTheGround) {
+  // Cossalter's kinematic steering angle: tan(D) = tan(zeta) / cos(phi), D the heading on the
+  // ground (+ = right). The projection of the steered heading would give tan(zeta) cos(phi),
+  // 25 % short at 30 deg of lean.
+  const btVector3 up(0, 0, 1);
+  for (double phi_deg : {0.0, 10.0, 30.0, -30.0, 45.0, 60.0})
+    for (double zeta_deg : {0.0, 2.0, 10.0, -10.0, 30.0}) {
+      const double phi = phi_deg * kRadPerDeg, zeta = zeta_deg * kRadPerDeg;
+      const btVector3 along = rolling_direction(steered_axle(phi, zeta), up);
+      EXPECT_NEAR(double(along.length()), 1.0, 1e-6);
+      EXPECT_NEAR(double(along.z()), 0.0, 1e-6);
+      const double heading = std::atan2(-double(along.y()), double(along.x()));
+      EXPECT_NEAR(heading, std::atan(std::tan(zeta) / std::cos(phi)), 2e-6)
+          << "lean " << phi_deg << " deg, steer " << zeta_deg << " deg";
+    }
+}
+
+TEST(Wheel, AKnifeEdgeWheelMeetsTheGroundBelowItsHubInItsPlane) {
+  for (double phi_deg : {0.0, 20.0, -40.0}) {
+    const btVector3 axle = steered_axle(phi_deg * kRadPerDeg, 15.0 * kRadPerDeg);
+    const btVector3 down = wheel_plane_down(axle);
+    EXPECT_NEAR(double(down.length()), 1.0, 1e-6);
+    EXPECT_NEAR(double(down.dot(axle)), 0.0, 1e-6);  // in the wheel's plane
+    // The lowest point of the disc: straight down tilted within the plane by the plane's own
+    // lean from the vertical, sin of which is the axle's rise: cos(zeta) sin(phi).
+    const double rise = std::cos(15.0 * kRadPerDeg) * std::sin(phi_deg * kRadPerDeg);
+    EXPECT_NEAR(double(-down.z()), std::sqrt(1.0 - rise * rise), 1e-6);
+  }
 }
 
 }  // namespace

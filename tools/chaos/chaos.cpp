@@ -139,10 +139,12 @@ EpisodeResult run_episode(const EpisodeSpec& spec) {
         coast_from = -1;
       } else if (coast_from < 0) {
         coast_from = sim.time_s();
-        coast_energy = total_energy_j(sim) - sim.body().stabiliser_work_j();
+        coast_energy =
+            total_energy_j(sim) - sim.body().stabiliser_work_j() - sim.body().rider_steer_work_j();
       } else if (sim.time_s() - coast_from > 0.5) {
         // What the stabiliser put in is an actuator's work, as the drive's would be.
-        const double gain = total_energy_j(sim) - sim.body().stabiliser_work_j() - coast_energy;
+        const double gain = total_energy_j(sim) - sim.body().stabiliser_work_j() -
+                            sim.body().rider_steer_work_j() - coast_energy;
         out.largest_coasting_gain_j = std::max(out.largest_coasting_gain_j, gain);
       }
     }

@@ -25,10 +25,13 @@ struct Controls {
   double lean_deg = 0.0;     // target roll, + = lean right
   double rider_lean = 0.0;   // -1..+1, back..forward
   double gear = 0.0;         // 1..n selects a gear; 0 = automatic shifting
+  // The rider's own torque on the bars about the head axis, N m, + = bars to the right (a
+  // free-steering vehicle's; added to what his arms give towards eq. 3's angle).
+  double steer_torque_nm = 0.0;
 
   auto fields() const {
     return std::tie(throttle, power_w, power_override, brake_front, brake_rear, lean_deg,
-                    rider_lean, gear);
+                    rider_lean, gear, steer_torque_nm);
   }
 };
 
@@ -38,6 +41,9 @@ struct StartState {
   double y = 0.0;
   double heading_rad = 0.0;  // counter-clockwise from +x
   double speed_mps = 0.0;    // along the heading, on the ground
+  // A kick at the start: lean and its rate (+ = right), the bars and their rate (+ = right).
+  double roll_rad = 0.0, roll_rate_rad_s = 0.0;
+  double steer_rad = 0.0, steer_rate_rad_s = 0.0;
   // After a fall: back to this start (false) or to the last checkpoint passed (true).
   bool reset_to_checkpoint = false;
 };
@@ -142,6 +148,9 @@ class Body {
   // body since it was made, J. It is an actuator, as the drive is: holding a stopped bike at its
   // lean it lifts it, and what it puts in is not energy the physics made up.
   virtual double stabiliser_work_j() const { return 0.0; }
+  // Work the rider's steer torque has done on the bars since the body was made, J (a free
+  // front's: he is an actuator too).
+  virtual double rider_steer_work_j() const { return 0.0; }
   // Puts the body back at the last checkpoint passed (or the start), at rest, upright.
   virtual void reset_to_checkpoint() {}
   // The parameters play's tuning panel offers, and setting one (false: not a tunable key or

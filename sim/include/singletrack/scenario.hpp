@@ -33,6 +33,10 @@ struct Scenario {
   int output_hz = 100;
   std::optional<double> start_x, start_y, start_heading_deg;  // absent: the track's start pose
   double start_speed_mps = 0.0;
+  // An initial kick (single-track vehicles): lean and its rate, + = right; bars and their rate,
+  // + = right.
+  double start_roll_deg = 0.0, start_roll_rate_dps = 0.0;
+  double start_steer_deg = 0.0, start_steer_rate_dps = 0.0;
   bool reset_to_checkpoint = false;  // [falls] reset = "checkpoint" (default "start")
   toml::table environment;           // overrides of content/environment.toml
   toml::table params;                // overrides of the vehicle file, by dotted key

@@ -1,0 +1,64 @@
+#include "vehicle/mass_properties.hpp"
+
+#include <cmath>
+
+namespace singletrack {
+
+MassProperties mass_properties(const BodyPart& part) {
+  MassProperties m;
+  m.mass_kg = part.mass_kg;
+  m.x = part.com.x;
+  m.z = part.com.z;
+  m.ixx = part.inertia_kg_m2.x;
+  m.iyy = part.inertia_kg_m2.y;
+  m.izz = part.inertia_kg_m2.z;
+  m.ixz = part.inertia_xz_kg_m2;
+  return m;
+}
+
+MassProperties wheel_mass_properties(const WheelParams& w, double hub_x, double hub_z) {
+  MassProperties m;
+  m.mass_kg = w.mass_kg;
+  m.x = hub_x;
+  m.z = hub_z;
+  m.ixx = m.izz = w.diametral_inertia_kg_m2;
+  m.iyy = w.spin_inertia_kg_m2;
+  return m;
+}
+
+MassProperties combine(const MassProperties& a, const MassProperties& b) {
+  MassProperties c;
+  c.mass_kg = a.mass_kg + b.mass_kg;
+  c.x = (a.mass_kg * a.x + b.mass_kg * b.x) / c.mass_kg;
+  c.z = (a.mass_kg * a.z + b.mass_kg * b.z) / c.mass_kg;
+  // Each part's tensor moved to the common centre: I + m (|d|^2 E - d d^T), d = (dx, 0, dz).
+  for (const MassProperties* p : {&a, &b}) {
+    const double dx = p->x - c.x, dz = p->z - c.z, m = p->mass_kg;
+    c.ixx += p->ixx + m * dz * dz;
+    c.iyy += p->iyy + m * (dx * dx + dz * dz);
+    c.izz += p->izz + m * dx * dx;
+    c.ixz += p->ixz - m * dx * dz;
+  }
+  return c;
+}
+
+PrincipalAxes principal_axes(const MassProperties& m) {
+  PrincipalAxes p;
+  if (m.ixz == 0.0) {
+    p.moments = btVector3(btScalar(m.ixx), btScalar(m.iyy), btScalar(m.izz));
+    return p;
+  }
+  // The xz block [[ixx, ixz], [ixz, izz]]: its first eigenvector (cos t, sin t) at
+  // tan(2 t) = 2 ixz / (ixx - izz), the nearer of the two to the body's x axis.
+  const double t = 0.5 * std::atan2(2.0 * m.ixz, m.ixx - m.izz);
+  const double c = std::cos(t), s = std::sin(t);
+  const double i1 = c * c * m.ixx + 2.0 * c * s * m.ixz + s * s * m.izz;
+  const double i3 = s * s * m.ixx - 2.0 * c * s * m.ixz + c * c * m.izz;
+  // Columns: e1 = (c, 0, s), y, e3 = e1 x y = (-s, 0, c).
+  p.axes = btMatrix3x3(btScalar(c), 0, btScalar(-s), 0, 1, 0, btScalar(s), 0, btScalar(c));
+  p.moments = btVector3(btScalar(i1), btScalar(m.iyy), btScalar(i3));
+  p.identity = false;
+  return p;
+}
+
+}  // namespace singletrack

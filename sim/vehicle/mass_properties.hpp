@@ -1,0 +1,37 @@
+// Mass properties of the vehicle's rigid bodies, in body coordinates (x forward, y left, z up;
+// vehicle_params.hpp). A single-track vehicle is symmetric about its xz plane, so a body's
+// inertia tensor has one product, I_xz; Bullet wants principal moments, so a body with a
+// product gets principal axes turned about y (PrincipalAxes), and everything that speaks of
+// body coordinates maps through them (vehicle/body_frame.hpp).
+#pragma once
+
+#include <btBulletDynamicsCommon.h>
+
+#include "vehicle/vehicle_params.hpp"
+
+namespace singletrack {
+
+struct MassProperties {
+  double mass_kg = 0;
+  double x = 0, z = 0;               // centre of mass, body coordinates, m
+  double ixx = 0, iyy = 0, izz = 0;  // about the centre of mass, body axes, kg m^2
+  double ixz = 0;                    // the tensor's xz element, kg m^2
+};
+
+MassProperties mass_properties(const BodyPart& part);
+// A wheel as a disc at its hub: spin moment about y, diametral about x and z.
+MassProperties wheel_mass_properties(const WheelParams& wheel, double hub_x, double hub_z);
+// Two rigidly joined parts as one: the parallel-axis theorem about their common centre.
+MassProperties combine(const MassProperties& a, const MassProperties& b);
+
+// The inertia's principal axes: their directions in body coordinates (the matrix's columns,
+// a rotation about y) and the moments about them. Without a product the axes are the body's
+// own (identity), bit for bit.
+struct PrincipalAxes {
+  btMatrix3x3 axes = btMatrix3x3::getIdentity();
+  btVector3 moments;
+  bool identity = true;
+};
+PrincipalAxes principal_axes(const MassProperties& m);
+
+}  // namespace singletrack

@@ -1,0 +1,54 @@
+// The rigid bodies of one single-track vehicle and their masses: the frame always, the front
+// assembly on a free-steering vehicle, the rider where he is a body of his own. What speaks of
+// "the bike" as a whole -- its centre of mass, its velocity, an impulse that changes the whole
+// vehicle's velocity -- goes through this.
+#pragma once
+
+#include <btBulletDynamicsCommon.h>
+
+namespace singletrack {
+
+struct VehicleBodies {
+  btRigidBody* frame = nullptr;
+  btRigidBody* front = nullptr;  // null: the front is part of the frame
+  btRigidBody* rider = nullptr;  // null: the rider is part of the frame
+  btScalar frame_mass = 0, front_mass = 0, rider_mass = 0;
+
+  template <class Fn>
+  void for_each(Fn fn) const {
+    fn(*frame, frame_mass);
+    if (rider) fn(*rider, rider_mass);
+    if (front) fn(*front, front_mass);
+  }
+  btScalar mass() const {
+    btScalar m = 0;
+    for_each([&](const btRigidBody&, btScalar mass) { m += mass; });
+    return m;
+  }
+  btVector3 com_velocity() const {
+    btVector3 p(0, 0, 0);
+    btScalar m = 0;
+    for_each([&](const btRigidBody& b, btScalar mass) {
+      p += b.getLinearVelocity() * mass;
+      m += mass;
+    });
+    return p / m;
+  }
+  btVector3 com_position() const {
+    btVector3 p(0, 0, 0);
+    btScalar m = 0;
+    for_each([&](const btRigidBody& b, btScalar mass) {
+      p += b.getCenterOfMassPosition() * mass;
+      m += mass;
+    });
+    return p / m;
+  }
+  // The same velocity change for every body (an encounter's impulse on the whole bike).
+  void apply_velocity_change(const btVector3& dv) const {
+    for_each([&](const btRigidBody& b, btScalar mass) {
+      const_cast<btRigidBody&>(b).applyCentralImpulse(dv * mass);
+    });
+  }
+};
+
+}  // namespace singletrack
