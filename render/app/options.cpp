@@ -31,6 +31,9 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
   app.add_flag("--debug-overlay", o.debug, "start with the debug overlay on (Shift+D / F3)");
   app.add_flag("--tuning-panel", o.tuning, "start with the tuning panel open (T)");
+  app.add_option("--assist", o.assist,
+                 "the stabiliser's level, 0 (off) to 1 (default: the vehicle file's)")
+      ->check(CLI::Range(0.0, 1.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

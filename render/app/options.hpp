@@ -11,6 +11,8 @@ struct Options {
   std::string replay;  // watch this replay instead of riding
   std::string camera = "chase";
   int frames = 0, bench_frames = 0, width = 1280, height = 720;
+  // The stabiliser's assist for both axes, 0 (off) .. 1; below 0: the vehicle file's level.
+  double assist = -1;
   bool menu = true, hide_bike = false, hide_hud = false, debug = false, tuning = false;
 };
 

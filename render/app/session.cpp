@@ -10,6 +10,7 @@
 #include "singletrack/autopilot.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/number_format.hpp"
 #include "singletrack/scenario.hpp"
 
 namespace singletrack::render {
@@ -34,7 +35,10 @@ Session start_session(const Options& o) {
   } else {
     scenario = parse_scenario_text(
         "track = \"" + o.track + "\"\nvehicle = \"" + o.vehicle +
-            "\"\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n",
+            "\"\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n" +
+            (o.assist >= 0 ? "[assist]\nroll = " + io::toml_float(o.assist) +
+                                 "\npitch = " + io::toml_float(o.assist) + "\n"
+                           : std::string()),
         "play");
     // Unattended frames (--frames, --bench-frames) ride with the autopilot where the track has
     // a line to follow.

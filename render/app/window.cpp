@@ -77,8 +77,18 @@ bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, in
                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
   ImGui::TextUnformatted("Vehicle");
+  // (The benchmark bicycle is no ride: its knife-edge tyres need 1000+ steps/s, play runs 240.)
   for (const char* v : {"bicycle", "motocross"})
     if (ImGui::RadioButton(v, o.vehicle == v)) o.vehicle = v;
+  ImGui::Separator();
+  // The stabiliser's assist: the vehicle file's level (1 on the presets, whose bars eq. 3 sets),
+  // or one of the rider's choosing (0: nothing holds the lean but the steering law).
+  bool own_assist = o.assist >= 0;
+  if (ImGui::Checkbox("Assist of my choosing", &own_assist)) o.assist = own_assist ? 1.0 : -1.0;
+  if (own_assist) {
+    float level = float(o.assist);
+    if (ImGui::SliderFloat("Assist (0 off)", &level, 0.0f, 1.0f, "%.2f")) o.assist = level;
+  }
   ImGui::Separator();
   ImGui::TextUnformatted("Track");
   for (const std::string& t : tracks)

@@ -131,11 +131,13 @@ void check_inertia(const BodyPart& b, const std::string& file, const std::string
   // Principal moments of the xz block; y is one already.
   const double mean = 0.5 * (ixx + izz), half = std::hypot(0.5 * (ixx - izz), ixz);
   const double i1 = mean + half, i3 = mean - half;
-  const std::string key = table + (ixz != 0.0 ? ".inertia_xz_kg_m2" : ".inertia_kg_m2");
-  if (!(i3 > 0)) throw InputError(file, key, "the inertia tensor is not positive definite");
+  const std::string moments = table + ".inertia_kg_m2";
+  if (!(i3 > 0))
+    throw InputError(file, ixz != 0.0 ? table + ".inertia_xz_kg_m2" : moments,
+                     "the inertia tensor is not positive definite");
   const double tol = 1e-9 * (i1 + iyy + i3);
   if (i1 > iyy + i3 + tol || iyy > i1 + i3 + tol || i3 > i1 + iyy + tol)
-    throw InputError(file, key,
+    throw InputError(file, moments,
                      "principal moments break the triangle inequality (each must be at most the "
                      "sum of the other two)");
 }

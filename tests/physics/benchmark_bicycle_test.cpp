@@ -297,5 +297,64 @@ TEST(BenchmarkBicycle, TheSteeringJointHoldsTogetherAndTheSelfStableRideKeepsIts
   EXPECT_LT(std::fabs(bike.state().roll_rad), 0.1 * kRadPerDeg);
 }
 
+// The benchmark bicycle with a rider's hands on the bars: his arms pull them towards eq. 3's
+// angle (gains for a torque-steered bicycle, not the prescribed bike's), at speed v.
+Simulation ridden_benchmark(double v, double seconds, const std::string& inputs) {
+  return Simulation(parse_scenario_text(
+      "track = \"flat:surface=ideal,size_m=1200\"\nvehicle = \"meijaard_benchmark\"\n"
+      "duration_s = " +
+          std::to_string(seconds) +
+          "\nstep_hz = 2000\noutput_hz = 20\n"
+          "[start]\nx = -550.0\nspeed_mps = " +
+          std::to_string(v) +
+          "\nroll_rate_dps = 2.0\n"
+          "[params]\n\"front_assembly.arm_stiffness_nm_per_rad\" = 60.0\n"
+          "\"front_assembly.arm_damping_nm_s_per_rad\" = 4.0\n"
+          "\"front_assembly.arm_max_torque_nm\" = 40.0\n"
+          "\"steering.cs\" = 8.0\n\"steering.cn\" = 0.0\n\"steering.cy\" = 0.0\n" +
+          inputs,
+      "ridden_benchmark.toml"));
+}
+
+TEST(RiderArms, HoldTheBicycleUprightWithNoInputAtSpeed) {
+  // Assist 0: only the arms' torque on the bars holds it (above 6 m/s the uncontrolled bicycle
+  // capsizes slowly). A kick, then 40 s with no input: upright, heading within 10 deg.
+  for (double v : {7.5, 12.0}) {
+    SCOPED_TRACE("v = " + std::to_string(v) + " m/s");
+    Simulation sim = ridden_benchmark(v, 40.0, "");
+    double worst_roll = 0;
+    while (!sim.done()) {
+      sim.step();
+      if (sim.time_s() > 2.0)
+        worst_roll = std::max(worst_roll, std::fabs(sim.body().state().roll_rad));
+    }
+    EXPECT_LT(worst_roll, 1.0 * kRadPerDeg);
+    EXPECT_LT(std::fabs(sim.body().state().heading_rad), 10.0 * kRadPerDeg);
+  }
+}
+
+TEST(RiderArms, ALeanToTheRightStartsWithTheBarsToTheLeft) {
+  // Countersteer from the dynamics: asked to lean right, the rider's arms first turn the bars
+  // left (the joint's angle and his torque), which rolls the bicycle right; then the bars follow
+  // into the turn.
+  Simulation sim = ridden_benchmark(7.5, 6.0, "[[input]]\nt = 2.0\nlean_deg = 15.0\n");
+  const auto& bike = dynamic_cast<const SingleTrackBody&>(sim.body());
+  double first_steer = 0, first_torque = 0, min_roll_after = 0;
+  while (!sim.done()) {
+    sim.step();
+    const double t = sim.time_s();
+    const VehicleState& s = bike.vehicle_state();
+    if (t > 2.0 && first_steer == 0 && std::fabs(s.steer_rad) > 0.5 * kRadPerDeg)
+      first_steer = s.steer_rad;
+    if (t > 2.0 && first_torque == 0 && std::fabs(s.steer_torque_nm) > 0.5)
+      first_torque = s.steer_torque_nm;
+    if (t > 2.0) min_roll_after = std::min(min_roll_after, bike.state().roll_rad);
+  }
+  EXPECT_LT(first_steer, 0.0);                   // bars left first
+  EXPECT_LT(first_torque, 0.0);                  // pulled left first
+  EXPECT_GT(min_roll_after, -0.5 * kRadPerDeg);  // and it never leans left on the way
+  EXPECT_NEAR(bike.state().roll_rad, 15.0 * kRadPerDeg, 5.0 * kRadPerDeg);  // leaning right
+}
+
 }  // namespace
 }  // namespace singletrack

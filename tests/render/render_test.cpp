@@ -188,6 +188,13 @@ TEST_F(Render, BadArgumentsAreClearErrors) {
   const auto s = test::run_process({SINGLETRACK_PATH, "--screenshot", "x.png"});
   EXPECT_EQ(s.exit_code, 2);
   EXPECT_NE(s.err.find("--frames"), std::string::npos) << s.err;
+  // The assist is a level from 0 (off) to 1.
+  const auto a = test::run_process({SINGLETRACK_PATH, "--assist", "1.5", "--frames", "1"});
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_NE(a.err.find("--assist"), std::string::npos) << a.err;
+  const auto off = test::run_process(
+      {SINGLETRACK_PATH, "--assist", "0", "--track", "velodrome", "--frames", "2"});
+  EXPECT_EQ(off.exit_code, 0) << off.err;
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ void leaf_keys(const toml::table& t, const std::string& prefix, std::vector<std:
 }
 
 TEST(VehicleParamTable, EveryKeyOfTheVehicleFilesIsInTheTableWithItsValue) {
-  for (const std::string name : {"bicycle", "motocross"}) {
+  for (const std::string name : {"bicycle", "motocross", "meijaard_benchmark"}) {
     const toml::table doc = vehicle_doc(name);
     const VehicleParams p = read_doc(doc, name);
     std::vector<std::string> keys;
@@ -75,7 +75,7 @@ TEST(VehicleParamTable, EveryKeyOfTheVehicleFilesIsInTheTableWithItsValue) {
 // Table-driven: each number (and a vector's first element) pushed just past either end of its
 // range is refused, naming its key.
 TEST(VehicleParamTable, AValueOutsideItsRangeIsRefusedNamingItsKey) {
-  for (const std::string name : {"bicycle", "motocross"}) {
+  for (const std::string name : {"bicycle", "motocross", "meijaard_benchmark"}) {
     const toml::table doc = vehicle_doc(name);
     const VehicleParams p = read_doc(doc, name);
     int checked = 0;

@@ -595,5 +595,53 @@ TEST(VehicleParams, BadValuesAreErrorsNamingTheKey) {
   }
 }
 
+TEST(VehicleParams, NonPhysicalBodiesAndGeometryAreErrorsNamingTheKey) {
+  // An inertia that is not positive definite or breaks the triangle inequality, a fork offset
+  // that puts the trail past +-0.5 m, a wheel spinning heavier than a disc can: each refused,
+  // naming the key.
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"params.frame.inertia_xz_kg_m2=6", "frame.inertia_xz_kg_m2"},
+           {"params.front_assembly.inertia_xz_kg_m2=0.05", "front_assembly.inertia_xz_kg_m2"},
+           {"params.frame.inertia_kg_m2=[9.2, 20.0, 2.8]", "frame.inertia_kg_m2"},
+           {"params.front_assembly.fork_offset_m=-0.45", "front_assembly.fork_offset_m"},
+           {"params.rear_wheel.spin_inertia_kg_m2=0.5", "rear_wheel.spin_inertia_kg_m2"},
+           {"params.steering.trail_m=0.08", "params.steering.trail_m"}}) {
+    try {
+      test::run_text(scenario("meijaard_benchmark", "flat:surface=ideal", 0.1, 4.0), {set});
+      ADD_FAILURE() << set << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.key().find(key), std::string::npos) << set << ": " << e.what();
+    }
+  }
+  // The prescribed bicycle's triangle inequality too (its rider has no product of inertia).
+  EXPECT_THROW(test::run_text(scenario("bicycle", "flat", 0.1, 4.0),
+                              {"params.rider.inertia_kg_m2=[3.6, 9.0, 1.7]"}),
+               InputError);
+}
+
+TEST(Scenario, AKickMustBeFiniteAndInRange) {
+  for (const std::string bad : {"nan", "inf", "200.0"})
+    for (const std::string key : {"roll_deg", "roll_rate_dps", "steer_deg", "steer_rate_dps"}) {
+      try {
+        test::run_text(scenario("meijaard_benchmark", "flat:surface=ideal", 0.1, 4.0),
+                       {"start." + key + "=" + bad});
+        if (!(key.find("rate") != std::string::npos && bad == "200.0"))
+          ADD_FAILURE() << key << " = " << bad << " accepted";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.key()).find(key), std::string::npos) << e.what();
+      }
+    }
+}
+
+TEST(VehicleParams, AFreeSteeringBikeReportsTheTrailItsGeometryGives) {
+  const auto run = test::run_text(scenario("meijaard_benchmark", "flat:surface=ideal", 0.1, 4.0),
+                                  {"params.front_assembly.fork_offset_m=0.05"});
+  const auto& p = run.summary.params;
+  // c = (R sin(lambda) - d) / cos(lambda) with R = 0.35 m, lambda = 18 deg, d = 0.05 m.
+  const double lambda = 18.0 * kRadPerDeg;
+  EXPECT_NEAR(p.at("trail_m"), (0.35 * std::sin(lambda) - 0.05) / std::cos(lambda), 1e-9);
+  EXPECT_EQ(p.at("free_steering"), 1.0);
+}
+
 }  // namespace
 }  // namespace singletrack
