@@ -34,6 +34,7 @@ singletrack_test(unit_tests
   unit/drivetrain_test.cpp
   unit/heightmap_test.cpp
   unit/lap_timer_test.cpp
+  unit/mass_properties_test.cpp
   unit/probe_test.cpp
   unit/procedural_test.cpp
   unit/rider_mount_test.cpp

@@ -159,7 +159,8 @@ void Simulation::set_live_controls(const Controls& controls) {
                                                    {"brake_rear", controls.brake_rear},
                                                    {"lean_deg", controls.lean_deg},
                                                    {"rider_lean", controls.rider_lean},
-                                                   {"gear", controls.gear}};
+                                                   {"gear", controls.gear},
+                                                   {"steer_torque_nm", controls.steer_torque_nm}};
   for (const auto& [name, v] : values)
     for (const ControlSpec& spec : control_specs())
       if (std::string_view(spec.name) == name && !(v >= spec.min && v <= spec.max))

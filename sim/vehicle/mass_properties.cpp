@@ -48,9 +48,11 @@ PrincipalAxes principal_axes(const MassProperties& m) {
     p.moments = btVector3(btScalar(m.ixx), btScalar(m.iyy), btScalar(m.izz));
     return p;
   }
-  // The xz block [[ixx, ixz], [ixz, izz]]: its first eigenvector (cos t, sin t) at
-  // tan(2 t) = 2 ixz / (ixx - izz), the nearer of the two to the body's x axis.
-  const double t = 0.5 * std::atan2(2.0 * m.ixz, m.ixx - m.izz);
+  // The xz block [[ixx, ixz], [ixz, izz]]: an eigenvector (cos t, sin t) at
+  // tan(2 t) = 2 ixz / (ixx - izz), taken within 45 deg of the body's x axis (atan, not atan2:
+  // the axis nearer x whichever moment is larger), so that a part's collision box, which sits
+  // in these axes, stays near the body's orientation.
+  const double t = 0.5 * std::atan(2.0 * m.ixz / (m.ixx - m.izz));
   const double c = std::cos(t), s = std::sin(t);
   const double i1 = c * c * m.ixx + 2.0 * c * s * m.ixz + s * s * m.izz;
   const double i3 = s * s * m.ixx - 2.0 * c * s * m.ixz + c * c * m.izz;

@@ -25,8 +25,8 @@ MassProperties wheel_mass_properties(const WheelParams& wheel, double hub_x, dou
 MassProperties combine(const MassProperties& a, const MassProperties& b);
 
 // The inertia's principal axes: their directions in body coordinates (the matrix's columns,
-// a rotation about y) and the moments about them. Without a product the axes are the body's
-// own (identity), bit for bit.
+// a rotation about y of at most 45 deg) and the moments about them. Without a product the axes
+// are the body's own (identity), bit for bit.
 struct PrincipalAxes {
   btMatrix3x3 axes = btMatrix3x3::getIdentity();
   btVector3 moments;

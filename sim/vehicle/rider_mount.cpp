@@ -16,14 +16,18 @@ constexpr int kRiderMountSolverIterations = 5;
 }  // namespace
 
 RiderMount::RiderMount(const VehicleParams& params, World& world, btRigidBody& frame,
-                       btRigidBody& rider, const btVector3& rest_in_frame, double gravity_mps2)
+                       btRigidBody& rider, const btVector3& rest_in_frame, double gravity_mps2,
+                       const btMatrix3x3& frame_axes)
     : params_(params),
       world_(world),
       frame_(frame),
       rider_(rider),
       rest_in_frame_(rest_in_frame),
-      gravity_mps2_(gravity_mps2) {
-  const btTransform in_frame(btQuaternion::getIdentity(), rest_in_frame_);
+      gravity_mps2_(gravity_mps2),
+      frame_axes_(frame_axes) {
+  // The mount's frame on the frame body: at the rider's rest point, along the body axes (the
+  // frame's rigid body may sit turned to its principal axes).
+  const btTransform in_frame(frame_axes_.transpose(), frame_axes_.transpose() * rest_in_frame_);
   const btTransform in_rider = btTransform::getIdentity();
   constraint_ = std::make_unique<btGeneric6DofSpring2Constraint>(frame, rider, in_frame, in_rider);
   const Vec3d& travel = params_.rider.travel_m;
@@ -68,7 +72,8 @@ btVector3 RiderMount::stretch(const RiderMountState& state, double rider_lean) c
   // forward by the rider's lean, and up by his weight on the springs (the unloaded spring's
   // rest, so that under his weight he sits where the vehicle file puts him).
   const btVector3 offset =
-      frame_.getWorldTransform().invXform(rider_.getWorldTransform().getOrigin()) - rest_in_frame_;
+      frame_axes_ * frame_.getWorldTransform().invXform(rider_.getWorldTransform().getOrigin()) -
+      rest_in_frame_;
   const double sag =
       params_.rider.body.mass_kg * gravity_mps2_ / std::max(state.stiffness_n_per_m[2], 1e-9);
   const btVector3 equilibrium(btScalar(rider_lean * params_.rider.lean_shift_m), 0, btScalar(sag));
@@ -93,7 +98,8 @@ void RiderMount::apply_spring_forces(RiderMountState& state, double rider_lean, 
   const btVector3 s = stretch(state, rider_lean);
   btVector3 in_frame;
   for (int i = 0; i < 3; ++i) in_frame[i] = btScalar(-state.stiffness_n_per_m[i] * s[i]);
-  const btVector3 on_rider = frame_.getWorldTransform().getBasis() * in_frame;
+  const btVector3 on_rider =
+      frame_.getWorldTransform().getBasis() * (frame_axes_.transpose() * in_frame);
   rider_.applyCentralForce(on_rider);
   frame_.applyForce(-on_rider, rider_.getCenterOfMassPosition() - frame_.getCenterOfMassPosition());
 }

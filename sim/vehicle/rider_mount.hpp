@@ -18,9 +18,12 @@ namespace singletrack {
 
 class RiderMount {
  public:
-  // rest_in_frame: the rider's centre of mass at rest in the frame body's coordinates.
+  // rest_in_frame: the rider's centre of mass at rest less the frame's, in body axes;
+  // frame_axes: the frame body's principal axes in body axes (vehicle/mass_properties.hpp), the
+  // turn from the frame's rigid body to the body axes the mount works in.
   RiderMount(const VehicleParams& params, World& world, btRigidBody& frame, btRigidBody& rider,
-             const btVector3& rest_in_frame, double gravity_mps2);
+             const btVector3& rest_in_frame, double gravity_mps2,
+             const btMatrix3x3& frame_axes = btMatrix3x3::getIdentity());
   ~RiderMount();
   RiderMount(const RiderMount&) = delete;
   RiderMount& operator=(const RiderMount&) = delete;
@@ -49,6 +52,7 @@ class RiderMount {
   btRigidBody& rider_;
   btVector3 rest_in_frame_;
   double gravity_mps2_;
+  btMatrix3x3 frame_axes_;
   std::unique_ptr<btGeneric6DofSpring2Constraint> constraint_;
 };
 

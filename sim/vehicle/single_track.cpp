@@ -144,9 +144,9 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
     rider_->setLinearVelocity(at.velocity);
     world.dynamics().addRigidBody(rider_.get());
     // The rider's mount, its rest point where the vehicle file puts the rider.
-    rider_mount_ = std::make_unique<RiderMount>(params_, world, *frame_, *rider_,
-                                                body_frame().local(rider_com_ - frame_com_),
-                                                environment.gravity_mps2);
+    rider_mount_ =
+        std::make_unique<RiderMount>(params_, world, *frame_, *rider_, rider_com_ - frame_com_,
+                                     environment.gravity_mps2, frame_axes_.axes);
     state_.rider_mount = rider_mount_->initial_state();
   }
   if (params_.front_assembly)

@@ -206,6 +206,14 @@ TEST(StateGuard, LiveControlsAreChecked) {
   EXPECT_THROW(sim.set_live_controls(c), InputError);
   c.throttle = 1.0;
   EXPECT_NO_THROW(sim.set_live_controls(c));
+  c.steer_torque_nm = std::numeric_limits<double>::infinity();
+  try {
+    sim.set_live_controls(c);
+    FAIL() << "infinite steer torque accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "steer_torque_nm");
+  }
+  c.steer_torque_nm = 0;
   AutopilotParams bad;
   bad.speed_mps = 5;
   EXPECT_THROW(Autopilot(sim.track(), bad, 9.81), std::invalid_argument);

@@ -82,6 +82,44 @@ TEST(Stabiliser, RollsTowardsTheTargetAboutTheForwardAxisAndDampsTheRollRate) {
   EXPECT_NEAR(double(t.x()), s.roll_nm, 1e-3);
 }
 
+TEST(Stabiliser, TheAssistScalesTheTorqueAndAtZeroAppliesNothing) {
+  const Heightmap flat(20, 20, 1.0, -10, -10);
+  for (double level : {1.0, 0.5, 0.0}) {
+    StabiliserParams p = test_params();
+    p.roll.assist = p.pitch.assist = level;
+    const Stabiliser stabiliser(p, flat);
+    StabiliserState s;
+    StabiliserInput in = level_input();
+    in.lean_target_rad = 0.1;
+    in.rear_contact = false;  // a stoppie: the pitch axis works too
+    in.pitch_rad = 0.05;  // the target: the level ground's pitch, 0
+    stabiliser.torque(s, in);
+    EXPECT_NEAR(s.roll_nm, level * 3000 * 0.1 * std::cos(0.05), 1e-9) << level;
+    EXPECT_NEAR(s.pitch_nm, level * 2000 * -0.05, 1e-9) << level;
+  }
+}
+
+TEST(Stabiliser, AFootDownHoldsTheRollBelowItsSpeedWhateverTheAssist) {
+  // Assist 0, a foot down below 1.5 m/s: full strength at a standstill, half at 0.75 m/s,
+  // nothing from 1.5 m/s on.
+  const Heightmap flat(20, 20, 1.0, -10, -10);
+  StabiliserParams p = test_params();
+  p.roll.assist = 0.0;
+  p.foot_down_speed_mps = 1.5;
+  const Stabiliser stabiliser(p, flat);
+  for (const auto& [speed, share] :
+       std::vector<std::pair<double, double>>{{0.0, 1.0}, {0.75, 0.5}, {1.5, 0.0}, {6.0, 0.0}}) {
+    StabiliserState s;
+    StabiliserInput in = level_input();
+    in.roll_rad = -0.2;  // falling over to the left, the target upright
+    in.speed_mps = speed;
+    stabiliser.torque(s, in);
+    // (The washout has forgotten a sliver of the error in the one step at speed.)
+    const double error = 0.2 * (1.0 - kDt * speed / p.roll_washout_m);
+    EXPECT_NEAR(s.roll_nm, share * 3000 * error, 1e-9) << speed;
+  }
+}
+
 TEST(Stabiliser, PitchesTowardsTheGroundPlusTheRiderLeanWithAWheelUp) {
   const StabiliserParams p = test_params();
   const Heightmap flat(20, 20, 1.0, -10, -10);
