@@ -40,8 +40,9 @@ BENCHMARK(BM_BicycleStep);
 
 // The free-steering benchmark bicycle (frame and front assembly on its hinge; the rider part of
 // the frame) coasting self-stable at 5 m/s, at the 1000 steps/s it needs. Uncontrolled it rides
-// straight: every 5 s of simulated time it is put back at its start (a snapshot, untimed), so
-// it never reaches the track's wall, 50 m ahead, and falls.
+// straight: every 2 s of simulated time it is put back where it was (a snapshot, untimed), so it
+// neither leaves the track nor, the weave slowly growing at this step rate, falls (a fallen
+// bike's boxes on the ground cost Bullet's narrow phase most of a step).
 void BM_FreeSteeringBicycleStep(benchmark::State& state) {
   const Scenario s =
       parse_scenario_text(std::string("track = \"") + kTrack +
