@@ -297,6 +297,38 @@ TEST(BenchmarkBicycle, TheSteeringJointHoldsTogetherAndTheSelfStableRideKeepsIts
   EXPECT_LT(std::fabs(bike.state().roll_rad), 0.1 * kRadPerDeg);
 }
 
+TEST(BenchmarkBicycle, TheRidersSteeringWorkIsTheOnlyEnergyPutIn) {
+  // The bicycle's only actuator here is the rider's own torque on the bars (arms off, no drive,
+  // no drag, no rolling resistance). The mechanical energy never gains more than the work that
+  // torque did (the chaos campaign's coasting rule, with his steering work counted), and while
+  // he pulls it takes up most of it; what it loses is the stiff tyres' slip (the Whipple
+  // bicycle's own weave damping loses nothing: it hands the energy to the forward motion).
+  Simulation sim(
+      parse_scenario_text("track = \"flat:surface=ideal,size_m=400\"\n"
+                          "vehicle = \"meijaard_benchmark\"\n"
+                          "duration_s = 3.0\nstep_hz = 4000\noutput_hz = 10\n"
+                          "[start]\nx = -150.0\nspeed_mps = 5.0\n"
+                          "[[input]]\nt = 0.5\nsteer_torque_nm = 2.0\n"
+                          "[[input]]\nt = 0.8\nsteer_torque_nm = -2.0\n"
+                          "[[input]]\nt = 1.1\nsteer_torque_nm = 0.0\n",
+                          "benchmark_pull.toml"));
+  const auto& bike = dynamic_cast<const SingleTrackBody&>(sim.body());
+  sim.step();
+  const double e0 = mechanical_energy(sim, bike), w0 = bike.rider_steer_work_j();
+  double largest_gain = -1e9, work_at_release = 0, stored_at_release = 0;
+  while (!sim.done()) {
+    sim.step();
+    const double work = bike.rider_steer_work_j() - w0, stored = mechanical_energy(sim, bike) - e0;
+    largest_gain = std::max(largest_gain, stored - work);
+    if (sim.time_s() <= 1.1) work_at_release = work, stored_at_release = stored;
+  }
+  std::printf("steering work %.3g J, stored %.3g J at the release; largest gain beyond it %.3g J\n",
+              work_at_release, stored_at_release, largest_gain);
+  EXPECT_GT(work_at_release, 0.5);                      // the pull did measurable work
+  EXPECT_LT(largest_gain, 0.01);                        // nothing gained beyond it
+  EXPECT_GT(stored_at_release, 0.6 * work_at_release);  // most of it went into the bicycle
+}
+
 // The benchmark bicycle with a rider's hands on the bars: his arms pull them towards eq. 3's
 // angle (gains for a torque-steered bicycle, not the prescribed bike's), at speed v.
 Simulation ridden_benchmark(double v, double seconds, const std::string& inputs) {
