@@ -25,23 +25,22 @@ struct VehicleBodies {
     for_each([&](const btRigidBody&, btScalar mass) { m += mass; });
     return m;
   }
-  btVector3 com_velocity() const {
-    btVector3 p(0, 0, 0);
+  // The mass-weighted mean of a vector each body has: its velocity, its centre of mass.
+  template <class Of>
+  btVector3 mass_average(Of of) const {
+    btVector3 sum(0, 0, 0);
     btScalar m = 0;
     for_each([&](const btRigidBody& b, btScalar mass) {
-      p += b.getLinearVelocity() * mass;
+      sum += of(b) * mass;
       m += mass;
     });
-    return p / m;
+    return sum / m;
+  }
+  btVector3 com_velocity() const {
+    return mass_average([](const btRigidBody& b) { return b.getLinearVelocity(); });
   }
   btVector3 com_position() const {
-    btVector3 p(0, 0, 0);
-    btScalar m = 0;
-    for_each([&](const btRigidBody& b, btScalar mass) {
-      p += b.getCenterOfMassPosition() * mass;
-      m += mass;
-    });
-    return p / m;
+    return mass_average([](const btRigidBody& b) { return b.getCenterOfMassPosition(); });
   }
   // The same velocity change for every body (an encounter's impulse on the whole bike).
   void apply_velocity_change(const btVector3& dv) const {
