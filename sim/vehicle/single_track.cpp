@@ -57,8 +57,10 @@ btTransform part_transform(const Placement& at, const btTransform& in_body,
 }
 
 void set_motion(btRigidBody& body, const btTransform& xf, const btVector3& v, const btVector3& w) {
-  body.setWorldTransform(xf);
-  body.setInterpolationWorldTransform(xf);
+  // setCenterOfMassTransform also turns the world inertia tensor with the new pose (and sets the
+  // interpolation transform): with setWorldTransform alone the first step after a start or a
+  // reset integrated with the tensor of the pose before it.
+  body.setCenterOfMassTransform(xf);
   body.getMotionState()->setWorldTransform(xf);
   body.setLinearVelocity(v);
   body.setAngularVelocity(w);
@@ -127,21 +129,17 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
       stabiliser_(params_.stabiliser, world.track().heightmap),
       crash_monitor_(params_, world, environment.gravity_mps2) {
   frame_com_ = btVector3(btScalar(frame_mass_.x), 0, btScalar(frame_mass_.z));
-  const Placement at = start_pose(world.track().heightmap, params_.steering.wheelbase_m, start);
+  // The bodies are made where they stand at rest; place() below puts them at the start.
   frame_shape_ = std::make_unique<btBoxShape>(to_bt(params_.frame.half_size_m));
-  frame_motion_ = std::make_unique<btDefaultMotionState>(
-      btTransform(at.orientation, at.origin + quatRotate(at.orientation, frame_com_)));
+  frame_motion_ = std::make_unique<btDefaultMotionState>();
   frame_ = make_rigid_body(params_.frame, frame_mass_, frame_axes_, *frame_shape_, *frame_motion_);
-  frame_->setLinearVelocity(at.velocity);
   world.dynamics().addRigidBody(frame_.get());
   if (params_.has_rider) {
     rider_shape_ = std::make_unique<btBoxShape>(to_bt(params_.rider.body.half_size_m));
-    rider_motion_ = std::make_unique<btDefaultMotionState>(
-        btTransform(at.orientation, at.origin + quatRotate(at.orientation, rider_com_)));
-    rider_ = make_rigid_body(params_.rider.body, mass_properties(params_.rider.body),
-                             principal_axes(mass_properties(params_.rider.body)), *rider_shape_,
-                             *rider_motion_);
-    rider_->setLinearVelocity(at.velocity);
+    rider_motion_ = std::make_unique<btDefaultMotionState>();
+    const MassProperties rider_mass = mass_properties(params_.rider.body);
+    rider_ = make_rigid_body(params_.rider.body, rider_mass, principal_axes(rider_mass),
+                             *rider_shape_, *rider_motion_);
     world.dynamics().addRigidBody(rider_.get());
     // The rider's mount, its rest point where the vehicle file puts the rider.
     rider_mount_ =
@@ -230,7 +228,7 @@ void SingleTrackBody::pre_step(double dt) {
 
   // The frame's speed, read once: nothing before the crash monitor changes a velocity.
   const double speed = double(v.length());
-  steer(pose, speed, dt);
+  steer(body, pose, speed, dt);
   const double zeta =
       front_assembly_ ? 0.0 : ground_steer_angle(state_.steer_rad, params_.caster_rad());
   if (rider_mount_)
@@ -297,7 +295,7 @@ WheelCarrier SingleTrackBody::front_carrier(const BodyFrame& body, double zeta) 
   return {*frame_, body, axle, -body.up()};
 }
 
-void SingleTrackBody::steer(const BodyState& pose, double speed, double dt) {
+void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double speed, double dt) {
   // Rider input -> gradual leaning (seed 001 sec. 3.4) -> steering law (seed 000 eq. 3).
   state_.lean_target_rad =
       lean_filter_.update(state_.lean_filter, state_.controls.lean_deg * kRadPerDeg, dt);
@@ -322,7 +320,6 @@ void SingleTrackBody::steer(const BodyState& pose, double speed, double dt) {
   }
   // A free front: the bars are where the joint is; the rider's arms pull them towards eq. 3's
   // angle, and his own torque (a control) adds to theirs.
-  const BodyFrame body = body_frame();
   state_.steer_rad = front_assembly_->steer_rad(body);
   state_.steer_rate_rad_s = front_assembly_->steer_rate_rad_s(body);
   // The last step's torque over the step just run, at the rate it ended with.

@@ -74,8 +74,8 @@ class SingleTrackBody : public Body {
 
  private:
   void pre_step(double dt);
-  // speed_mps: the frame's.
-  void steer(const BodyState& pose, double speed_mps, double dt);
+  // body: the frame's body frame this step; speed_mps: the frame's speed.
+  void steer(const BodyFrame& body, const BodyState& pose, double speed_mps, double dt);
   void propel(const btVector3& forward, double speed_mps, double dt);
   void apply_drag_and_gyroscopic(const WheelCarrier& front, const WheelCarrier& rear);
   void place(const StartState& start);

@@ -107,8 +107,7 @@ TEST(Snapshot, ABicycleRestoredMidRunRidesOnAsTheUninterruptedRun) {
 
 TEST(Snapshot, TheFreeSteeringBenchmarkRestoredMidWeaveRidesOnAsTheUninterruptedRun) {
   // Its front assembly on the hinge, kicked into a weave: the joint's state comes back with the
-  // bodies, early, mid-weave and late. (Restored before its first step, a kicked start drifts
-  // by some 1e-5 m in y after one step -- not yet traced; docs/PHYSICS.md lists it.)
+  // bodies, from the start, early, mid-weave and late.
   const Scenario scenario = parse_scenario_text(R"(
 track = "flat:surface=ideal,size_m=200"
 vehicle = "meijaard_benchmark"
@@ -121,14 +120,7 @@ roll_rate_dps = 10.0
 steer_rate_dps = 20.0
 )",
                                                 "benchmark_weave");
-  Simulation whole_sim(scenario);
-  const Trace whole = run_from(whole_sim, -1);
-  const auto n = static_cast<long long>(whole.rows.size());
-  for (long long k : {1LL, n / 3, n - 2}) expect_restore_matches(scenario, whole, k);
-  // And unkicked, from the very start too.
-  Scenario plain = scenario;
-  plain.start_roll_rate_dps = plain.start_steer_rate_dps = 0.0;
-  check_scenario(plain, false);
+  check_scenario(scenario, false);
 }
 
 TEST(Snapshot, ABicycleRestoredMidFallTumblesOnAsTheUninterruptedRun) {
