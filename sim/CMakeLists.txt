@@ -44,6 +44,7 @@ add_library(singletrack_sim STATIC
   vehicle/tunables.cpp
   vehicle/tyre.cpp
   vehicle/wheel.cpp
+  vehicle/wheelie_guard.cpp
   vehicle/wheel_contact.cpp
   vehicle/vehicle_param_table.cpp
   vehicle/vehicle_params.cpp

@@ -28,6 +28,7 @@ singletrack_test(unit_tests
   unit/controller_env_test.cpp
   unit/expectations_test.cpp
   unit/replay_test.cpp
+  unit/rider_control_test.cpp
   unit/crash_monitor_test.cpp
   unit/crash_test.cpp
   unit/play_api_test.cpp

@@ -81,8 +81,8 @@ bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, in
   for (const char* v : {"bicycle", "motocross"})
     if (ImGui::RadioButton(v, o.vehicle == v)) o.vehicle = v;
   ImGui::Separator();
-  // The stabiliser's assist: the vehicle file's level (1 on the presets, whose bars eq. 3 sets),
-  // or one of the rider's choosing (0: nothing holds the lean but the steering law).
+  // The stabiliser's assist: the vehicle file's level (0 on the free-steering bicycle, 1 on the
+  // motocross, whose bars eq. 3 still sets), or one of the rider's choosing (0: off).
   bool own_assist = o.assist >= 0;
   if (ImGui::Checkbox("Assist of my choosing", &own_assist)) o.assist = own_assist ? 1.0 : -1.0;
   if (own_assist) {

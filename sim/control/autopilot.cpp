@@ -23,12 +23,12 @@ namespace {
 // zero settling distance or grip share would put NaN into the controls.
 const AutopilotParams& checked(const AutopilotParams& p) {
   const std::pair<const char*, double> positive[] = {
-      {"speed_mps", p.speed_mps},        {"settle_time_s", p.settle_time_s},
-      {"settle_min_m", p.settle_min_m},  {"damping", p.damping},
-      {"relocate_m", p.relocate_m},      {"max_lean_deg", p.max_lean_deg},
-      {"grip_use", p.grip_use},          {"lean_grip_use", p.lean_grip_use},
-      {"bank_probe_m", p.bank_probe_m},  {"min_speed_margin", p.min_speed_margin},
-      {"brake_decel_g", p.brake_decel_g}};
+      {"speed_mps", p.speed_mps},         {"settle_time_s", p.settle_time_s},
+      {"settle_min_m", p.settle_min_m},   {"damping", p.damping},
+      {"relocate_m", p.relocate_m},       {"max_lean_deg", p.max_lean_deg},
+      {"grip_use", p.grip_use},           {"lean_grip_use", p.lean_grip_use},
+      {"bank_probe_m", p.bank_probe_m},   {"min_speed_margin", p.min_speed_margin},
+      {"brake_decel_g", p.brake_decel_g}, {"air_pitch_band_deg", p.air_pitch_band_deg}};
   for (const auto& [name, v] : positive)
     if (!(v > 0) || !std::isfinite(v))
       throw std::invalid_argument(
@@ -64,6 +64,14 @@ std::size_t Autopilot::locate(const Vec3d& p) {
     if (d2(i) < d2(state_.index)) state_.index = i;
   state_.located = true;
   return state_.index;
+}
+
+double Autopilot::line_slope(std::size_t at) const {
+  const auto& pts = line_.points();
+  const RidingLine::Point& a = pts[at];
+  const RidingLine::Point& b = pts[line_.next(at)];
+  const double run = std::hypot(b.at.x - a.at.x, b.at.y - a.at.y);
+  return run > 0 ? std::atan2(b.at.z - a.at.z, run) : 0.0;
 }
 
 Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
@@ -106,16 +114,26 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort) {
   const bool feels_ground = s.mu > 0;
   const double mu = feels_ground ? s.mu : here.mu;
   const double ground_roll = feels_ground ? s.ground_roll_rad : here.ground_roll_rad;
-  // Over a jump the rider holds the bike square to the ground it lands on: in the air nothing
-  // turns it, and landing leant over for the line beyond while flying straight slid both tyres
-  // out (the offroad track's double).
-  const double roll =
-      here.jump_flight ? ground_roll : -std::atan(v * v * kappa / g_);  // + = lean right
+  // Over a jump, and on the way up to its lip, the rider holds the bike square to the ground: in
+  // the air nothing turns it, a lean still changing at the lip carries on through the flight
+  // (its roll rate), and landing leant over for the line beyond slid both tyres out (the offroad
+  // track's double and table).
+  const double roll = (here.jump_flight || here.jump_approach)
+                          ? ground_roll
+                          : -std::atan(v * v * kappa / g_);  // + = lean right
   const double grip_roll = std::atan(p_.lean_grip_use * mu);
   const double max_lean = p_.max_lean_deg * kRadPerDeg;
   const double lo = std::max(-max_lean, ground_roll - grip_roll);
   const double hi = std::min(max_lean, ground_roll + grip_roll);
   c.lean_deg = std::clamp(roll, std::min(lo, hi), std::max(lo, hi)) / kRadPerDeg;
+  // In the air nothing but the rider turns the bike in pitch: he shifts his weight on the
+  // mount (rider_lean), back to lift a nose that is low for the ground he will land on, forward
+  // to drop a high one, so that both wheels meet it together.
+  if (!s.ground_contact) {
+    const double landing = line_slope(line_.ahead(at, v * p_.landing_look_s));
+    const double error = s.pitch_rad + p_.air_pitch_lead_s * s.pitch_rate_rad_s - landing;
+    c.rider_lean = std::clamp(error / (p_.air_pitch_band_deg * kRadPerDeg), -1.0, 1.0);
+  }
 
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
   // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)).

@@ -89,6 +89,13 @@ void CrashMonitor::update(CrashState& state, const CrashInput& in,
     events.push_back("loop_out");
     start_fall(state, events);
   }
+  // Fallen over: leant from the ground's normal so far that the bars, pedals or pegs lie on it.
+  // With the assist off nothing but the rider's steering holds a bike up, and a bike that
+  // capsizes or slides out ends here.
+  if (!state.falling && std::fabs(in.roll_rad - state.bank_rad) > c.fall_over_deg * kRadPerDeg) {
+    events.push_back("fell_over");
+    start_fall(state, events);
+  }
   // Off the edge of the terrain there is nothing to ride on: a fall, and the reset after it.
   if (!state.falling && !hm.contains(rear_ground.x(), rear_ground.y())) {
     events.push_back("left_terrain");

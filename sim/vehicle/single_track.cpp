@@ -7,6 +7,7 @@
 #include "singletrack/surfaces.hpp"
 #include "vehicle/steering_law.hpp"
 #include "vehicle/tunables.hpp"
+#include "vehicle/wheelie_guard.hpp"
 
 namespace singletrack {
 
@@ -203,7 +204,9 @@ void SingleTrackBody::place(const StartState& start) {
   state_.rear = WheelState{};
   state_.rear.spin_rad_s = start.speed_mps / params_.rear.radius_m;
   state_.front.spin_rad_s = start.speed_mps / params_.front.radius_m;
-  state_.lean_filter = LeanFilterState{};
+  // The rider's target starts from the lean he starts at (a kick's rate is a disturbance, not
+  // his): a bike started leant on a banking is not first stood up.
+  state_.lean_filter = LeanFilterState{start.roll_rad, 0.0};
   state_.stabiliser.roll_washout_rad = 0;
   state_.stabiliser.has_last_angles = false;
 }
@@ -312,8 +315,15 @@ void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double
   const double front_mu = SurfaceTable::standard().by_id(state_.front.surface).mu;
   const double grip_lock = grip_steer_limit(params_.steering, params_.tyre, front_mu,
                                             environment_.gravity_mps2, params_.caster_rad(), speed);
-  state_.bar_target_rad = handlebar_angle(params_.steering, pose.roll_rad, state_.lean_target_rad,
-                                          yaw_slip, speed, grip_lock);
+  // Balance by steering needs both wheels on the ground. With one in the air (a jump, a
+  // wheelie, a nose-first landing, a whoop) the rider holds the bars straight for when both are
+  // down again: eq. 3 answering the lean there set them across the direction of travel, and the
+  // landing on them turned the bike over. The last step's contacts: the wheels are cast after.
+  const bool both_down = state_.front.contact && state_.rear.contact;
+  state_.bar_target_rad = !both_down
+                              ? 0.0
+                              : handlebar_angle(params_.steering, pose.roll_rad,
+                                                state_.lean_target_rad, yaw_slip, speed, grip_lock);
   if (!front_assembly_) {
     state_.steer_rad = state_.bar_target_rad;
     return;
@@ -330,11 +340,38 @@ void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double
   front_assembly_->apply_steer_torque(body, state_.steer_torque_nm);
 }
 
+double SingleTrackBody::ground_slope_rad() const {
+  // The ground's climb from the rear contact to under the front one (at rest), + = uphill.
+  const Heightmap& ground = world_.track().heightmap;
+  const BodyFrame body = body_frame();
+  const btVector3 rear = body.point(0, 0, 0);
+  const btVector3 front = body.point(params_.steering.wheelbase_m, 0, 0);
+  const double rise = ground.height(front.x(), front.y()) - ground.height(rear.x(), rear.y());
+  const double run = std::hypot(double(front.x() - rear.x()), double(front.y() - rear.y()));
+  return run > 0 ? std::atan2(rise, run) : 0.0;
+}
+
 void SingleTrackBody::propel(const btVector3& fwd, double speed, double dt) {
   // Propulsion (seed 000 sec. 4.2, seed 001 sec. 2.6.1): F = P CB / v on the frame at the
   // thrust point, capped by what the rear tyre can transmit (vehicle/drivetrain.hpp).
-  const double force = drivetrain_.drive_force_n(state_.drivetrain, state_.controls,
-                                                 state_.rear.spin_rad_s, speed, dt);
+  // The rider gives no more drive than keeps his front wheel on the ground
+  // (vehicle/wheelie_guard.hpp): where what is asked would exceed that, he eases the throttle or
+  // his pedalling in proportion (the drivetrain is asked once more, from the step's start).
+  const DrivetrainState before = state_.drivetrain;
+  double force = drivetrain_.drive_force_n(state_.drivetrain, state_.controls,
+                                           state_.rear.spin_rad_s, speed, dt);
+  if (params_.has_rider && state_.rear.contact && force > 0) {
+    const double cap = wheelie_drive_cap_n(params_, ground_slope_rad(), state_.controls.rider_lean,
+                                           environment_.gravity_mps2);
+    if (force > cap) {
+      Controls given = state_.controls;
+      given.throttle *= cap / force;
+      given.power_w *= cap / force;
+      state_.drivetrain = before;
+      force =
+          drivetrain_.drive_force_n(state_.drivetrain, given, state_.rear.spin_rad_s, speed, dt);
+    }
+  }
   const double mu = SurfaceTable::standard().by_id(state_.rear.surface).mu;
   const double thrust = Drivetrain::thrust_n(force, state_.rear, mu);
   if (state_.rear.contact && force != 0.0) {

@@ -77,6 +77,7 @@ class SingleTrackBody : public Body {
   // body: the frame's body frame this step; speed_mps: the frame's speed.
   void steer(const BodyFrame& body, const BodyState& pose, double speed_mps, double dt);
   void propel(const btVector3& forward, double speed_mps, double dt);
+  double ground_slope_rad() const;  // under the wheels, + = uphill (the wheelie guard's)
   void apply_drag_and_gyroscopic(const WheelCarrier& front, const WheelCarrier& rear);
   void place(const StartState& start);
   void reset_after_fall();

@@ -42,6 +42,8 @@ BodyState SingleTrackBody::state() const {
     left_h.normalize();
     const btVector3 vertical = fwd.cross(left_h);
     s.roll_rad = std::atan2(-double(up.dot(left_h)), double(up.dot(vertical)));
+    // The nose rises turning about the horizontal axis to the right.
+    s.pitch_rate_rad_s = -double(frame_->getAngularVelocity().dot(left_h));
   }
   s.ground_contact = state_.front.contact || state_.rear.contact;
   s.ground_roll_rad = state_.crash.bank_rad;

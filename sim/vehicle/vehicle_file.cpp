@@ -1,4 +1,5 @@
 #include "io/overrides.hpp"
+#include "singletrack/angles.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/toml_reader.hpp"
@@ -50,6 +51,21 @@ VehicleDescription load_vehicle(const std::string& value, const fs::path& base_d
 
 std::string vehicle_parameter_table_markdown() {
   return vehicle_param_table_markdown();
+}
+
+SteeringGeometry steering_geometry(const VehicleDescription& vehicle) {
+  io::TableReader root(vehicle.table, vehicle.file);
+  root.accept("kind");
+  if (vehicle.kind != "single_track")
+    root.fail("kind", "a '" + vehicle.kind + "' has no steering (single_track has)");
+  const VehicleParams p = read_vehicle_params(root);
+  root.finish();
+  return {p.steering.wheelbase_m,
+          p.steering.head_angle_deg * kRadPerDeg,
+          p.trail_m(),
+          p.front.radius_m,
+          p.rear.radius_m,
+          bool(p.front_assembly)};
 }
 
 std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world,

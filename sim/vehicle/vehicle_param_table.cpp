@@ -91,7 +91,8 @@ std::vector<ParamSpec> make_table() {
   return {
       // [frame]: frame, fork and wheels as one rigid body (seed 000 sec. 3.2).
       number(
-          "frame.mass_kg", above(0, 1e4), "kg", "frame, fork and wheels",
+          "frame.mass_kg", above(0, 1e4), "kg",
+          "the frame (with the fork and wheels when they are not free-steering bodies)",
           [](VehicleParams& p) { return one(p.frame.mass_kg); }, "frame_mass_kg"),
       vector("frame.com_m", 2, between(-5, 5), "m",
              "centre of mass at rest: forward of the rear contact, height",
@@ -130,6 +131,11 @@ std::vector<ParamSpec> make_table() {
       in(rider, number("rider.lean_shift_m", between(0, 1), "m",
                        "rider_lean +1 moves his rest point this far forward",
                        [](VehicleParams& p) { return one(p.rider.lean_shift_m); })),
+      in(rider, number(
+                    "rider.front_keep_share", between(0, 1), "",
+                    "of the front's static load he keeps on it under drive (0: lets it lift)",
+                    [](VehicleParams& p) { return one(p.rider.front_keep_share); },
+                    "front_keep_share", true)),
       // [front_wheel], [rear_wheel]: the raycast wheels and their suspension.
       number(
           "front_wheel.radius_m", between(0.05, 2), "m", "rolling radius",
@@ -361,6 +367,10 @@ std::vector<ParamSpec> make_table() {
           "crash.loop_out_deg", above(0, 180), "deg",
           "nose up on the rear wheel alone: off the back",
           [](VehicleParams& p) { return one(p.crash.loop_out_deg); }, "loop_out_deg"),
+      number(
+          "crash.fall_over_deg", above(0, 180), "deg",
+          "leant this far from the ground's normal it lies on its side: fallen over",
+          [](VehicleParams& p) { return one(p.crash.fall_over_deg); }, "fall_over_deg"),
       number(
           "crash.step_height_m", above(0, 10), "m",
           "the front tip meets ground this much above the contact: an obstacle",

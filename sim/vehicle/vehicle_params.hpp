@@ -97,6 +97,9 @@ struct RiderParams {
   Vec3d damping_n_s_per_m;
   Vec3d travel_m;           // +- limit of the mount along each axis
   double lean_shift_m = 0;  // rider_lean +1 moves the rest position this far forward
+  // He keeps this share of the front wheel's static load under drive (vehicle/wheelie_guard.hpp;
+  // 0: he lets the front lift).
+  double front_keep_share = 0;
 };
 
 struct DriveParams {
@@ -116,6 +119,7 @@ struct AeroParams {
 struct CrashParams {
   double pitch_over_deg = 0;  // nose-down pitch with the rear wheel airborne: over the bars
   double loop_out_deg = 0;    // nose-up pitch on the rear wheel alone: off the back
+  double fall_over_deg = 0;   // lean from the ground's normal: on its side, fallen over
   // Seed 001 sec. 6.2.2 encounter rules (probe/crash_rules.hpp).
   double step_height_m = 0;
   bool drop_rule = true;

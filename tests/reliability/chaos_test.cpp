@@ -38,7 +38,8 @@ TEST(Chaos, RandomInputsDropsAndWallsBreakNoRule) {
   EXPECT_GT(falls, 10);  // the inputs are wild enough to crash
 }
 
-// Coasting at walking pace with the lean held: the bars hold still and nothing gains energy.
+// Coasting at walking pace with the lean held: the bars hold still and nothing gains energy
+// beyond what the rider and the assist put in.
 // Eq. 3's Ay read from the light frame's own velocity swung by tenths of a radian with one
 // step's front tyre impulse there, and the bars chattered at half the step rate, pumping in
 // up to 30 J (four chaos campaign episodes); it reads the bike's velocity now, frame and rider.
@@ -56,10 +57,14 @@ TEST(Chaos, CoastingAtWalkingPaceNeitherChattersNorGainsEnergy) {
         const double steer = sim.body().pose().steer_rad, t = sim.time_s();
         if (t > 3.0) worst_step = std::max(worst_step, std::fabs(steer - steer_before));
         steer_before = steer;
+        // What the actuators put in is not a gain (the campaign's rule): the assist's and the
+        // foot's work, and the rider's on the bars of a free front.
+        const double energy =
+            total_energy_j(sim) - sim.body().stabiliser_work_j() - sim.body().rider_steer_work_j();
         if (t <= 3.0)
-          start_energy = total_energy_j(sim);
+          start_energy = energy;
         else
-          gain = std::max(gain, total_energy_j(sim) - start_energy);
+          gain = std::max(gain, energy - start_energy);
       }
       // (The bicycle's bars jumped 5-34 deg from one step to the next here; now under 1.2.)
       EXPECT_LT(worst_step, 3.0 * std::numbers::pi / 180)

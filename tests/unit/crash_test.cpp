@@ -164,13 +164,17 @@ TEST(Ledges, TheMotocrossJumpsOffBoth) {
   }
 }
 
+// The seed's sideslip rule (sec. 6.2.3) is what ends a ride that the assist holds up: at assist 0
+// the tyres give way and the bike falls over first (tests/regression/bicycle_bank_*).
+const std::string kAssisted = "[assist]\nroll = 1.0\npitch = 1.0\n";
+
 // Seed 001 sec. 2.4.1: on a 33 deg banking wetter than tan(33) = 0.65 (mu 0.55) a bike must
 // lean into it: nearly upright it slides down, at the neutral lean (square to the track) not.
 TEST(Sideslip, TooSlowForTheBankingSlidesDownTheNeutralSpeedDoesNot) {
   const std::string bank = "bank:angle_deg=33,surface=asphalt_wet";
-  const Outcome upright = ride("bicycle", bank, 8.0, 3.0, "lean_deg = 2.0\n");
+  const Outcome upright = ride("bicycle", bank, 8.0, 3.0, "lean_deg = 2.0\n", kAssisted);
   EXPECT_TRUE(upright.has("sideslip"));
-  const Outcome neutral = ride("bicycle", bank, 8.0, 2.5, "lean_deg = 33.0\n");
+  const Outcome neutral = ride("bicycle", bank, 8.0, 2.5, "lean_deg = 33.0\n", kAssisted);
   EXPECT_FALSE(neutral.has("sideslip"));
   const auto danger = neutral.run.telemetry.column("lean_danger");
   EXPECT_LT(danger.back(), 0.5);
@@ -180,7 +184,7 @@ TEST(Sideslip, TooSlowForTheBankingSlidesDownTheNeutralSpeedDoesNot) {
 
 TEST(Sideslip, LeaningPastTheFrictionAngleOnTheFlatSlidesOut) {
   // On ice (mu 0.15) a 20 deg lean asks for tan(20) = 0.36 of the tyres.
-  const Outcome o = ride("bicycle", "flat:surface=ice", 8.0, 4.0, "lean_deg = 20.0\n");
+  const Outcome o = ride("bicycle", "flat:surface=ice", 8.0, 4.0, "lean_deg = 20.0\n", kAssisted);
   EXPECT_TRUE(o.has("sideslip"));
 }
 
@@ -203,6 +207,33 @@ TEST(Falls, AFallResetsTheBikeUprightAtTheStartAfterThreeSeconds) {
     if (t[i] > reset->t && t[i] < reset->t + 0.3) {
       EXPECT_LT(std::fabs(roll[i]), 2.0);
     }
+}
+
+// With the assist off and the rider's hands off the bars, a bicycle slower than its weave speed
+// falls over: the fall is called once it leans past fall_over_deg from the ground's normal, and
+// not before.
+TEST(Falls, LeaningPastFallOverDegIsAFall) {
+  const test::Run r = test::run_text(
+      "track = \"flat\"\nvehicle = \"bicycle\"\nduration_s = 6.0\noutput_hz = 240\n"
+      "[assist]\nroll = 0.0\npitch = 0.0\n"
+      "[params]\n\"front_assembly.arm_stiffness_nm_per_rad\" = 0.0\n"
+      "\"front_assembly.arm_damping_nm_s_per_rad\" = 0.0\n"
+      "[start]\nspeed_mps = 2.5\nroll_rate_dps = 10.0\n");
+  const double limit = r.summary.params.at("fall_over_deg");
+  const Event* fell = nullptr;
+  for (const Event& e : r.summary.events)
+    if (e.type == "fell_over" && !fell) fell = &e;
+  ASSERT_NE(fell, nullptr);
+  const auto t = r.telemetry.column("t"), roll = r.telemetry.column("roll_deg");
+  // A row shows the pose after its step; the rule reads it at the next step's start.
+  for (std::size_t i = 0; i < t.size() && t[i] < fell->t - 1.5 / 240.0; ++i)
+    EXPECT_LE(std::fabs(roll[i]), limit) << "over the limit without a fall at t = " << t[i];
+  const std::size_t at = std::size_t(std::lround(fell->t * 240.0));
+  ASSERT_LT(at, roll.size());
+  EXPECT_GT(std::fabs(roll[at]), limit - 2.0);
+  EXPECT_NE(std::find_if(r.summary.events.begin(), r.summary.events.end(),
+                         [&](const Event& e) { return e.type == "fall_start" && e.t == fell->t; }),
+            r.summary.events.end());
 }
 
 // Riding off the edge of the terrain: nothing to ride on beyond it, so a fall, and the reset

@@ -106,7 +106,7 @@ TEST(PlayApi, TunablesChangeTheRideLiveWithinTheirRanges) {
       if (x.key == key) return x.value;
     return -1.0;
   };
-  EXPECT_EQ(value("steering.cs"), 40.0);  // content/vehicles/bicycle.toml
+  EXPECT_EQ(value("steering.cs"), 30.0);  // content/vehicles/bicycle.toml
   EXPECT_TRUE(sim.mutable_body().set_tunable("steering.cs", 55.0));
   EXPECT_EQ(value("steering.cs"), 55.0);
   EXPECT_FALSE(sim.mutable_body().set_tunable("steering.cs", 1e9));  // out of range
@@ -140,8 +140,7 @@ TEST(PlayApi, TunedValuesAreWrittenBackKeepingTheComments) {
     text.assign(std::istreambuf_iterator<char>(in), {});
   }
   EXPECT_NE(text.find("cs = 52.5"), std::string::npos);
-  EXPECT_NE(text.find("# m/s: seed 000 eq. 3 gain on (roll - target roll), tuned"),
-            std::string::npos);
+  EXPECT_NE(text.find("# m/s: seed 000 eq. 3 gain on (roll - target roll)"), std::string::npos);
   EXPECT_NE(text.find("spring_n_per_m = [20000.0, 18000.0, 20000.0]"), std::string::npos);
   EXPECT_NE(text.find("thrust_point_m = [0.0, 0.1]"), std::string::npos);
   // The roll table's damping is untouched: the pitch one was asked for.

@@ -6,6 +6,7 @@
 #include "gltf_writer.hpp"
 #include "shapes.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/vehicle.hpp"
 
 namespace singletrack::tools {
 
@@ -65,14 +66,12 @@ int wheel_mesh(GltfDocument& doc, const std::string& name, double radius, double
 
 void write_bike(const std::string& name, const io::TableReader& model,
                 const std::filesystem::path& vehicle_file, const std::filesystem::path& out) {
-  const toml::table v = io::parse_toml_file(vehicle_file);
-  const io::TableReader vr(v, vehicle_file.string());
-  const io::TableReader steering = vr.required_table("steering");
-  const double wb = steering.number("wheelbase_m", io::between(0.3, 5));
-  const double head_angle = steering.number("head_angle_deg", io::between(45, 90)) * kPi / 180;
-  const double trail = steering.number("trail_m", io::between(-0.5, 0.5));
-  const double rf = vr.required_table("front_wheel").number("radius_m", io::between(0.05, 2));
-  const double rr = vr.required_table("rear_wheel").number("radius_m", io::between(0.05, 2));
+  // The geometry the simulation builds from the same file (the trail a fork offset gives).
+  const SteeringGeometry g =
+      steering_geometry(load_vehicle(vehicle_file.string(), vehicle_file.parent_path(),
+                                     vehicle_file.string(), "vehicle", nullptr));
+  const double wb = g.wheelbase_m, head_angle = g.head_angle_rad, trail = g.trail_m;
+  const double rf = g.front_radius_m, rr = g.rear_radius_m;
 
   const auto colour = [&](const char* key) {
     const auto c = model.numbers(key, 3, io::between(0, 1));

@@ -44,6 +44,9 @@ struct AutopilotParams {
   double jump_max_speed_mps = 0;
   double fatigue_budget = 0;
   double fatigue_band = 0;
+  double air_pitch_band_deg = 0;  // in the air: the pitch error his full weight shift answers
+  double landing_look_s = 0;      // ... against the ground this far ahead
+  double air_pitch_lead_s = 0;    // ... and the pitch it will have this much later at its rate
 };
 
 // content/autopilot.toml with a scenario's [autopilot] table over it; errors name `file` for
@@ -108,7 +111,8 @@ class Autopilot {
   const RidingLine& line() const { return line_; }
 
  private:
-  std::size_t locate(const Vec3d& p);  // the nearest line point, searched forwards
+  std::size_t locate(const Vec3d& p);       // the nearest line point, searched forwards
+  double line_slope(std::size_t at) const;  // the ground's pitch along the line there, rad
   RidingLine line_;
   AutopilotParams p_;
   double g_;

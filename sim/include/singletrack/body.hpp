@@ -49,11 +49,12 @@ struct StartState {
 };
 
 struct BodyState {
-  Vec3d position;            // reference point, m
-  Vec3d velocity;            // m/s
-  double heading_rad = 0.0;  // counter-clockwise from +x
-  double roll_rad = 0.0;     // lean from the world vertical, + = right (seen from behind)
-  double pitch_rad = 0.0;    // + = nose up
+  Vec3d position;                 // reference point, m
+  Vec3d velocity;                 // m/s
+  double heading_rad = 0.0;       // counter-clockwise from +x
+  double roll_rad = 0.0;          // lean from the world vertical, + = right (seen from behind)
+  double pitch_rad = 0.0;         // + = nose up
+  double pitch_rate_rad_s = 0.0;  // + = nose rising
   bool ground_contact = false;
   // What a rider feels of the ground under the wheels (0 where a body does not measure it):
   // its cross slope as a roll (+ = its normal leans right) and the tyre friction there.

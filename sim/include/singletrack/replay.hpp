@@ -17,7 +17,7 @@ namespace singletrack {
 
 // Bumped whenever a change to the physics changes any run's trajectory: a replay recorded
 // under another version is refused (or re-run with --force, flagged).
-inline constexpr const char* kPhysicsVersion = "singletrack-physics-10";
+inline constexpr const char* kPhysicsVersion = "singletrack-physics-11";
 // Format 2 adds live-tuning entries ('t'); a format-1 file (none) reads as before.
 inline constexpr int kReplayFormat = 2;
 

@@ -35,6 +35,18 @@ VehicleDescription load_vehicle(const std::string& value, const std::filesystem:
 std::unique_ptr<Body> make_body(const VehicleDescription& vehicle, World& world,
                                 const Environment& environment, const StartState& start);
 
+// A single-track vehicle's steering geometry as its body is built from the file: what the bike
+// models and the scene draw. The trail is the file's (prescribed steering) or the one the fork
+// offset gives (a free front assembly). Throws InputError naming the file and key.
+struct SteeringGeometry {
+  double wheelbase_m = 0;
+  double head_angle_rad = 0;  // from the horizontal
+  double trail_m = 0;
+  double front_radius_m = 0, rear_radius_m = 0;
+  bool free_steering = false;  // a front assembly on the head axis
+};
+SteeringGeometry steering_geometry(const VehicleDescription& vehicle);
+
 // Every parameter of a single-track vehicle file (key, unit, range, live-tunable, summary name,
 // meaning) as a Markdown table: what docs/SCENARIOS.md shows and `singletrack-run --list-params`
 // prints.

@@ -1,0 +1,163 @@
+// What the rider does that no assist does for him (issue 19, item 8): he keeps the front wheel
+// down under drive (the load-transfer cap), holds the bars straight while a wheel is in the air,
+// starts from the lean he is at, and in the air moves his weight to meet the landing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "singletrack/angles.hpp"
+#include "singletrack/autopilot.hpp"
+#include "singletrack/track.hpp"
+#include "test_support.hpp"
+#include "vehicle/wheelie_guard.hpp"
+#include "vehicle_fixture.hpp"
+
+namespace singletrack {
+namespace {
+
+constexpr double kG = 9.81;
+
+// A run at assist 0 with every step in the telemetry; `tables` gives [start], [[input]] ...
+std::string scenario(const std::string& vehicle, const std::string& track, double duration,
+                     const std::string& tables) {
+  return "track = \"" + track + "\"\nvehicle = \"" + vehicle +
+         "\"\nduration_s = " + std::to_string(duration) +
+         "\nstep_hz = 240\noutput_hz = 240\n[assist]\nroll = 0.0\npitch = 0.0\n" + tables;
+}
+
+// --- The load-transfer cap (vehicle/wheelie_guard.hpp) --------------------------------------
+
+TEST(WheelieCap, LeavesTheFrontItsShareOfTheStaticLoad) {
+  const VehicleParams p = test::vehicle_params("bicycle");
+  const double m = p.total_mass_kg(), l = p.com().x, h = p.com().z;
+  const double ht = p.drive.thrust_point.z, keep = p.rider.front_keep_share;
+  ASSERT_GT(keep, 0.0);
+  // Level ground: F (h - h_t) / L taken off the front leaves it keep of m g l / L.
+  const double cap = wheelie_drive_cap_n(p, 0.0, 0.0, kG);
+  EXPECT_NEAR(cap, m * kG * (1.0 - keep) * l / (h - ht), 1e-9);
+  const double L = p.steering.wheelbase_m;
+  EXPECT_NEAR((m * kG * l - cap * (h - ht)) / L, keep * m * kG * l / L, 1e-6);
+  // Uphill the weight moves back: less drive leaves the same front load.
+  const double slope = 5.0 * kRadPerDeg;
+  EXPECT_NEAR(wheelie_drive_cap_n(p, slope, 0.0, kG),
+              m * kG * (l * std::cos(slope) - h * std::sin(slope) - keep * l) / (h - ht), 1e-9);
+  EXPECT_LT(wheelie_drive_cap_n(p, slope, 0.0, kG), cap);
+  // So steep that the front is lighter than the share with no drive at all: none.
+  EXPECT_EQ(wheelie_drive_cap_n(p, 40.0 * kRadPerDeg, 0.0, kG), 0.0);
+}
+
+TEST(WheelieCap, LeaningBackLiftsItAndAZeroShareSetsNone) {
+  VehicleParams p = test::vehicle_params("bicycle");
+  const double cap = wheelie_drive_cap_n(p, 0.0, 0.0, kG);
+  EXPECT_DOUBLE_EQ(wheelie_drive_cap_n(p, 0.0, 0.5, kG), cap);  // forward: as upright
+  EXPECT_NEAR(wheelie_drive_cap_n(p, 0.0, -0.5, kG), 2.0 * cap, 1e-9);
+  EXPECT_TRUE(std::isinf(wheelie_drive_cap_n(p, 0.0, -1.0, kG)));
+  p.rider.front_keep_share = 0.0;
+  EXPECT_TRUE(std::isinf(wheelie_drive_cap_n(p, 0.0, 0.0, kG)));
+}
+
+// A fresh rider's sprint from a standstill in gear 1, assist off: 800 W at walking pace is more
+// than the balance point takes (the front would lift), but he keeps the front on the ground and
+// the thrust within the cap. With the share 0 the same start lifts the front.
+TEST(WheelieCap, ASprintStartKeepsTheFrontDown) {
+  const VehicleParams p = test::vehicle_params("bicycle");
+  const double cap = wheelie_drive_cap_n(p, 0.0, 0.0, kG);
+  const std::string tables = "[start]\nx = -50.0\n[[input]]\nt = 0.0\nthrottle = 1.0\ngear = 1\n";
+  const test::Run kept = test::run_text(scenario("bicycle", "flat", 4.0, tables));
+  const auto front = kept.telemetry.column("front_contact");
+  const auto thrust = kept.telemetry.column("thrust_n");
+  const auto t = kept.telemetry.column("t");
+  double most = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] > 0.2) {
+      EXPECT_EQ(front[i], 1.0) << "the front lifted at t = " << t[i];
+    }
+    most = std::max(most, thrust[i]);
+  }
+  EXPECT_LE(most, cap * (1.0 + 1e-6));
+  EXPECT_GT(most, 0.9 * cap) << "the cap was what held the drive";
+
+  const test::Run lifted = test::run_text(
+      scenario("bicycle", "flat", 4.0, "[params]\n\"rider.front_keep_share\" = 0.0\n" + tables));
+  const auto free_front = lifted.telemetry.column("front_contact");
+  double lowest = 1.0;
+  for (std::size_t i = 0; i < free_front.size(); ++i)
+    if (lifted.telemetry.column("t")[i] > 0.2) lowest = std::min(lowest, free_front[i]);
+  EXPECT_EQ(lowest, 0.0) << "without the rider holding it the same start lifts the front";
+}
+
+// --- The bars with a wheel in the air -------------------------------------------------------
+
+// Off a 40 cm ledge at 8 m/s, leaning a little: while either wheel is off the ground the
+// rider's bar target is straight ahead (eq. 3 answers the lean only with both wheels down).
+TEST(BarsInTheAir, StraightWhileAWheelIsOffTheGround) {
+  const std::string tables =
+      "[start]\nspeed_mps = 8.0\n[[input]]\nt = 0.0\npower_w = 150.0\nlean_deg = 3.0\n";
+  const test::Run run =
+      test::run_text(scenario("bicycle", "ledge:distance_m=20,drop_m=0.4,size_m=200", 4.0, tables));
+  const auto front = run.telemetry.column("front_contact");
+  const auto rear = run.telemetry.column("rear_contact");
+  const auto target = run.telemetry.column("rider_steer_target_deg");
+  const auto t = run.telemetry.column("t");
+  std::size_t airborne = 0, down = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    // The target of row i was set from the contacts of the step before it.
+    const bool both = front[i - 1] == 1.0 && rear[i - 1] == 1.0;
+    if (!both) {
+      ++airborne;
+      EXPECT_EQ(target[i], 0.0) << "bars not straight in the air at t = " << t[i];
+    } else if (target[i] != 0.0) {
+      ++down;
+    }
+  }
+  EXPECT_GT(airborne, 10u) << "the ramp threw no wheel into the air";
+  EXPECT_GT(down, 10u) << "eq. 3 never set the bars on the ground";
+}
+
+// --- The start -----------------------------------------------------------------------------
+
+// Started leant at 20 deg with the input at 20 deg, the rider's target is 20 deg from the first
+// step: he does not first stand the bike up.
+TEST(LeanTarget, StartsFromTheStartsLean) {
+  const std::string tables =
+      "[start]\nspeed_mps = 8.0\nroll_deg = 20.0\n[[input]]\nt = 0.0\npower_w = 150.0\nlean_deg = "
+      "20.0\n";
+  const test::Run run = test::run_text(scenario("bicycle", "flat", 0.5, tables));
+  const auto target = run.telemetry.column("lean_target_deg");
+  for (std::size_t i = 1; i < target.size(); ++i) EXPECT_NEAR(target[i], 20.0, 1e-9);
+}
+
+// --- The autopilot in the air ---------------------------------------------------------------
+
+// Flying: a nose above the ground ahead (or rising) moves him forward, one below it (or
+// falling) back, in proportion to the error over the band, at most all the way.
+TEST(AutopilotInTheAir, MovesHisWeightToMeetTheLanding) {
+  toml::table overrides;
+  overrides.insert("speed_mps", 10.0);
+  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const Track track = resolve_track("velodrome", ".", "test", "track");
+  const double band = p.air_pitch_band_deg * kRadPerDeg;
+  const auto lean = [&](double pitch, double rate, bool on_ground) {
+    Autopilot pilot(track, p, kG);
+    BodyState s;
+    s.position = track.centerline.front();
+    s.velocity = {10.0, 0.0, 0.0};
+    s.ground_contact = on_ground;
+    s.pitch_rad = pitch;
+    s.pitch_rate_rad_s = rate;
+    return pilot.control(s).rider_lean;
+  };
+  const double level = lean(0.0, 0.0, false);  // against the line's own slope there
+  EXPECT_NEAR(lean(0.3 * band, 0.0, false) - level, 0.3, 1e-9);
+  EXPECT_NEAR(lean(-0.2 * band, 0.0, false) - level, -0.2, 1e-9);
+  EXPECT_NEAR(lean(0.0, -0.25 * band / p.air_pitch_lead_s, false) - level, -0.25, 1e-9)
+      << "a falling nose is met early";
+  EXPECT_DOUBLE_EQ(lean(5.0 * band, 0.0, false), 1.0);
+  EXPECT_DOUBLE_EQ(lean(-5.0 * band, 0.0, false), -1.0);
+  EXPECT_DOUBLE_EQ(lean(0.3 * band, 0.0, true), 0.0) << "on the ground he sits where he sits";
+}
+
+}  // namespace
+}  // namespace singletrack
