@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "singletrack/angles.hpp"
+#include "vehicle/swept_collision.hpp"
 
 namespace singletrack {
 
@@ -48,10 +49,7 @@ FrontAssembly::FrontAssembly(const VehicleParams& p, World& world, btRigidBody& 
   info.m_friction = kFrontFriction;
   body_ = std::make_unique<btRigidBody>(info);
   body_->setActivationState(DISABLE_DEACTIVATION);
-  const Vec3d& half = p.front_assembly->body.half_size_m;
-  const double thinnest = std::min({half.x, half.y, half.z});
-  body_->setCcdMotionThreshold(btScalar(0.5 * thinnest));
-  body_->setCcdSweptSphereRadius(btScalar(0.9 * thinnest));
+  enable_swept_collision(*body_, p.front_assembly->body.half_size_m);
   world.dynamics().addRigidBody(body_.get());
 
   // The joint's pivot: the point of the axis nearest the front body's centre of mass, so the

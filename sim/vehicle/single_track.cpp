@@ -6,6 +6,7 @@
 #include "singletrack/angles.hpp"
 #include "singletrack/surfaces.hpp"
 #include "vehicle/steering_law.hpp"
+#include "vehicle/swept_collision.hpp"
 #include "vehicle/tunables.hpp"
 #include "vehicle/wheelie_guard.hpp"
 
@@ -95,13 +96,7 @@ std::unique_ptr<btRigidBody> make_rigid_body(const BodyPart& part, const MassPro
   info.m_friction = kBodyFriction;
   auto body = std::make_unique<btRigidBody>(info);
   body->setActivationState(DISABLE_DEACTIVATION);
-  // A fast fall or a crash at speed moves a body further in one step than its own thickness:
-  // swept-sphere continuous collision keeps it from passing through the terrain (a thin
-  // heightfield) -- found by the chaos episodes at 40 m/s into a wall.
-  const Vec3d& half = part.half_size_m;
-  const double thinnest = std::min({half.x, half.y, half.z});
-  body->setCcdMotionThreshold(btScalar(0.5 * thinnest));
-  body->setCcdSweptSphereRadius(btScalar(0.9 * thinnest));
+  enable_swept_collision(*body, part.half_size_m);
   return body;
 }
 
