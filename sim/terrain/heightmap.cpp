@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace singletrack {
@@ -32,6 +33,24 @@ float Heightmap::min_height() const {
 }
 float Heightmap::max_height() const {
   return *std::max_element(heights_.begin(), heights_.end());
+}
+
+float Heightmap::max_height_in(double x0, double y0, double x1, double y1) const {
+  // The sample columns and rows whose cells overlap the rectangle: floor of the low edge to
+  // ceiling of the high one, clamped to the grid (beyond it the edge's heights stand).
+  const auto column = [&](double x, bool up) {
+    const double g = (x - origin_x_) / cell_m_;
+    return std::clamp(int(up ? std::ceil(g) : std::floor(g)), 0, width_ - 1);
+  };
+  const auto row = [&](double y, bool up) {
+    const double g = (y - origin_y_) / cell_m_;
+    return std::clamp(int(up ? std::ceil(g) : std::floor(g)), 0, height_ - 1);
+  };
+  float top = -std::numeric_limits<float>::infinity();
+  for (int r = row(y0, false), r1 = row(y1, true); r <= r1; ++r)
+    for (int c = column(x0, false), c1 = column(x1, true); c <= c1; ++c)
+      top = std::max(top, sample(c, r));
+  return top;
 }
 
 void Heightmap::locate(double x, double y, int& c, int& r, double& u, double& v) const {

@@ -53,6 +53,38 @@ bool on_ground_contact(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, 
   return true;
 }
 
+// Bullet's narrow phase for a pair, except a body over the terrain that cannot touch it. The
+// terrain's bounding box spans all its heights, so every body above it is a broadphase pair with
+// it at every step, and the narrow phase visits every triangle under the body's box though none
+// is near: 10 % of a riding bicycle's step for its three boxes (docs/PERFORMANCE.md). A box
+// whose bottom is above every terrain sample under it by the contact threshold makes no contact
+// this step; its manifold with the terrain is emptied (as the narrow phase would find it) and
+// the triangles are left alone.
+void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                   const btDispatcherInfo& info) {
+  auto* a = static_cast<btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  auto* b = static_cast<btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  const auto* tag_a = static_cast<const GroundTag*>(a->getUserPointer());
+  const auto* tag_b = static_cast<const GroundTag*>(b->getUserPointer());
+  const bool terrain_a = tag_a && tag_a->is_terrain, terrain_b = tag_b && tag_b->is_terrain;
+  if (terrain_a != terrain_b) {
+    const GroundTag& terrain = terrain_a ? *tag_a : *tag_b;
+    const btBroadphaseProxy& body = terrain_a ? *pair.m_pProxy1 : *pair.m_pProxy0;
+    const btVector3& lo = body.m_aabbMin;
+    const btVector3& hi = body.m_aabbMax;
+    const double top = terrain.heightmap->max_height_in(lo.x(), lo.y(), hi.x(), hi.y());
+    if (double(lo.z()) > top + double(gContactBreakingThreshold)) {
+      if (pair.m_algorithm) {
+        btManifoldArray manifolds;
+        pair.m_algorithm->getAllContactManifolds(manifolds);
+        for (int i = 0; i < manifolds.size(); ++i) manifolds[i]->clearManifold();
+      }
+      return;
+    }
+  }
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
 }  // namespace
 
 void world_pre_tick(btDynamicsWorld* dynamics, btScalar dt) {
@@ -69,6 +101,7 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
   std::call_once(callback_set, [] { gContactAddedCallback = &on_ground_contact; });
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+  if (settings.skip_clear_terrain_pairs) dispatcher_->setNearCallback(&near_callback);
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
   dynamics_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),

@@ -77,10 +77,13 @@ void BM_BareBulletBoxResting(benchmark::State& state) {
 BENCHMARK(BM_BareBulletBoxResting)->Arg(1)->Arg(0);
 
 // What a raycast-wheeled body can approach: two ray casts and two spring forces per step, no
-// terrain contact for Bullet to solve.
+// terrain contact for Bullet to solve -- in Bullet as it comes (its own narrow phase for the
+// box over the terrain: our skip of clear pairs is the vehicle's, not the baseline's).
 void BM_BareBulletTwoRayHover(benchmark::State& state) {
   auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
-  World world(track, WorldSettings{});
+  WorldSettings bare;
+  bare.skip_clear_terrain_pairs = false;
+  World world(track, bare);
   btBoxShape shape(btVector3(0.5f, 0.1f, 0.1f));
   btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.6f)));
   btVector3 inertia;

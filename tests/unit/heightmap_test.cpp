@@ -7,6 +7,9 @@
 #include <cmath>
 #include <random>
 
+#include "singletrack/environment.hpp"
+#include "singletrack/procedural.hpp"
+#include "singletrack/vehicle.hpp"
 #include "singletrack/world.hpp"
 
 namespace singletrack {
@@ -124,6 +127,110 @@ TEST(Heightmap, BulletRayCastsAgreeWithHeightWithinOneMillimetre) {
     worst = std::max(worst, err);
   }
   EXPECT_LT(worst, 1e-3);
+}
+
+// The highest sample under a rectangle bounds every terrain point there: checked against
+// height() on a rough grid, rectangles inside, across cell edges and hanging off the grid.
+TEST(Heightmap, MaxHeightInBoundsTheTerrainUnderARectangle) {
+  Heightmap hm(40, 30, 0.25, -2.0, 3.0);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> noise(-0.5f, 0.5f);
+  for (int r = 0; r < hm.height(); ++r)
+    for (int c = 0; c < hm.width(); ++c) hm.set_sample(c, r, noise(rng));
+  EXPECT_FLOAT_EQ(hm.max_height_in(-100, -100, 100, 100), hm.max_height());
+  std::uniform_real_distribution<double> ux(hm.origin_x() - 1.0, hm.max_x() + 1.0),
+      uy(hm.origin_y() - 1.0, hm.max_y() + 1.0), size(0.0, 1.5), f(0.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double x0 = ux(rng), y0 = uy(rng), x1 = x0 + size(rng), y1 = y0 + size(rng);
+    const float top = hm.max_height_in(x0, y0, x1, y1);
+    double highest = -1e9;
+    for (int k = 0; k < 50; ++k)
+      highest = std::max(highest, hm.height(x0 + f(rng) * (x1 - x0), y0 + f(rng) * (y1 - y0)));
+    EXPECT_GE(double(top), highest - 1e-6) << x0 << " " << y0;
+  }
+  // A single cell's rectangle: its own four corners, not its neighbours'.
+  Heightmap q = quad(1, 2, 3, 4);
+  EXPECT_FLOAT_EQ(q.max_height_in(10.5, 20.5, 11.5, 21.5), 4.0f);
+}
+
+// A box falling onto the terrain: high above it the narrow phase is skipped (a 5 m spike in a
+// corner makes the terrain's bounding box, and so the broadphase pair, span the whole fall),
+// near it the narrow phase runs, and the box lands and rests on a plateau above the flat.
+TEST(Heightmap, ABoxFallingOverTheTerrainStillLandsOnIt) {
+  auto track = std::make_shared<Track>();
+  track->heightmap = Heightmap(41, 41, 0.25, -5.0, -5.0);
+  for (int r = 17; r <= 23; ++r)  // a 1.5 m plateau, 0.3 m up, under the box
+    for (int c = 17; c <= 23; ++c) track->heightmap.set_sample(c, r, 0.3f);
+  track->heightmap.set_sample(0, 0, 5.0f);
+  World world(track, WorldSettings{});
+  btBoxShape shape(btVector3(0.2f, 0.2f, 0.2f));
+  btRigidBody::btRigidBodyConstructionInfo info(1.0f, nullptr, &shape, btVector3(0.1f, 0.1f, 0.1f));
+  info.m_startWorldTransform.setOrigin(btVector3(0, 0, 1.5f));
+  btRigidBody box(info);
+  box.setActivationState(DISABLE_DEACTIVATION);
+  world.dynamics().addRigidBody(&box);
+  const auto contacts = [&] {
+    int n = 0;
+    btDispatcher* d = world.dynamics().getDispatcher();
+    for (int i = 0; i < d->getNumManifolds(); ++i)
+      n += d->getManifoldByIndexInternal(i)->getNumContacts();
+    return n;
+  };
+  for (int i = 0; i < 960; ++i) world.dynamics().stepSimulation(1.0f / 240, 1, 1.0f / 240);
+  EXPECT_GT(contacts(), 0) << "the box never met the ground";
+  // Resting on the plateau: its bottom at the plateau's top, within the collision margin.
+  EXPECT_NEAR(double(box.getWorldTransform().getOrigin().z()) - 0.2, 0.3, 0.06);
+  EXPECT_LT(box.getLinearVelocity().length(), 0.05f);
+  world.dynamics().removeRigidBody(&box);
+}
+
+// Skipping the narrow phase of clear terrain pairs is only a saving: on bumpy ground a bicycle
+// that capsizes and tumbles (its boxes meeting the terrain, then leaving it) and one ridden at
+// 6 m/s give the same bodies bit for bit with and without it.
+TEST(Heightmap, SkippingClearTerrainPairsChangesNoRun) {
+  auto track = std::make_shared<Track>(make_procedural_track("flat:size_m=60,cell_m=0.25"));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> bumps(0.0f, 0.03f);
+  for (float& h : track->heightmap.samples()) h = bumps(rng);
+  const Environment environment = load_environment(nullptr, "test");
+  toml::table uncontrolled;  // hands off and no assist: it capsizes, falls and tumbles
+  uncontrolled.insert("front_assembly.arm_stiffness_nm_per_rad", 0.0);
+  uncontrolled.insert("front_assembly.arm_damping_nm_s_per_rad", 0.0);
+  const auto run = [&](bool skip, const toml::table* params, double speed) {
+    WorldSettings settings;
+    settings.skip_clear_terrain_pairs = skip;
+    World world(track, settings);
+    const VehicleDescription bicycle = load_vehicle("bicycle", ".", "test", "vehicle", params);
+    StartState start;
+    start.x = -20.0;
+    start.speed_mps = speed;
+    start.roll_rate_rad_s = 0.2;
+    std::unique_ptr<Body> body = make_body(bicycle, world, environment, start);
+    std::vector<double> trace;
+    for (int i = 0; i < 240 * 6; ++i) {
+      body->before_step(Controls{}, 1.0 / 240);
+      world.step(1.0 / 240);
+      body->after_step(1.0 / 240);
+      const BodyState s = body->state();
+      for (double v : {s.position.x, s.position.y, s.position.z, s.roll_rad, s.pitch_rad})
+        trace.push_back(v);
+    }
+    return trace;
+  };
+  for (const auto& [params, speed] :
+       {std::pair<const toml::table*, double>{&uncontrolled, 3.0}, {nullptr, 6.0}}) {
+    const std::vector<double> with = run(true, params, speed), without = run(false, params, speed);
+    ASSERT_EQ(with.size(), without.size());
+    double most_roll = 0;
+    for (std::size_t i = 3; i < with.size(); i += 5)
+      most_roll = std::max(most_roll, std::fabs(with[i]));
+    if (params)
+      EXPECT_GT(most_roll, 1.2) << "the uncontrolled bicycle did not fall over";
+    else
+      EXPECT_LT(most_roll, 0.2) << "the ridden bicycle fell";
+    for (std::size_t i = 0; i < with.size(); ++i)
+      ASSERT_EQ(with[i], without[i]) << "moved at step " << i / 5;
+  }
 }
 
 }  // namespace

@@ -36,6 +36,9 @@ class Heightmap {
   std::vector<float>& samples() { return heights_; }
   float min_height() const;
   float max_height() const;
+  // The highest sample of the cells under the rectangle [x0, x1] x [y0, y1] (world, m),
+  // clamped to the grid: no terrain triangle there rises above it.
+  float max_height_in(double x0, double y0, double x1, double y1) const;
 
   // Height of the riding surface at world (x, y), metres: the plane of the triangle under the
   // point (seed 001 sec. 6.2.1 looks heights up by bilinear interpolation of the four

@@ -37,6 +37,10 @@ struct WorldSettings {
   double gravity_mps2 = 9.80665;
   // Straightens contact normals at the heightfield's internal edges (world/internal_edges.hpp).
   bool internal_edge_fix = true;
+  // Skips Bullet's narrow phase for a body whose box is above every terrain sample under it
+  // (world.cpp, near_callback): the same contacts, less work. Off: Bullet's own narrow phase
+  // for every pair (the benchmarks' bare-Bullet baselines; the test that both give one run).
+  bool skip_clear_terrain_pairs = true;
 };
 
 // The changing part of a Bullet world at one instant (World::save_dynamics): each rigid body's
