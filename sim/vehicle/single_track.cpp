@@ -245,7 +245,7 @@ void SingleTrackBody::pre_step(double dt) {
   front_.update(state_.front, world_, front,
                 controls.brake_front * params_.front.max_brake_torque_nm, 0.0, dt);
 
-  propel(fwd, speed, dt);
+  propel(body, speed, dt);
   apply_drag_and_gyroscopic(front, rear);
 
   // Stabiliser (seed 000 sec. 4.3).
@@ -335,10 +335,9 @@ void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double
   front_assembly_->apply_steer_torque(body, state_.steer_torque_nm);
 }
 
-double SingleTrackBody::ground_slope_rad() const {
+double SingleTrackBody::ground_slope_rad(const BodyFrame& body) const {
   // The ground's climb from the rear contact to under the front one (at rest), + = uphill.
   const Heightmap& ground = world_.track().heightmap;
-  const BodyFrame body = body_frame();
   const btVector3 rear = body.point(0, 0, 0);
   const btVector3 front = body.point(params_.steering.wheelbase_m, 0, 0);
   const double rise = ground.height(front.x(), front.y()) - ground.height(rear.x(), rear.y());
@@ -346,7 +345,7 @@ double SingleTrackBody::ground_slope_rad() const {
   return run > 0 ? std::atan2(rise, run) : 0.0;
 }
 
-void SingleTrackBody::propel(const btVector3& fwd, double speed, double dt) {
+void SingleTrackBody::propel(const BodyFrame& body, double speed, double dt) {
   // Propulsion (seed 000 sec. 4.2, seed 001 sec. 2.6.1): F = P CB / v on the frame at the
   // thrust point, capped by what the rear tyre can transmit (vehicle/drivetrain.hpp).
   // The rider gives no more drive than keeps his front wheel on the ground
@@ -356,8 +355,8 @@ void SingleTrackBody::propel(const btVector3& fwd, double speed, double dt) {
   double force = drivetrain_.drive_force_n(state_.drivetrain, state_.controls,
                                            state_.rear.spin_rad_s, speed, dt);
   if (params_.has_rider && state_.rear.contact && force > 0) {
-    const double cap = wheelie_drive_cap_n(params_, ground_slope_rad(), state_.controls.rider_lean,
-                                           environment_.gravity_mps2);
+    const double cap = wheelie_drive_cap_n(params_, ground_slope_rad(body),
+                                           state_.controls.rider_lean, environment_.gravity_mps2);
     if (force > cap) {
       Controls given = state_.controls;
       given.throttle *= cap / force;
@@ -371,10 +370,10 @@ void SingleTrackBody::propel(const btVector3& fwd, double speed, double dt) {
   const double thrust = Drivetrain::thrust_n(force, state_.rear, mu);
   if (state_.rear.contact && force != 0.0) {
     const btVector3 normal = to_bt(state_.rear.contact_normal);
+    const btVector3 fwd = body.basis().getColumn(0);
     btVector3 dir = fwd - normal * fwd.dot(normal);
     dir.safeNormalize();
-    const btVector3 at =
-        body_frame().point(params_.drive.thrust_point.x, 0, params_.drive.thrust_point.z);
+    const btVector3 at = body.point(params_.drive.thrust_point.x, 0, params_.drive.thrust_point.z);
     frame_->applyForce(dir * btScalar(thrust), at - frame_->getCenterOfMassPosition());
   }
   state_.drivetrain.thrust_n = thrust;

@@ -76,8 +76,10 @@ class SingleTrackBody : public Body {
   void pre_step(double dt);
   // body: the frame's body frame this step; speed_mps: the frame's speed.
   void steer(const BodyFrame& body, const BodyState& pose, double speed_mps, double dt);
-  void propel(const btVector3& forward, double speed_mps, double dt);
-  double ground_slope_rad() const;  // under the wheels, + = uphill (the wheelie guard's)
+  // body: the frame's body frame this step (its forward axis the thrust's direction).
+  void propel(const BodyFrame& body, double speed_mps, double dt);
+  // Under the wheels at rest, + = uphill (the wheelie guard's).
+  double ground_slope_rad(const BodyFrame& body) const;
   void apply_drag_and_gyroscopic(const WheelCarrier& front, const WheelCarrier& rear);
   void place(const StartState& start);
   void reset_after_fall();
