@@ -3,6 +3,7 @@
 #include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "vehicle/body_frame.hpp"
 
@@ -12,6 +13,14 @@ namespace {
 // Solver iterations for the rider's mount (Bullet's default is 10 for everything): a soft spring
 // converges in fewer, and the mount was half the cost of a step (docs/PERFORMANCE.md).
 constexpr int kRiderMountSolverIterations = 5;
+// A travel stop's rows go into the solver only when the rider could reach it within this many
+// steps at his speed relative to the frame (Bullet's stop rows, with their error reduction of
+// 0.2, start to act at five), or within kStopMarginM of it: far from the stops they are rows
+// that never push, and they were three quarters of the mount's solver work.
+constexpr double kStopLookaheadSteps = 10.0;
+constexpr double kStopMarginM = 0.002;
+// The constraint's limits for an axis with no stop rows (lower above upper: free).
+constexpr btScalar kFreeLower = 1, kFreeUpper = -1;
 
 }  // namespace
 
@@ -30,9 +39,8 @@ RiderMount::RiderMount(const VehicleParams& params, World& world, btRigidBody& f
   const btTransform in_frame(frame_axes_.transpose(), frame_axes_.transpose() * rest_in_frame_);
   const btTransform in_rider = btTransform::getIdentity();
   constraint_ = std::make_unique<btGeneric6DofSpring2Constraint>(frame, rider, in_frame, in_rider);
-  const Vec3d& travel = params_.rider.travel_m;
-  constraint_->setLinearLowerLimit(-to_bt(travel));
-  constraint_->setLinearUpperLimit(to_bt(travel));
+  constraint_->setLinearLowerLimit(btVector3(kFreeLower, kFreeLower, kFreeLower));
+  constraint_->setLinearUpperLimit(btVector3(kFreeUpper, kFreeUpper, kFreeUpper));
   constraint_->setAngularLowerLimit(btVector3(0, 0, 0));
   constraint_->setAngularUpperLimit(btVector3(0, 0, 0));
   configure_dampers();
@@ -67,13 +75,16 @@ void RiderMount::configure_dampers() {
   }
 }
 
+btVector3 RiderMount::offset() const {
+  return frame_axes_ * frame_.getWorldTransform().invXform(rider_.getWorldTransform().getOrigin()) -
+         rest_in_frame_;
+}
+
 btVector3 RiderMount::stretch(const RiderMountState& state, double rider_lean) const {
   // The rider's offset from his rest point in the frame's axes, less the equilibrium: moved
   // forward by the rider's lean, and up by his weight on the springs (the unloaded spring's
   // rest, so that under his weight he sits where the vehicle file puts him).
-  const btVector3 offset =
-      frame_axes_ * frame_.getWorldTransform().invXform(rider_.getWorldTransform().getOrigin()) -
-      rest_in_frame_;
+  const btVector3 offset = this->offset();
   const double sag =
       params_.rider.body.mass_kg * gravity_mps2_ / std::max(state.stiffness_n_per_m[2], 1e-9);
   const btVector3 equilibrium(btScalar(rider_lean * params_.rider.lean_shift_m), 0, btScalar(sag));
@@ -102,6 +113,32 @@ void RiderMount::apply_spring_forces(RiderMountState& state, double rider_lean, 
       frame_.getWorldTransform().getBasis() * (frame_axes_.transpose() * in_frame);
   rider_.applyCentralForce(on_rider);
   frame_.applyForce(-on_rider, rider_.getCenterOfMassPosition() - frame_.getCenterOfMassPosition());
+  gate_stops(dt);
+}
+
+void RiderMount::gate_stops(double dt) {
+  // The travel stops' rows go into the solver only near a stop: a stop row the rider is far
+  // from and not closing on fast never pushes (its impulse is clamped to zero at every
+  // iteration: leaving it out changes nothing), and there were six of them to the mount's six
+  // others, every step. An impact that brings him to a stop within one step from afar (the
+  // frame stopped dead by the ground in the solver) meets it a step late, a centimetre or two
+  // past it, and the stop's error reduction takes him back.
+  const btVector3 arm = rider_.getCenterOfMassPosition() - frame_.getCenterOfMassPosition();
+  const btVector3 relative = rider_.getLinearVelocity() - frame_.getVelocityInLocalPoint(arm);
+  const btMatrix3x3 axes = frame_.getWorldTransform().getBasis() * frame_axes_.transpose();
+  const Vec3d& t = params_.rider.travel_m;
+  const double travel[3] = {t.x, t.y, t.z};
+  const btVector3 offset = this->offset();
+  btVector3 lower, upper;
+  for (int i = 0; i < 3; ++i) {
+    const double u = double(relative.dot(axes.getColumn(i)));
+    const double gap = travel[i] - std::fabs(double(offset[i]));
+    const bool near = gap <= kStopLookaheadSteps * std::fabs(u) * dt + kStopMarginM;
+    lower[i] = near ? btScalar(-travel[i]) : kFreeLower;
+    upper[i] = near ? btScalar(travel[i]) : kFreeUpper;
+  }
+  constraint_->setLinearLowerLimit(lower);
+  constraint_->setLinearUpperLimit(upper);
 }
 
 double RiderMount::stored_energy_j(const RiderMountState& state, double rider_lean) const {

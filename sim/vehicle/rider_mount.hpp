@@ -1,9 +1,10 @@
 // The rider's mount: seed 000's "linear motor" (sec. 4.4), a spring-damper on each of the
 // frame's linear axes with travel limits, the rider's rotations locked to the frame.
-// Bullet's btGeneric6DofSpring2Constraint keeps the locked rotations, the travel limits and the
-// dampers; the springs are forces of our own (docs/ARCHITECTURE.md, "The rider's mount"): an
-// equal and opposite pair from the potential 1/2 k stretch^2 per frame axis. What changes is
-// RiderMountState; the rider lets go (the constraint is off) while he falls.
+// Bullet's btGeneric6DofSpring2Constraint keeps the locked rotations, the dampers and, when the
+// rider is near one, the travel stops; the springs are forces of our own (docs/ARCHITECTURE.md,
+// "The rider's mount"): an equal and opposite pair from the potential 1/2 k stretch^2 per frame
+// axis. What changes is RiderMountState; the rider lets go (the constraint is off) while he
+// falls.
 #pragma once
 
 #include <memory>
@@ -34,7 +35,8 @@ class RiderMount {
   // stiffness from them.
   void apply_params(RiderMountState& state);
 
-  // One step's spring forces on rider and frame (rider_lean moves the rest point forward).
+  // One step's spring forces on rider and frame (rider_lean moves the rest point forward), and
+  // the travel stops the rider is near.
   void apply_spring_forces(RiderMountState& state, double rider_lean, double dt);
   // The springs' energy about their equilibrium, J.
   double stored_energy_j(const RiderMountState& state, double rider_lean) const;
@@ -44,6 +46,10 @@ class RiderMount {
 
  private:
   void configure_dampers();
+  // Puts the travel stops' rows into the solver for the axes the rider is near a stop on.
+  void gate_stops(double dt);
+  // The rider's offset from his rest point, in body axes, m.
+  btVector3 offset() const;
   btVector3 stretch(const RiderMountState& state, double rider_lean) const;
 
   const VehicleParams& params_;
