@@ -1,7 +1,7 @@
 // The rider's mount (vehicle/rider_mount): its springs are an equal and opposite pair of forces
 // from 1/2 k stretch^2 per frame axis about the equilibrium (the rest point moved forward by the
 // rider's lean and up by his weight's sag), they hold the energy that potential says, and a
-// stiffness one step cannot sample is capped at reduced_mass / (16 dt^2).
+// stiffness one step cannot sample is capped at reduced_mass / (16 dt^2); its travel stops hold.
 #include "vehicle/rider_mount.hpp"
 
 #include <gtest/gtest.h>
@@ -31,6 +31,7 @@ struct Rig {
   std::unique_ptr<World> world;
   test::LooseBody frame, rider;
   std::unique_ptr<RiderMount> mount;
+  RiderMountState state;
 };
 
 TEST(RiderMount, TheSpringsPushRiderAndFrameEquallyAndOppositelyFromTheirPotential) {
@@ -70,6 +71,42 @@ TEST(RiderMount, AStiffnessOneStepCannotSampleIsCapped) {
   // Tuned again, the state takes the file's values until the next step caps them.
   rig.mount->apply_params(s);
   EXPECT_DOUBLE_EQ(s.stiffness_n_per_m[0], 200000);
+}
+
+// The travel stops: thrown towards either end of his travel (springs and dampers all but off),
+// the rider stops there and stays within it, along each axis and at any speed up to a hard
+// landing's; the stop's rows are in the solver only near it (vehicle/rider_mount.cpp).
+TEST(RiderMount, TheTravelStopsHoldTheRiderAtEachEndOfHisTravel) {
+  for (int axis = 0; axis < 3; ++axis)
+    for (double speed : {-6.0, -1.0, 1.0, 6.0}) {
+      Rig rig;
+      // The frame held still (a free pair would turn about its common centre as the stop takes
+      // the rider's momentum, and his offset with it); the springs' sag then carries his weight.
+      rig.frame.body->setMassProps(0, btVector3(0, 0, 0));
+      rig.frame.body->updateInertiaTensor();
+      rig.params.rider.spring_n_per_m = {1, 1, 1};
+      rig.params.rider.damping_n_s_per_m = {1, 1, 1};
+      rig.mount->apply_params(rig.state);
+      btVector3 v(0, 0, 0);
+      v[axis] = btScalar(speed);
+      rig.rider.body->setLinearVelocity(v);
+      const double travel = axis == 0   ? rig.params.rider.travel_m.x
+                            : axis == 1 ? rig.params.rider.travel_m.y
+                                        : rig.params.rider.travel_m.z;
+      double furthest = 0, last = 0;
+      for (int i = 0; i < 120; ++i) {
+        rig.mount->apply_spring_forces(rig.state, 0.0, kDt);
+        rig.world->step(kDt);
+        const btVector3 offset = rig.frame.body->getWorldTransform().invXform(
+                                     rig.rider.body->getCenterOfMassPosition()) -
+                                 btVector3(0, 0, 1);
+        last = double(offset[axis]) * (speed > 0 ? 1 : -1);
+        furthest = std::max(furthest, last);
+      }
+      SCOPED_TRACE("axis " + std::to_string(axis) + " at " + std::to_string(speed) + " m/s");
+      EXPECT_LT(furthest, travel + 0.02);  // past it by at most what one step's approach covers
+      EXPECT_NEAR(last, travel, 0.01);     // and at rest on it
+    }
 }
 
 }  // namespace
