@@ -43,9 +43,9 @@ FrontAssembly::FrontAssembly(const VehicleParams& p, World& world, btRigidBody& 
       axes_(principal_axes(mass_)),
       axis_(steering_axis(p)) {
   shape_ = std::make_unique<btBoxShape>(to_bt(p.front_assembly->body.half_size_m));
-  motion_ = std::make_unique<btDefaultMotionState>();
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass_.mass_kg), motion_.get(),
-                                                shape_.get(), axes_.moments);
+  // No motion state (nothing reads one): as the frame's (vehicle/single_track.cpp).
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass_.mass_kg), nullptr, shape_.get(),
+                                                axes_.moments);
   info.m_friction = kFrontFriction;
   body_ = std::make_unique<btRigidBody>(info);
   body_->setActivationState(DISABLE_DEACTIVATION);

@@ -73,7 +73,6 @@ class FrontAssembly {
   SteeringAxis axis_;
   btVector3 pivot_;  // the joint's pivot in body coordinates
   std::unique_ptr<btBoxShape> shape_;
-  std::unique_ptr<btDefaultMotionState> motion_;
   std::unique_ptr<btRigidBody> body_;
   std::unique_ptr<btHingeConstraint> joint_;
 };

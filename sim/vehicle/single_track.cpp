@@ -63,7 +63,6 @@ void set_motion(btRigidBody& body, const btTransform& xf, const btVector3& v, co
   // interpolation transform): with setWorldTransform alone the first step after a start or a
   // reset integrated with the tensor of the pose before it.
   body.setCenterOfMassTransform(xf);
-  body.getMotionState()->setWorldTransform(xf);
   body.setLinearVelocity(v);
   body.setAngularVelocity(w);
   body.setInterpolationLinearVelocity(v);
@@ -88,10 +87,11 @@ Wheel make_wheel(const VehicleParams& p, bool front, double g) {
 }
 
 std::unique_ptr<btRigidBody> make_rigid_body(const BodyPart& part, const MassProperties& mass,
-                                             const PrincipalAxes& axes, btBoxShape& shape,
-                                             btDefaultMotionState& motion) {
-  // Mass and inertia from the parameters, not from the collision box (seed 000 sec. 3.2).
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass.mass_kg), &motion, &shape,
+                                             const PrincipalAxes& axes, btBoxShape& shape) {
+  // Mass and inertia from the parameters, not from the collision box (seed 000 sec. 3.2). No
+  // motion state: nothing reads one (poses come from the bodies), and Bullet would interpolate
+  // and write each one at every step.
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass.mass_kg), nullptr, &shape,
                                                 axes.moments);
   info.m_friction = kBodyFriction;
   auto body = std::make_unique<btRigidBody>(info);
@@ -127,15 +127,13 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
   frame_com_ = btVector3(btScalar(frame_mass_.x), 0, btScalar(frame_mass_.z));
   // The bodies are made where they stand at rest; place() below puts them at the start.
   frame_shape_ = std::make_unique<btBoxShape>(to_bt(params_.frame.half_size_m));
-  frame_motion_ = std::make_unique<btDefaultMotionState>();
-  frame_ = make_rigid_body(params_.frame, frame_mass_, frame_axes_, *frame_shape_, *frame_motion_);
+  frame_ = make_rigid_body(params_.frame, frame_mass_, frame_axes_, *frame_shape_);
   world.dynamics().addRigidBody(frame_.get());
   if (params_.has_rider) {
     rider_shape_ = std::make_unique<btBoxShape>(to_bt(params_.rider.body.half_size_m));
-    rider_motion_ = std::make_unique<btDefaultMotionState>();
     const MassProperties rider_mass = mass_properties(params_.rider.body);
-    rider_ = make_rigid_body(params_.rider.body, rider_mass, principal_axes(rider_mass),
-                             *rider_shape_, *rider_motion_);
+    rider_ =
+        make_rigid_body(params_.rider.body, rider_mass, principal_axes(rider_mass), *rider_shape_);
     world.dynamics().addRigidBody(rider_.get());
     // The rider's mount, its rest point where the vehicle file puts the rider.
     rider_mount_ =

@@ -107,7 +107,6 @@ class SingleTrackBody : public Body {
   MassProperties frame_mass_;
   PrincipalAxes frame_axes_;
   std::unique_ptr<btBoxShape> frame_shape_, rider_shape_;
-  std::unique_ptr<btDefaultMotionState> frame_motion_, rider_motion_;
   std::unique_ptr<btRigidBody> frame_, rider_;
   std::unique_ptr<FrontAssembly> front_assembly_;
 
