@@ -2,6 +2,7 @@
 
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include <mutex>
 
@@ -200,7 +201,49 @@ void World::remove_pre_step(int id) {
   std::erase_if(pre_steps_, [id](const auto& p) { return p.first == id; });
 }
 
+namespace {
+
+// The closest of the triangles a ray meets, kept as Bullet's ClosestRayResultCallback keeps it
+// (each report is nearer than the last: btTriangleRaycastCallback only reports those).
+struct ClosestTriangleHit : btTriangleRaycastCallback {
+  ClosestTriangleHit(const btVector3& from, const btVector3& to)
+      : btTriangleRaycastCallback(from, to, 0) {}
+  btScalar reportHit(const btVector3& normal, btScalar fraction, int, int) override {
+    hit = true;
+    normal_local = normal;
+    return fraction;
+  }
+  bool hit = false;
+  btVector3 normal_local{0, 0, 0};
+};
+
+}  // namespace
+
+bool World::terrain_is_only_ground() const {
+  const btCollisionObjectArray& objects = dynamics_->getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    const btBroadphaseProxy* proxy = objects[i]->getBroadphaseHandle();
+    if (objects[i] != terrain_.get() && proxy &&
+        (proxy->m_collisionFilterGroup & btBroadphaseProxy::StaticFilter))
+      return false;
+  }
+  return true;
+}
+
 std::optional<RayHit> World::ray_cast(const btVector3& from, const btVector3& to) const {
+  if (settings_.direct_terrain_rays && terrain_is_only_ground()) {
+    // What btCollisionWorld::rayTest does for the heightfield, less the broadphase: the ray in
+    // the shape's frame, its accelerated grid walk, the normal back in the world's.
+    const btTransform& placed = terrain_->getWorldTransform();
+    const btTransform to_local = placed.inverse();
+    const btVector3 from_local = to_local * from, to_local_end = to_local * to;
+    ClosestTriangleHit cb(from_local, to_local_end);
+    terrain_shape_->performRaycast(&cb, from_local, to_local_end);
+    if (!cb.hit) return std::nullopt;
+    btVector3 point;
+    point.setInterpolate3(from, to, cb.m_hitFraction);
+    return RayHit{point, placed.getBasis() * cb.normal_local, cb.m_hitFraction, terrain_.get()};
+  }
   btCollisionWorld::ClosestRayResultCallback cb(from, to);
   cb.m_collisionFilterGroup = btBroadphaseProxy::AllFilter;
   cb.m_collisionFilterMask = btBroadphaseProxy::StaticFilter;

@@ -129,6 +129,59 @@ TEST(Heightmap, BulletRayCastsAgreeWithHeightWithinOneMillimetre) {
   EXPECT_LT(worst, 1e-3);
 }
 
+// Rays straight at the heightfield (no obstacles: WorldSettings::direct_terrain_rays) hit what
+// Bullet's rayTest hits, bit for bit: the point, the normal and the fraction, on a rough grid,
+// for rays steep and shallow, ending short of the ground, and starting or ending off the grid;
+// with an obstacle on the track the cast goes through rayTest again.
+TEST(Heightmap, DirectTerrainRaysHitWhatBulletsRayTestHits) {
+  auto track = std::make_shared<Track>();
+  Heightmap& hm = track->heightmap;
+  hm = Heightmap(65, 49, 0.5, -10.0, 20.0);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> noise(-0.8f, 0.8f);
+  for (float& h : hm.samples()) h = 3.0f + noise(rng);
+  WorldSettings direct, bullet;
+  bullet.direct_terrain_rays = false;
+  World fast(track, direct), plain(track, bullet);
+  std::uniform_real_distribution<double> ux(hm.origin_x() - 3, hm.max_x() + 3),
+      uy(hm.origin_y() - 3, hm.max_y() + 3), tilt(-1.5, 1.5), length(0.5, 8.0);
+  int hits = 0, misses = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const btVector3 from(btScalar(ux(rng)), btScalar(uy(rng)), btScalar(3.0 + length(rng)));
+    const btVector3 to =
+        from + btVector3(btScalar(tilt(rng)), btScalar(tilt(rng)), -btScalar(length(rng)));
+    const auto a = fast.ray_cast(from, to), b = plain.ray_cast(from, to);
+    ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << i;
+    if (!a) {
+      ++misses;
+      continue;
+    }
+    ++hits;
+    ASSERT_EQ(a->fraction, b->fraction) << "ray " << i;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(a->point[k], b->point[k]) << "ray " << i;
+      ASSERT_EQ(a->normal[k], b->normal[k]) << "ray " << i;
+    }
+    ASSERT_EQ(a->object, &fast.terrain_object());
+    ASSERT_EQ(b->object, &plain.terrain_object());
+  }
+  EXPECT_GT(hits, 5000);
+  EXPECT_GT(misses, 2000);
+
+  // An obstacle: a ray onto it hits it (rayTest again), not the terrain beneath.
+  auto walled = std::make_shared<Track>(
+      make_procedural_track("wall:distance_m=5,height_m=1.5,angle_deg=90,size_m=40,length_m=20"));
+  World with_wall(walled, direct);
+  bool hit_wall = false;
+  for (double x = 0; x <= 10; x += 0.25) {
+    const auto h =
+        with_wall.ray_cast(btVector3(btScalar(x), 0, 10), btVector3(btScalar(x), 0, -10));
+    ASSERT_TRUE(h.has_value());
+    hit_wall = hit_wall || h->object != &with_wall.terrain_object();
+  }
+  EXPECT_TRUE(hit_wall);
+}
+
 // The highest sample under a rectangle bounds every terrain point there: checked against
 // height() on a rough grid, rectangles inside, across cell edges and hanging off the grid.
 TEST(Heightmap, MaxHeightInBoundsTheTerrainUnderARectangle) {

@@ -41,6 +41,9 @@ struct WorldSettings {
   // (world.cpp, near_callback): the same contacts, less work. Off: Bullet's own narrow phase
   // for every pair (the benchmarks' bare-Bullet baselines; the test that both give one run).
   bool skip_clear_terrain_pairs = true;
+  // Casts a ray straight at the heightfield where the terrain is the only static ground (no
+  // obstacles): the same hit as Bullet's rayTest, bit for bit, without its broadphase walk.
+  bool direct_terrain_rays = true;
 };
 
 // The changing part of a Bullet world at one instant (World::save_dynamics): each rigid body's
@@ -116,6 +119,8 @@ class World {
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape_;
   std::unique_ptr<btCollisionObject> terrain_;
+  // True while the terrain is the only static object (ray_cast may go to it directly).
+  bool terrain_is_only_ground() const;
   GroundTag terrain_tag_;
   std::vector<std::unique_ptr<btTriangleMesh>> obstacle_meshes_;
   std::vector<std::unique_ptr<btCollisionShape>> obstacle_shapes_;
