@@ -9,17 +9,12 @@
 
 #include "singletrack/error.hpp"
 #include "singletrack/expectations.hpp"
-#include "singletrack/expectations.hpp"
 #include "singletrack/limits.hpp"
 #include "singletrack/number_format.hpp"
 
 namespace singletrack {
 
 namespace {
-
-std::string number(double v) {
-  return io::format_double(v);
-}
 
 BatchResult run_job(const BatchJob& job) {
   BatchResult out;
@@ -127,7 +122,8 @@ std::vector<std::vector<double>> sweep_grid(const std::vector<SweepAxis>& axes) 
 std::vector<std::string> sweep_assignments(const std::vector<SweepAxis>& axes,
                                            const std::vector<double>& point) {
   std::vector<std::string> out;
-  for (std::size_t j = 0; j < axes.size(); ++j) out.push_back(axes[j].key + "=" + number(point[j]));
+  for (std::size_t j = 0; j < axes.size(); ++j)
+    out.push_back(axes[j].key + "=" + io::format_double(point[j]));
   return out;
 }
 
@@ -146,7 +142,7 @@ void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,
     const BatchResult& r = results[i];
     out << names[i];
     for (std::size_t j = 0; j < axes.size(); ++j)
-      out << ',' << (i < points.size() ? number(points[i][j]) : "");
+      out << ',' << (i < points.size() ? io::format_double(points[i][j]) : "");
     out << ',' << r.exit_code;
     if (r.exit_code != 0) {
       out << std::string(figure_count, ',');
@@ -163,7 +159,7 @@ void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,
       if (value == std::floor(value) && std::fabs(value) < 1e15)
         out << std::llround(value);
       else
-        out << number(value);
+        out << io::format_double(value);
     }
     out << ",\n";
   }

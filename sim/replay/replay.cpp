@@ -62,7 +62,7 @@ void hash_file(Fnv& f, const fs::path& file) {
 
 // Shortest round-trip text of a double: read back, it is the same bits -- the sign of a zero
 // included (io::format_double prints -0 as 0, and atan2 tells them apart).
-std::string number(double v) {
+std::string round_trip_text(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
@@ -188,13 +188,13 @@ void write_replay(const Replay& r, std::ostream& out) {
       ++ri;
     } else if (ts <= cs && ts <= hs) {
       const TuningChange& t = r.tunings[ti++];
-      out << "t " << ts << ' ' << t.key << ' ' << number(t.value) << '\n';
+      out << "t " << ts << ' ' << t.key << ' ' << round_trip_text(t.value) << '\n';
     } else if (cs <= hs) {
       const Controls& c = r.controls[ci++].controls;
-      out << "c " << cs << ' ' << number(c.throttle) << ' ' << number(c.power_w) << ' '
-          << (c.power_override ? 1 : 0) << ' ' << number(c.brake_front) << ' '
-          << number(c.brake_rear) << ' ' << number(c.lean_deg) << ' ' << number(c.rider_lean) << ' '
-          << number(c.gear) << '\n';
+      out << "c " << cs << ' ' << round_trip_text(c.throttle) << ' ' << round_trip_text(c.power_w)
+          << ' ' << (c.power_override ? 1 : 0) << ' ' << round_trip_text(c.brake_front) << ' '
+          << round_trip_text(c.brake_rear) << ' ' << round_trip_text(c.lean_deg) << ' '
+          << round_trip_text(c.rider_lean) << ' ' << round_trip_text(c.gear) << '\n';
     } else {
       out << "h " << hs << ' ' << hex(r.state_hashes[hi++].second) << '\n';
     }
@@ -358,7 +358,8 @@ class ReplayParser {
     if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
       fail(std::string(what) + ": '" + s + "' is not a number");
     if (!std::isfinite(v) || v < lo || v > hi)
-      fail(std::string(what) + " " + s + " outside " + number(lo) + ".." + number(hi));
+      fail(std::string(what) + " " + s + " outside " + round_trip_text(lo) + ".." +
+           round_trip_text(hi));
     return v;
   }
 
@@ -439,7 +440,7 @@ ReplayOutcome run_replay(const Replay& replay, const fs::path& replay_file, Tele
       const TuningChange& t = replay.tunings[ti];
       if (!sim.set_tunable(t.key, t.value))
         throw InputError(replay_file.string(), "step " + std::to_string(t.step),
-                         "tuning " + t.key + " = " + number(t.value) +
+                         "tuning " + t.key + " = " + round_trip_text(t.value) +
                              " is not a tunable of this vehicle within its range");
     }
     while (ci < replay.controls.size() && replay.controls[ci].step <= step)

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace singletrack {
+#include "singletrack/angles.hpp"
 
-namespace {
-constexpr double kRadPerSToRpm = 60.0 / (2.0 * std::numbers::pi);
-}
+namespace singletrack {
 
 Engine::Engine(const EngineParams& params) : p_(params) {}
 

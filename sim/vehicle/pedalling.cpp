@@ -4,11 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace singletrack {
+#include "singletrack/angles.hpp"
 
-namespace {
-constexpr double kRadPerSToRpm = 60.0 / (2.0 * std::numbers::pi);
-}
+namespace singletrack {
 
 double max_available_power_w(const PedallingParams& p, double f) {
   f = std::clamp(f, 0.0, 1.0);
