@@ -17,6 +17,11 @@ option(SINGLETRACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
+# Unity builds for the libraries (a dozen sources a unit): each of their sources spent most of
+# its compile reading the same standard, Bullet and toml++ headers (the sim library 92 s -> 38 s
+# on two cores). Their anonymous namespaces then share a unit: a helper's name is unique per
+# library (a clash is a compile error, caught).
+option(SINGLETRACK_UNITY_BUILD "Compile the libraries as unity builds" ON)
 option(SINGLETRACK_FUZZ "Build the libFuzzer targets (clang; the whole build instrumented)" OFF)
 # The sanitizers the fuzz build runs under: ASan + UBSan ("fuzz" preset), or UBSan alone
 # ("fuzz-ubsan": for the mesh target, whose every input makes assimp allocate a 16 MiB buffer
@@ -49,4 +54,11 @@ add_subdirectory(render)
 if(SINGLETRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SINGLETRACK_UNITY_BUILD)
+  foreach(library singletrack_sim singletrack_input singletrack_render singletrack_tools
+                  singletrack_generators)
+    set_target_properties(${library} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+  endforeach()
 endif()

@@ -27,5 +27,6 @@ singletrack_warnings(singletrack_render)
 
 add_executable(singletrack app/main.cpp app/devices.cpp app/frame_bench.cpp app/hotkeys.cpp
   app/options.cpp app/session.cpp app/window.cpp)
+singletrack_cli_program(singletrack)
 target_link_libraries(singletrack PRIVATE singletrack_render PkgConfig::CLI11)
 singletrack_warnings(singletrack)

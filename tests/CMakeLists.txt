@@ -19,6 +19,10 @@ function(singletrack_test name)
     SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
     SINGLETRACK_DEFAULT_SCENARIO="${SINGLETRACK_SOURCE_CONTENT_DIR}/scenarios/default.toml")
   singletrack_warnings(${name})
+  # The headers every test reads (GoogleTest, Bullet, the standard library), compiled once per
+  # binary: a fifth off the test binaries' build.
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <btBulletDynamicsCommon.h>
+    <algorithm> <cmath> <functional> <map> <memory> <optional> <string> <vector>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
