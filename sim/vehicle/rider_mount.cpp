@@ -16,7 +16,7 @@ constexpr int kRiderMountSolverIterations = 5;
 // A travel stop's rows go into the solver only when the rider could reach it within this many
 // steps at his speed relative to the frame (Bullet's stop rows, with their error reduction of
 // 0.2, start to act at five), or within kStopMarginM of it: far from the stops they are rows
-// that never push, and they were three quarters of the mount's solver work.
+// that never push, and they were half the mount's rows (six of twelve).
 constexpr double kStopLookaheadSteps = 10.0;
 constexpr double kStopMarginM = 0.002;
 // The constraint's limits for an axis with no stop rows (lower above upper: free).
