@@ -120,6 +120,7 @@ HudValues session_hud(Session& s, const std::string& camera, bool paused, bool h
   hud.help = help;
   hud.camera = camera;
   hud.message = message;
+  set_vehicle(hud, s.sim().body());
   if (s.player) {
     char line[160];
     std::snprintf(line, sizeof line,
