@@ -22,8 +22,11 @@ glm::mat4 rotate_between(glm::vec3 a, glm::vec3 b) {
   return glm::rotate(glm::mat4(1), std::acos(std::clamp(c, -1.0f, 1.0f)), glm::normalize(axis));
 }
 
-// How far the seated rider's torso leans forward from upright, towards the bars (rad).
+// How far the seated rider's torso leans forward from upright, towards the bars (rad), and how
+// much further per unit of rider_lean (+1: his weight forward over the bars, -1: back): the
+// figure shows the weight shift his body makes in the physics (vehicle file rider.lean_shift_m).
 constexpr float kTorsoLean = 0.75f;
+constexpr float kTorsoLeanPerRiderLean = 0.2f;
 // The torso's sway with pedalling: it rocks about the bike's long axis towards the pedal going
 // down, once each crank turn, this far either side (rad; about 2 deg).
 constexpr float kPedalSway = 0.035f;
@@ -60,12 +63,18 @@ std::vector<glm::mat4> rider_bones(const RiderSkeleton& m, const BikeRig::RiderT
   // The torso: a rigid chain turned by the rider body and leant forwards, its pelvis on the
   // seat; after a fall it follows the rider body alone.
   const glm::vec3 pelvis_bind = bind("pelvis");
-  const glm::vec3 seat =
-      pose.falling ? glm::vec3(rider * glm::vec4(0, 0, -kFallenHipDrop, 1)) : bike.seat;
+  // On the bike his hips move with his body on the mount's springs: the weight shift forward,
+  // back and sideways, and down when the springs take a landing.
+  const glm::vec3 shift(float(pose.rider_shift.x), float(pose.rider_shift.y),
+                        float(pose.rider_shift.z));
+  const glm::vec3 seat = pose.falling ? glm::vec3(rider * glm::vec4(0, 0, -kFallenHipDrop, 1))
+                                      : bike.seat + glm::vec3(frame * glm::vec4(shift, 0));
   const float sway = pose.falling ? 0.0f : kPedalSway * std::sin(float(pose.crank_angle_rad));
+  const float lean =
+      kTorsoLean + (pose.falling ? 0.0f : kTorsoLeanPerRiderLean * float(pose.rider_lean));
   const glm::mat4 torso = glm::translate(glm::mat4(1), seat) * glm::mat4(glm::mat3(rider)) *
                           glm::rotate(glm::mat4(1), sway, glm::vec3(1, 0, 0)) *
-                          glm::rotate(glm::mat4(1), kTorsoLean, glm::vec3(0, 1, 0)) *
+                          glm::rotate(glm::mat4(1), lean, glm::vec3(0, 1, 0)) *
                           glm::translate(glm::mat4(1), -pelvis_bind);
   for (const char* n : {"pelvis", "spine", "chest", "neck", "head"})
     if (const int b = m.bone(n); b >= 0)

@@ -1,5 +1,6 @@
 // The rider's bones posed from the simulation every frame: the torso on the rider body (leant
-// towards the bars, swaying slightly with pedalling), the pelvis on the bike's seat, the legs by
+// towards the bars, further with his weight forward, swaying slightly with pedalling), the pelvis
+// on the bike's seat moved by his weight shift on the mount, the legs by
 // two-bone IK onto the pedals or footpegs, the hands on the grips (seed 001 sec. 5.2, 7.4.1).
 #pragma once
 

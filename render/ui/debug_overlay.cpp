@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "scene/bike_rig.hpp"
 #include "singletrack/angles.hpp"
 
 namespace singletrack::render {
@@ -26,6 +27,31 @@ glm::vec3 g(const Vec3d& v) {
   return {v.x, v.y, v.z};
 }
 }  // namespace
+
+std::vector<TorqueArrow> torque_arrows(const BodyPose& pose) {
+  std::vector<TorqueArrow> out;
+  const glm::mat4 frame = pose_matrix(pose.frame);
+  const glm::vec3 forward(frame * glm::vec4(1, 0, 0, 0)), right(frame * glm::vec4(0, -1, 0, 0)),
+      up(frame * glm::vec4(0, 0, 1, 0)), centre(frame[3]);
+  // Half a metre above the frame's centre of mass and ahead of it: clear of the rider's body.
+  constexpr float kArm = 0.5f;
+  if (pose.steer_torque_nm != 0 && !pose.wheels.empty()) {
+    const glm::vec3 hub = g(pose.wheels[0].hub);
+    out.push_back({TorqueArrow::Kind::steer, hub,
+                   hub + right * float(pose.steer_torque_nm) * kSteerArrowMPerNm});
+  }
+  if (pose.assist_roll_nm != 0) {
+    const glm::vec3 top = centre + up * kArm;
+    out.push_back({TorqueArrow::Kind::assist_roll, top,
+                   top + right * float(pose.assist_roll_nm) * kAssistArrowMPerNm});
+  }
+  if (pose.assist_pitch_nm != 0) {
+    const glm::vec3 nose = centre + forward * kArm;
+    out.push_back({TorqueArrow::Kind::assist_pitch, nose,
+                   nose + up * float(pose.assist_pitch_nm) * kAssistArrowMPerNm});
+  }
+  return out;
+}
 
 void DebugOverlay::record(double speed, double roll, const BodyPose& pose) {
   const auto push = [](std::deque<float>& d, double v) {
@@ -64,6 +90,13 @@ void DebugOverlay::draw(const BodyPose& pose, const View& view) const {
     if (p.hit) dot({p.x, p.y, p.z}, IM_COL32(0, 255, 180, 255), 3.5f);
   }
 
+  for (const TorqueArrow& a : torque_arrows(pose)) {
+    const ImU32 colour = a.kind == TorqueArrow::Kind::steer ? IM_COL32(255, 60, 255, 255)
+                                                            : IM_COL32(120, 200, 255, 255);
+    line(a.from, a.to, colour, 3);
+    dot(a.to, colour, 4);
+  }
+
   const float scale = float(view.height) / 720.0f;
   ImGui::SetNextWindowPos(ImVec2(16 * scale, float(view.height) - 16 * scale), 0, ImVec2(0, 1));
   ImGui::SetNextWindowBgAlpha(0.6f);
@@ -72,6 +105,10 @@ void DebugOverlay::draw(const BodyPose& pose, const View& view) const {
                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
   const float roll = roll_.empty() ? 0 : roll_.back();
   ImGui::Text("roll %6.1f deg   target %6.1f deg", roll, pose.lean_target_rad * kDegPerRad);
+  ImGui::Text("steer torque %6.1f N m (rider)", pose.steer_torque_nm);
+  if (pose.assist_roll_nm != 0 || pose.assist_pitch_nm != 0)
+    ImGui::Text("assist torque: roll %5.0f N m  pitch %5.0f N m", pose.assist_roll_nm,
+                pose.assist_pitch_nm);
   const auto plot = [&](const char* label, const std::deque<float>& d) {
     const std::vector<float> v(d.begin(), d.end());
     char overlay[48];
@@ -84,6 +121,7 @@ void DebugOverlay::draw(const BodyPose& pose, const View& view) const {
   plot("steer deg", steer_);
   ImGui::TextUnformatted("yellow suspension, red contact, blue load");
   ImGui::TextUnformatted("orange tyre force x5, green probes");
+  ImGui::TextUnformatted("magenta steer torque, light blue assist torque");
   ImGui::End();
 }
 

@@ -80,15 +80,21 @@ btVector3 RiderMount::offset() const {
          rest_in_frame_;
 }
 
+double RiderMount::sag_m(const RiderMountState& state) const {
+  return params_.rider.body.mass_kg * gravity_mps2_ / std::max(state.stiffness_n_per_m[2], 1e-9);
+}
+
 btVector3 RiderMount::stretch(const RiderMountState& state, double rider_lean) const {
   // The rider's offset from his rest point in the frame's axes, less the equilibrium: moved
   // forward by the rider's lean, and up by his weight on the springs (the unloaded spring's
   // rest, so that under his weight he sits where the vehicle file puts him).
-  const btVector3 offset = this->offset();
-  const double sag =
-      params_.rider.body.mass_kg * gravity_mps2_ / std::max(state.stiffness_n_per_m[2], 1e-9);
-  const btVector3 equilibrium(btScalar(rider_lean * params_.rider.lean_shift_m), 0, btScalar(sag));
-  return offset - equilibrium;
+  const btVector3 equilibrium(btScalar(rider_lean * params_.rider.lean_shift_m), 0,
+                              btScalar(sag_m(state)));
+  return offset() - equilibrium;
+}
+
+btVector3 RiderMount::shift(const RiderMountState& state) const {
+  return offset() - btVector3(0, 0, btScalar(sag_m(state)));
 }
 
 void RiderMount::apply_spring_forces(RiderMountState& state, double rider_lean, double dt) {

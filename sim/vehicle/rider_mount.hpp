@@ -41,6 +41,10 @@ class RiderMount {
   // The springs' energy about their equilibrium, J.
   double stored_energy_j(const RiderMountState& state, double rider_lean) const;
 
+  // Where the rider is against where he sits at rest with rider_lean 0 (his weight on the
+  // springs), in body axes, m: his weight shift, forward with rider_lean.
+  btVector3 shift(const RiderMountState& state) const;
+
   // The rider holds on (true) or has let go (false).
   void set_attached(bool attached);
 
@@ -51,6 +55,8 @@ class RiderMount {
   // The rider's offset from his rest point, in body axes, m.
   btVector3 offset() const;
   btVector3 stretch(const RiderMountState& state, double rider_lean) const;
+  // How far his weight moves the offset from the unloaded spring's rest, m (up, +).
+  double sag_m(const RiderMountState& state) const;
 
   const VehicleParams& params_;
   World& world_;

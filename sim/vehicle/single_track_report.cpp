@@ -91,6 +91,14 @@ BodyPose SingleTrackBody::pose() const {
   p.crank_angle_rad = drivetrain_.crank_angle_rad(state_.drivetrain);
   p.falling = state_.crash.falling;
   p.lean_target_rad = state_.lean_target_rad;
+  p.rider_lean = state_.controls.rider_lean;
+  if (rider_mount_ && !state_.crash.falling) {
+    const btVector3 shift = rider_mount_->shift(state_.rider_mount);
+    p.rider_shift = {shift.x(), shift.y(), shift.z()};
+  }
+  p.steer_torque_nm = state_.steer_torque_nm;
+  p.assist_roll_nm = state_.stabiliser.roll_nm;
+  p.assist_pitch_nm = state_.stabiliser.pitch_nm;
   for (std::int64_t i = 0; i < state_.crash.probe_count; ++i)
     p.probes.push_back(state_.crash.probes[std::size_t(i)]);
   return p;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
@@ -262,7 +263,11 @@ TEST(RiderIk, FeetStayOnThePedalsAndHandsOnTheGrips) {
                              double(glm::distance(at("foot_r"), t.foot_r))});
       worst_hand = std::max({worst_hand, double(glm::distance(at("hand_l"), t.grip_l)),
                              double(glm::distance(at("hand_r"), t.grip_r))});
-      worst_seat = std::max(worst_seat, double(glm::distance(at("pelvis"), t.seat)));
+      // The hips on the seat, moved by the rider's weight shift on the mount.
+      const glm::vec3 shift =
+          glm::vec3(pose_matrix(pose.frame) *
+                    glm::vec4(pose.rider_shift.x, pose.rider_shift.y, pose.rider_shift.z, 0));
+      worst_seat = std::max(worst_seat, double(glm::distance(at("pelvis"), t.seat + shift)));
     }
     EXPECT_LT(worst_foot, 0.01) << v;
     EXPECT_LT(worst_hand, 0.01) << v;
@@ -289,6 +294,86 @@ TEST(RiderIk, TheBodySwaysWithPedalling) {
   EXPECT_LT(std::fabs(sway), 0.12);                   // ... slightly
   EXPECT_NEAR(at(0, "head"), at(kPi, "head"), 1e-4);  // level at the dead centres
   EXPECT_NEAR(at(kPi / 2, "pelvis"), at(3 * kPi / 2, "pelvis"), 1e-4);
+}
+
+// rider_lean moves his body on the mount (vehicle file rider.lean_shift_m): the figure's hips go
+// with it, forward for +1 and back for -1, and his torso leans further over the bars forward.
+TEST(RiderIk, HisHipsAndTorsoShowHisWeightShift) {
+  const auto file = find_content("models/rider.glb");
+  ASSERT_TRUE(file);
+  const RiderSkeleton skeleton(*file);
+  for (const char* v : {"bicycle", "motocross"}) {
+    const BikeRig r = rig(v);
+    const auto leant = [&](double rider_lean) {
+      Simulation sim(
+          parse_scenario_text("track = \"flat:size_m=100\"\nvehicle = \"" + std::string(v) +
+                                  "\"\nduration_s = 3.0\n[[input]]\nt = 0.0\nrider_lean = " +
+                                  std::to_string(rider_lean) + "\n",
+                              "test"));
+      for (int i = 0; i < 480; ++i) sim.step();
+      return sim.body().pose();
+    };
+    const BodyPose middle = leant(0.0), forward = leant(1.0), back = leant(-1.0);
+    // The physics: his body sits lean_shift_m (0.15 m on the bicycle, 0.25 m on the motocross)
+    // forward or back of his rest, settled on the springs.
+    const double shift = forward.rider_shift.x - middle.rider_shift.x;
+    EXPECT_GT(shift, 0.1) << v;
+    EXPECT_GT(middle.rider_shift.x - back.rider_shift.x, 0.1) << v;
+    EXPECT_LT(std::fabs(middle.rider_shift.x), 0.02) << v;
+    EXPECT_DOUBLE_EQ(forward.rider_lean, 1.0);
+    // The figure: in the frame's axes, the hips move as his body does, the head further forward.
+    const auto in_frame = [&](const BodyPose& pose, const char* bone) {
+      const auto bones = rider_bones(skeleton, r.rider_targets(r.pose(pose)), pose);
+      return glm::vec3(glm::inverse(pose_matrix(pose.frame)) *
+                       glm::vec4(origin(bones[std::size_t(skeleton.bone(bone))]), 1));
+    };
+    const double hips_forward = in_frame(forward, "pelvis").x - in_frame(middle, "pelvis").x;
+    EXPECT_NEAR(hips_forward, forward.rider_shift.x - middle.rider_shift.x, 0.01) << v;
+    EXPECT_LT(in_frame(back, "pelvis").x, in_frame(middle, "pelvis").x - 0.5 * shift) << v;
+    const auto head_over_hips = [&](const BodyPose& pose) {
+      return in_frame(pose, "head").x - in_frame(pose, "pelvis").x;
+    };
+    EXPECT_GT(head_over_hips(forward), head_over_hips(middle) + 0.05) << v;
+    EXPECT_LT(head_over_hips(back), head_over_hips(middle) - 0.05) << v;
+  }
+}
+
+// The free front's bars on screen are the joint's: the fork model turns by the angle the
+// simulation's steering joint has (telemetry steer_deg), not by the rider's wanted angle, while
+// the bars swing by themselves after a kick.
+TEST(BikeRig, TheForkTurnsWithTheJointsActualAngle) {
+  Simulation sim(
+      parse_scenario_text("track = \"flat:size_m=400\"\nvehicle = \"bicycle\"\nduration_s = 3.0\n"
+                          "[start]\nspeed_mps = 6.0\nsteer_deg = 4.0\nroll_rate_dps = 10.0\n",
+                          "test"));
+  const BikeRig r = rig("bicycle");
+  const int fork = r.part("fork"), frame = r.part("frame");
+  const std::vector<std::string> columns = sim.columns();
+  const auto column = [&](const char* name) {
+    return std::size_t(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  double largest_gap = 0;
+  for (int i = 1; i <= 120; ++i) {
+    sim.step();
+    if (i % 12) continue;
+    BodyPose pose = sim.body().pose();
+    const TelemetryRow row = sim.peek_row();
+    const double joint_deg = row.values[column("steer_deg")];
+    largest_gap =
+        std::max(largest_gap, std::fabs(joint_deg - row.values[column("rider_steer_target_deg")]));
+    const std::vector<glm::mat4> turned = r.pose(pose);
+    pose.steer_rad = 0;
+    const std::vector<glm::mat4> straight = r.pose(pose);
+    const glm::vec3 axis_up = axis(straight[std::size_t(fork)], 2);
+    const glm::vec3 a = axis(straight[std::size_t(fork)], 0),
+                    b = axis(turned[std::size_t(fork)], 0);
+    // Steer + = right: clockwise seen from above the steering axis.
+    const double drawn_deg =
+        -std::atan2(glm::dot(glm::cross(a, b), axis_up), glm::dot(a, b)) * 180 / kPi;
+    EXPECT_NEAR(drawn_deg, joint_deg, 1e-3) << "step " << i;
+    EXPECT_NEAR(origin(turned[std::size_t(frame)]).x, origin(straight[std::size_t(frame)]).x, 1e-6);
+  }
+  EXPECT_GT(largest_gap, 0.2);  // the joint is not the wanted angle: the drawing shows which
 }
 
 TEST(RiderIk, TwoBoneJointKeepsBothLengths) {

@@ -98,6 +98,14 @@ struct BodyPose {
   double steer_rad = 0;           // handlebar angle, + = right
   double crank_angle_rad = 0;     // pedals (bicycle)
   double lean_target_rad = 0;     // the filtered target roll
+  // The rider's weight: his lean control (-1..+1, back..forward) and where his body is against
+  // where he sits at rest, in the frame's body axes (x forward, y left, z up), m.
+  double rider_lean = 0;
+  Vec3d rider_shift;
+  // The torques that turn and hold the bike, N m: the rider's on the bars about the head axis
+  // (+ = bars to the right) and the stabiliser assist's about roll and pitch (0 with it off).
+  double steer_torque_nm = 0;
+  double assist_roll_nm = 0, assist_pitch_nm = 0;
   bool falling = false;
   std::vector<ProbePose> probes;  // the last step's height probes
 };
