@@ -14,6 +14,7 @@ add_library(singletrack_render STATIC
   scene/rider_pose.cpp
   scene/renderer.cpp
   scene/rider_model.cpp
+  scene/splat_map.cpp
   scene/track_scene.cpp
   ui/camera.cpp
   ui/debug_overlay.cpp

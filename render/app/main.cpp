@@ -159,7 +159,9 @@ int run(int argc, char** argv) {
         bench.add_simulation(frame, Clock::now() - t_sim);
 
         const auto t_draw = Clock::now();
-        View view = camera.view(pose, fb_w, fb_h, dt);
+        View view = o.view.size() == 6 ? fixed_view({o.view[0], o.view[1], o.view[2]},
+                                                    {o.view[3], o.view[4], o.view[5]}, fb_w, fb_h)
+                                       : camera.view(pose, fb_w, fb_h, dt);
         const DrawStats stats = renderer.draw(view, *s.scene, o.hide_bike ? nullptr : s.bike.get(),
                                               &pose, s.rider.get(), ghost ? &*ghost : nullptr);
         bench.add_stats(frame, stats);

@@ -1,6 +1,7 @@
 #include "app/options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 
 #include "singletrack/error.hpp"
 
@@ -27,6 +28,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 4320));
   app.add_option("--camera", o.camera, "the first camera: chase, first or orbit")
       ->check(CLI::IsMember({"chase", "first", "orbit"}));
+  app.add_option("--view", o.view,
+                 "a fixed camera: eye x y z, target x y z (m), e.g. for comparing screenshots")
+      ->expected(6)
+      ->delimiter(',');
   app.add_flag("--hide-bike", o.hide_bike, "draw the track only (for comparing renders)");
   app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
   app.add_flag("--debug-overlay", o.debug, "start with the debug overlay on (Shift+D / F3)");
@@ -42,6 +47,11 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   const bool scripted_frames = o.frames > 0 || o.bench_frames > 0;
   o.menu = !(track_opt->count() || vehicle_opt->count() || !o.script.empty() || scripted_frames ||
              !o.replay.empty());
+  for (const double v : o.view)
+    if (!std::isfinite(v)) throw InputError("singletrack", "--view", "every number must be finite");
+  if (o.view.size() == 6 && o.view[0] == o.view[3] && o.view[1] == o.view[4] &&
+      o.view[2] == o.view[5])
+    throw InputError("singletrack", "--view", "the eye and the target are the same point");
   if (!o.screenshot.empty() && o.frames == 0)
     throw InputError("singletrack", "--screenshot", "needs --frames N");
   return std::nullopt;

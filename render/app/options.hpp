@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace singletrack::render {
 
@@ -10,6 +11,9 @@ struct Options {
   std::string track = "velodrome", vehicle = "bicycle", input = "keyboard", script, screenshot;
   std::string replay;  // watch this replay instead of riding
   std::string camera = "chase";
+  // A fixed camera instead of one following the bike: eye x, y, z and target x, y, z (m, world);
+  // empty: the camera follows.
+  std::vector<double> view;
   int frames = 0, bench_frames = 0, width = 1280, height = 720;
   // The stabiliser's assist for both axes, 0 (off) .. 1; below 0: the vehicle file's level.
   double assist = -1;

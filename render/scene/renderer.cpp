@@ -49,12 +49,33 @@ uniform sampler2DShadow u_shadow;
 uniform vec3 u_sun_dir, u_sun_colour, u_ambient, u_fog_colour, u_eye;
 uniform float u_fog_density;
 uniform float u_alpha;
+// The ground's splat map (scene/splat_map.hpp): eight surface weights in two textures over the
+// track, each slot's look a colour times a layer of u_slot_texture. A ground fragment mixes the
+// other slots' looks by their weights with its own look for the rest.
+uniform int u_splat, u_self_slot, u_slots;
+uniform sampler2D u_splat0, u_splat1;
+uniform sampler2DArray u_slot_texture;
+uniform vec4 u_splat_rect;  // the map's corner (x, y) and 1 / its extent (x, y), m
+uniform vec3 u_slot_colour[8];
 out vec4 o_colour;
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   vec4 base = u_colour * vec4(v_colour, 1.0);
   if (u_textured != 0) base *= texture(u_texture, v_uv);
+  if (u_splat != 0) {
+    vec2 st = (v_world.xy - u_splat_rect.xy) * u_splat_rect.zw;
+    vec4 w0 = texture(u_splat0, st), w1 = texture(u_splat1, st);
+    float w[8] = float[8](w0.r, w0.g, w0.b, w0.a, w1.r, w1.g, w1.b, w1.a);
+    vec3 mixed = vec3(0.0);
+    float rest = 1.0;
+    for (int i = 0; i < 8; ++i) {
+      if (i >= u_slots || i == u_self_slot) continue;
+      mixed += w[i] * u_slot_colour[i] * texture(u_slot_texture, vec3(v_uv, float(i))).rgb;
+      rest -= w[i];
+    }
+    base.rgb = mixed + max(rest, 0.0) * base.rgb;
+  }
   vec3 l = v_light.xyz / v_light.w * 0.5 + 0.5;
   float lit = 1.0;
   if (l.x > 0.0 && l.x < 1.0 && l.y > 0.0 && l.y < 1.0 && l.z < 1.0) {
@@ -102,6 +123,15 @@ void main() {
   if (dir.z < 0.0) c = u_horizon * 0.9;
   o_colour = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
 })";
+
+// Every sampler of the lit shader on a unit of its own, the splat map's off: samplers of
+// different types may not share a unit even when a draw does not read them.
+void set_splat_units(Shader& shader) {
+  shader.set("u_splat", 0);
+  shader.set("u_splat0", kSplatUnit);
+  shader.set("u_splat1", kSplatUnit + 1);
+  shader.set("u_slot_texture", kSlotTextureUnit);
+}
 
 }  // namespace
 
@@ -200,6 +230,7 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
   lit_->set("u_eye", view.eye);
   lit_->set("u_texture", 0);
   lit_->set("u_shadow", 1);
+  set_splat_units(*lit_);
   lit_->set("u_alpha", 1.0f);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, shadow_map_);
@@ -219,6 +250,7 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
     sk.set("u_eye", view.eye);
     sk.set("u_texture", 0);
     sk.set("u_shadow", 1);
+    set_splat_units(sk);
     sk.set("u_alpha", 1.0f);
     rider->draw(sk, bones);
     ++stats.draw_calls;

@@ -59,4 +59,15 @@ View Camera::view(const BodyPose& pose, int width, int height, double dt) {
   return v;
 }
 
+View fixed_view(glm::vec3 eye, glm::vec3 target, int width, int height) {
+  View v;
+  v.eye = eye;
+  v.target = target;
+  const glm::vec3 d = glm::normalize(target - eye);
+  if (std::fabs(d.z) > 0.999f) v.up = glm::vec3(0, 1, 0);
+  v.width = width;
+  v.height = height;
+  return v;
+}
+
 }  // namespace singletrack::render

@@ -25,4 +25,8 @@ class Camera {
   float orbit_yaw_ = 0.6f, orbit_pitch_ = 0.35f;
 };
 
+// A camera that stays put (--view): z up on screen, or -- looking straight down or up -- the
+// world's +y.
+View fixed_view(glm::vec3 eye, glm::vec3 target, int width, int height);
+
 }  // namespace singletrack::render

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <utility>
 
 #include "display.hpp"
+#include "singletrack/surfaces.hpp"
+#include "singletrack/track.hpp"
 #include "test_support.hpp"
 
 namespace singletrack {
@@ -153,6 +156,113 @@ TEST_F(Render, ARunIsKeptAndWatchedAsAReplay) {
       {SINGLETRACK_PATH, "--replay", (dir / "none.replay").string(), "--frames", "1"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("none.replay"), std::string::npos) << bad.err;
+}
+
+// Where a track's surface map has a border from surface `a` (smaller x) to `b` that runs roughly
+// along y: every row within +-2 m crosses from a to b once within +-3 m of it, over ground
+// without bumps (no tree or stone in the way). Returns false if there is none.
+bool find_border(const Heightmap& hm, int a, int b, double& x, double& y) {
+  const int k = std::max(2, int(std::lround(3.0 / hm.cell_m()))),
+            rows = std::max(1, int(std::lround(2.0 / hm.cell_m())));
+  const auto crosses_once = [&](int c, int r) {
+    if (hm.surface(c - k, r) != a || hm.surface(c + k, r) != b) return false;
+    int changes = 0;
+    for (int i = c - k; i < c + k; ++i) {
+      const int s = hm.surface(i, r), next = hm.surface(i + 1, r);
+      if (s != a && s != b) return false;
+      changes += s != next;
+    }
+    return changes == 1;
+  };
+  for (int r = rows; r < hm.height() - rows; r += 7)
+    for (int c = k; c < hm.width() - k; ++c) {
+      if (hm.surface(c - 1, r) != a || hm.surface(c, r) != b) continue;
+      bool ok = true;
+      float lo = 1e9f, hi = -1e9f;
+      for (int j = r - rows; j <= r + rows && ok; ++j) {
+        ok = crosses_once(c, j);
+        for (int i = c - k; i <= c + k; ++i)
+          lo = std::min(lo, hm.sample(i, j)), hi = std::max(hi, hm.sample(i, j));
+      }
+      if (!ok || hi - lo > 0.5f) continue;
+      x = hm.origin_x() + (c - 0.5) * hm.cell_m();
+      y = hm.origin_y() + r * hm.cell_m();
+      return true;
+    }
+  return false;
+}
+
+// The colour across the border, left to right along image row `row`, as "how much more green
+// than red" (grass is green, dirt red-brown), smoothed over 9 px against the textures' grain.
+std::vector<double> greenness(const Image& img, int row, int x0, int x1) {
+  std::vector<double> raw, out;
+  for (int x = x0; x <= x1; ++x) raw.push_back(double(img.at(x, row)[1]) - img.at(x, row)[0]);
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t j = i >= 4 ? i - 4 : 0; j <= i + 4 && j < raw.size(); ++j) sum += raw[j], ++n;
+    out.push_back(sum / n);
+  }
+  return out;
+}
+
+// The ground's surfaces blend at their borders (content/render.toml, ground.blend_width_m): seen
+// from straight above, the colour across a dirt/grass border of the offroad track (a baked mesh
+// whose triangles each have one material) changes monotonically over a good part of a metre,
+// with no hard step, on every row through it; and the same frame twice is the same image.
+TEST_F(Render, GroundSurfacesBlendAcrossTheirBorders) {
+  const Track track = resolve_track("offroad", ".", "test", "track");
+  const auto& surfaces = SurfaceTable::standard();
+  const int dirt = surfaces.find("dirt")->id, grass = surfaces.find("grass")->id;
+  double x = 0, y = 0;
+  ASSERT_TRUE(find_border(track.heightmap, dirt, grass, x, y));
+  // 5 m above the border, looking down: 125 px a metre in a 1280 x 720 image (60 deg fov).
+  const double h = 5.0, z = track.heightmap.height(x, y);
+  const double px_per_m = 360 / (h * std::tan(30 * 3.14159265358979 / 180));
+  char view[160];
+  std::snprintf(view, sizeof view, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", x, y, z + h, x, y, z);
+  const std::vector<std::string> args = {"--track", "offroad", "--vehicle",   "motocross",
+                                         "--view",  view,      "--hide-bike", "--hide-hud"};
+  const Image img = render(dir, "border", args, 3);
+  ASSERT_EQ(img.w, 1280);
+  const int half = int(2.5 * px_per_m);  // +-2.5 m across the border
+  for (const int row :
+       {img.h / 2 - 180, img.h / 2 - 60, img.h / 2, img.h / 2 + 60, img.h / 2 + 180}) {
+    const std::vector<double> g = greenness(img, row, img.w / 2 - half, img.w / 2 + half);
+    const double left = g.front(), right = g.back(), contrast = right - left;
+    ASSERT_GT(contrast, 25) << "row " << row << ": dirt on the left, grass on the right";
+    // Monotonic: no step back by more than a tenth of the contrast; no pixel-to-pixel jump of
+    // more than a tenth of it (an unblended border jumps all of it between two pixels).
+    double highest = left, biggest_step = 0;
+    int first = -1, last = -1;  // where the ramp is between 10 % and 90 %
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      highest = std::max(highest, g[i]);
+      EXPECT_GT(g[i], highest - 0.1 * contrast) << "row " << row << " x " << i;
+      if (i > 0) biggest_step = std::max(biggest_step, std::fabs(g[i] - g[i - 1]));
+      const double f = (g[i] - left) / contrast;
+      if (f > 0.1 && first < 0) first = int(i);
+      if (f < 0.9) last = int(i);
+    }
+    EXPECT_LT(biggest_step, 0.1 * contrast) << "row " << row;
+    EXPECT_GT(last - first, int(0.5 * px_per_m)) << "row " << row << ": a ramp of half a metre";
+  }
+  const Image again = render(dir, "border_again", args, 3);
+  EXPECT_EQ(img.rgb, again.rgb);
+}
+
+// --view places a fixed camera; six finite numbers, eye and target apart.
+TEST_F(Render, AFixedViewIsCheckedAndHoldsStill) {
+  const std::vector<std::string> base = {"--track",    "velodrome", "--vehicle",     "bicycle",
+                                         "--hide-hud", "--view",    "0,-60,15,0,0,0"};
+  const Image a = render(dir, "fixed_a", base, 5);
+  const Image b = render(dir, "fixed_b", base, 40);
+  // The bike rides on; the camera stays: the sky and the stands are the same.
+  EXPECT_LT(difference(a, b, 0.0, 0.0, 1.0, 0.2), 1.0);
+  for (const char* bad : {"1,2,3", "1,2,3,4,5,nan", "1,2,3,1,2,3"}) {
+    const auto r = test::run_process({SINGLETRACK_PATH, "--view", bad, "--frames", "1"});
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--view"), std::string::npos) << bad << ": " << r.err;
+  }
 }
 
 // --bench-frames prints the per-frame figures and exits; the draw calls and triangles (counts,
