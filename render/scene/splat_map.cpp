@@ -77,7 +77,9 @@ SplatMap::SplatMap(const Heightmap& hm, double blend_width_m) {
 
   const std::size_t texels = std::size_t(width_) * std::size_t(height_);
   for (auto& l : layers_) l.assign(texels * 4, 0);
-  const int k = int(std::lround(0.5 * blend_width_m / texel_m_));
+  // The box's half-width in texels: the box ((2k+1) texels) and the GPU's bilinear filter (one
+  // more) together ramp a border over about the blend width.
+  const int k = std::max(0, int(std::lround(0.5 * blend_width_m / texel_m_ - 1.0)));
   std::vector<float> plane(texels);
   for (std::size_t s = 0; s < slot_surfaces_.size(); ++s) {
     // The share of the texel's samples that are this surface, then the box around it.

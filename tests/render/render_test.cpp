@@ -5,8 +5,10 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -158,98 +160,155 @@ TEST_F(Render, ARunIsKeptAndWatchedAsAReplay) {
   EXPECT_NE(bad.err.find("none.replay"), std::string::npos) << bad.err;
 }
 
-// Where a track's surface map has a border from surface `a` (smaller x) to `b` that runs roughly
-// along y: every row within +-2 m crosses from a to b once within +-3 m of it, over ground
-// without bumps (no tree or stone in the way). Returns false if there is none.
-bool find_border(const Heightmap& hm, int a, int b, double& x, double& y) {
+// A border from surface `a` to surface `b` on a track's surface map: where, and which way one
+// crosses it from a to b (+x, -x, +y or -y).
+struct Border {
+  double x = 0, y = 0;
+  int dx = 0, dy = 0;
+};
+
+// A border that runs straight enough: every line across it within +-2 m crosses from a to b
+// once within +-3 m, over ground without bumps (no tree or stone in the way).
+std::optional<Border> find_border(const Heightmap& hm, int a, int b) {
   const int k = std::max(2, int(std::lround(3.0 / hm.cell_m()))),
-            rows = std::max(1, int(std::lround(2.0 / hm.cell_m())));
-  const auto crosses_once = [&](int c, int r) {
-    if (hm.surface(c - k, r) != a || hm.surface(c + k, r) != b) return false;
-    int changes = 0;
-    for (int i = c - k; i < c + k; ++i) {
-      const int s = hm.surface(i, r), next = hm.surface(i + 1, r);
-      if (s != a && s != b) return false;
-      changes += s != next;
-    }
-    return changes == 1;
-  };
-  for (int r = rows; r < hm.height() - rows; r += 7)
-    for (int c = k; c < hm.width() - k; ++c) {
-      if (hm.surface(c - 1, r) != a || hm.surface(c, r) != b) continue;
-      bool ok = true;
-      float lo = 1e9f, hi = -1e9f;
-      for (int j = r - rows; j <= r + rows && ok; ++j) {
-        ok = crosses_once(c, j);
-        for (int i = c - k; i <= c + k; ++i)
-          lo = std::min(lo, hm.sample(i, j)), hi = std::max(hi, hm.sample(i, j));
+            lines = std::max(1, int(std::lround(2.0 / hm.cell_m())));
+  for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+    // Sample i along the crossing, j along the border, from (c, r).
+    const auto at = [&](int c, int r, int i, int j) {
+      return hm.surface(c + i * dx + j * dy, r + i * dy + j * dx);
+    };
+    const auto crosses_once = [&](int c, int r, int j) {
+      if (at(c, r, -k, j) != a || at(c, r, k, j) != b) return false;
+      int changes = 0;
+      for (int i = -k; i < k; ++i) {
+        const int s = at(c, r, i, j);
+        if (s != a && s != b) return false;
+        changes += s != at(c, r, i + 1, j);
       }
-      if (!ok || hi - lo > 0.5f) continue;
-      x = hm.origin_x() + (c - 0.5) * hm.cell_m();
-      y = hm.origin_y() + r * hm.cell_m();
-      return true;
-    }
-  return false;
+      return changes == 1;
+    };
+    const int margin = k + lines;
+    for (int r = margin; r < hm.height() - margin; r += 3)
+      for (int c = margin; c < hm.width() - margin; c += 1) {
+        if (at(c, r, -1, 0) != a || at(c, r, 0, 0) != b) continue;
+        // Flat ground: the light falls the same everywhere (a crease or a bump would shade the
+        // colour across the border), the normals within 4 deg of the middle's.
+        const auto normal = [&](int i, int j) {
+          return hm.facet_normal(hm.origin_x() + (c + i * dx + j * dy) * hm.cell_m(),
+                                 hm.origin_y() + (r + i * dy + j * dx) * hm.cell_m());
+        };
+        const Vec3d middle = normal(0, 0);
+        bool ok = true;
+        for (int j = -lines; j <= lines && ok; ++j) {
+          ok = crosses_once(c, r, j);
+          for (int i = -k; i <= k && ok; ++i) {
+            const Vec3d n = normal(i, j);
+            ok = n.x * middle.x + n.y * middle.y + n.z * middle.z > std::cos(4 * 3.14159265 / 180);
+          }
+        }
+        if (!ok) continue;
+        // Half a sample back towards a: between the last a and the first b.
+        return Border{hm.origin_x() + (c - 0.5 * dx) * hm.cell_m(),
+                      hm.origin_y() + (r - 0.5 * dy) * hm.cell_m(), dx, dy};
+      }
+  }
+  return std::nullopt;
 }
 
-// The colour across the border, left to right along image row `row`, as "how much more green
-// than red" (grass is green, dirt red-brown), smoothed over 9 px against the textures' grain.
-std::vector<double> greenness(const Image& img, int row, int x0, int x1) {
-  std::vector<double> raw, out;
-  for (int x = x0; x <= x1; ++x) raw.push_back(double(img.at(x, row)[1]) - img.at(x, row)[0]);
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    double sum = 0;
+// The colour along a line of pixels, as how far it has gone from the first pixel's colour
+// towards the last's (0 .. 1 when monotonic), smoothed over 9 px against the textures' grain.
+// Also returns the two ends' colour difference (0..255).
+std::vector<double> ramp(const std::vector<const unsigned char*>& px, double& contrast) {
+  std::vector<std::array<double, 3>> smooth;
+  for (std::size_t i = 0; i < px.size(); ++i) {
+    std::array<double, 3> sum{};
     int n = 0;
-    for (std::size_t j = i >= 4 ? i - 4 : 0; j <= i + 4 && j < raw.size(); ++j) sum += raw[j], ++n;
-    out.push_back(sum / n);
+    for (std::size_t j = i >= 4 ? i - 4 : 0; j <= i + 4 && j < px.size(); ++j, ++n)
+      for (int ch = 0; ch < 3; ++ch) sum[std::size_t(ch)] += px[j][ch];
+    for (double& v : sum) v /= n;
+    smooth.push_back(sum);
   }
-  return out;
+  const auto& first = smooth.front();
+  const auto& last = smooth.back();
+  double d2 = 0;
+  for (int ch = 0; ch < 3; ++ch) d2 += std::pow(last[std::size_t(ch)] - first[std::size_t(ch)], 2);
+  contrast = std::sqrt(d2);
+  std::vector<double> f;
+  for (const auto& c : smooth) {
+    double dot = 0;
+    for (int ch = 0; ch < 3; ++ch)
+      dot += (c[std::size_t(ch)] - first[std::size_t(ch)]) *
+             (last[std::size_t(ch)] - first[std::size_t(ch)]);
+    f.push_back(d2 > 0 ? dot / d2 : 0);
+  }
+  return f;
 }
 
 // The ground's surfaces blend at their borders (content/render.toml, ground.blend_width_m): seen
-// from straight above, the colour across a dirt/grass border of the offroad track (a baked mesh
-// whose triangles each have one material) changes monotonically over a good part of a metre,
-// with no hard step, on every row through it; and the same frame twice is the same image.
+// from straight above, the colour across a dirt/grass border -- of the offroad track (a baked
+// mesh, each of its triangles one material) and of the hills (a heightmap-only track, drawn as
+// chunks) -- changes monotonically over a good part of a metre, with no hard step, on every line
+// through it; and the same frame twice is the same image.
 TEST_F(Render, GroundSurfacesBlendAcrossTheirBorders) {
-  const Track track = resolve_track("offroad", ".", "test", "track");
   const auto& surfaces = SurfaceTable::standard();
   const int dirt = surfaces.find("dirt")->id, grass = surfaces.find("grass")->id;
-  double x = 0, y = 0;
-  ASSERT_TRUE(find_border(track.heightmap, dirt, grass, x, y));
-  // 5 m above the border, looking down: 125 px a metre in a 1280 x 720 image (60 deg fov).
-  const double h = 5.0, z = track.heightmap.height(x, y);
-  const double px_per_m = 360 / (h * std::tan(30 * 3.14159265358979 / 180));
-  char view[160];
-  std::snprintf(view, sizeof view, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", x, y, z + h, x, y, z);
-  const std::vector<std::string> args = {"--track", "offroad", "--vehicle",   "motocross",
-                                         "--view",  view,      "--hide-bike", "--hide-hud"};
-  const Image img = render(dir, "border", args, 3);
-  ASSERT_EQ(img.w, 1280);
-  const int half = int(2.5 * px_per_m);  // +-2.5 m across the border
-  for (const int row :
-       {img.h / 2 - 180, img.h / 2 - 60, img.h / 2, img.h / 2 + 60, img.h / 2 + 180}) {
-    const std::vector<double> g = greenness(img, row, img.w / 2 - half, img.w / 2 + half);
-    const double left = g.front(), right = g.back(), contrast = right - left;
-    ASSERT_GT(contrast, 25) << "row " << row << ": dirt on the left, grass on the right";
-    // Monotonic: no step back by more than a tenth of the contrast; no pixel-to-pixel jump of
-    // more than a tenth of it (an unblended border jumps all of it between two pixels).
-    double highest = left, biggest_step = 0;
-    int first = -1, last = -1;  // where the ramp is between 10 % and 90 %
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      highest = std::max(highest, g[i]);
-      EXPECT_GT(g[i], highest - 0.1 * contrast) << "row " << row << " x " << i;
-      if (i > 0) biggest_step = std::max(biggest_step, std::fabs(g[i] - g[i - 1]));
-      const double f = (g[i] - left) / contrast;
-      if (f > 0.1 && first < 0) first = int(i);
-      if (f < 0.9) last = int(i);
+  for (const char* name : {"offroad", "hills"}) {
+    const Track track = resolve_track(name, ".", "test", "track");
+    const std::optional<Border> border = find_border(track.heightmap, dirt, grass);
+    ASSERT_TRUE(border) << name << " has a dirt/grass border";
+    // 5 m above the border, looking down (the image's up is +y, its right +x): 125 px a metre
+    // in a 1280 x 720 image with the 60 deg field of view.
+    const double h = 5.0, z = track.heightmap.height(border->x, border->y);
+    const double px_per_m = 360 / (h * std::tan(30 * 3.14159265358979 / 180));
+    char view[160];
+    std::snprintf(view, sizeof view, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", border->x, border->y, z + h,
+                  border->x, border->y, z);
+    const std::vector<std::string> args = {"--track", name, "--vehicle",   "motocross",
+                                           "--view",  view, "--hide-bike", "--hide-hud"};
+    const Image img = render(dir, name, args, 3);
+    ASSERT_EQ(img.w, 1280);
+    const int half = int(2.5 * px_per_m);  // +-2.5 m across the border
+    for (const int off : {-180, -60, 0, 60, 180}) {
+      // The pixels from the dirt side to the grass side, `off` along the border.
+      std::vector<const unsigned char*> line;
+      for (int i = -half; i <= half; ++i) {
+        const int x = img.w / 2 + i * border->dx + off * border->dy,
+                  y = img.h / 2 - i * border->dy - off * border->dx;  // rows grow downwards
+        line.push_back(img.at(x, y));
+      }
+      double contrast = 0;
+      const std::vector<double> f = ramp(line, contrast);
+      ASSERT_GT(contrast, 25) << name << " " << off << ": dirt, then grass";
+      // No pixel-to-pixel jump of more than a tenth of the way (an unblended border jumps all
+      // of it between two pixels); the ramp from 10 % to 90 % at least half a metre long and
+      // monotonic, never back by more than a tenth (outside it the textures' grain varies).
+      double biggest_step = 0;
+      for (std::size_t i = 1; i < f.size(); ++i)
+        biggest_step = std::max(biggest_step, std::fabs(f[i] - f[i - 1]));
+      // The ramp: from the last pixel at 10 % or below before the first at 90 % or above.
+      int from = 0, to = int(f.size()) - 1;
+      for (int i = 0; i < int(f.size()); ++i)
+        if (f[std::size_t(i)] >= 0.9) {
+          to = i;
+          break;
+        }
+      for (int i = to; i >= 0; --i)
+        if (f[std::size_t(i)] <= 0.1) {
+          from = i;
+          break;
+        }
+      double furthest = 0.1;
+      for (int i = from; i <= to; ++i) {
+        furthest = std::max(furthest, f[std::size_t(i)]);
+        EXPECT_GT(f[std::size_t(i)], furthest - 0.1) << name << " " << off << " at " << i;
+      }
+      EXPECT_LT(biggest_step, 0.1) << name << " " << off;
+      EXPECT_GT(to - from, int(0.5 * px_per_m)) << name << " " << off << ": a ramp of 0.5 m";
     }
-    EXPECT_LT(biggest_step, 0.1 * contrast) << "row " << row;
-    EXPECT_GT(last - first, int(0.5 * px_per_m)) << "row " << row << ": a ramp of half a metre";
+    const Image again = render(dir, std::string(name) + "_again", args, 3);
+    EXPECT_EQ(img.rgb, again.rgb) << name;
   }
-  const Image again = render(dir, "border_again", args, 3);
-  EXPECT_EQ(img.rgb, again.rgb);
 }
-
 // --view places a fixed camera; six finite numbers, eye and target apart.
 TEST_F(Render, AFixedViewIsCheckedAndHoldsStill) {
   const std::vector<std::string> base = {"--track",    "velodrome", "--vehicle",     "bicycle",
