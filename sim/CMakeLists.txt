@@ -8,6 +8,7 @@ add_library(singletrack_sim STATIC
   io/content_paths.cpp
   io/overrides.cpp
   io/paths.cpp
+  io/text_format.cpp
   io/toml_reader.cpp
   mesh/mesh_import.cpp
   mesh/obj_writer.cpp

@@ -49,6 +49,7 @@ singletrack_test(unit_tests
   unit/stabiliser_test.cpp
   unit/structure_test.cpp
   unit/surfaces_environment_test.cpp
+  unit/text_format_test.cpp
   unit/track_io_test.cpp
   unit/vehicle_param_table_test.cpp
   unit/vehicle_parts_test.cpp

@@ -12,6 +12,7 @@
 #include "singletrack/error.hpp"
 #include "singletrack/number_format.hpp"
 #include "singletrack/scenario.hpp"
+#include "singletrack/text_format.hpp"
 
 namespace singletrack::render {
 
@@ -34,8 +35,8 @@ Session start_session(const Options& o) {
     s.scripted = true;
   } else {
     scenario = parse_scenario_text(
-        "track = \"" + o.track + "\"\nvehicle = \"" + o.vehicle +
-            "\"\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n" +
+        "track = " + io::toml_string(o.track) + "\nvehicle = " + io::toml_string(o.vehicle) +
+            "\nduration_s = 86400.0\nstep_hz = " + std::to_string(kPlayStepHz) + "\n" +
             (o.assist >= 0 ? "[assist]\nroll = " + io::toml_float(o.assist) +
                                  "\npitch = " + io::toml_float(o.assist) + "\n"
                            : std::string()),

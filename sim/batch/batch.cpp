@@ -11,6 +11,7 @@
 #include "singletrack/expectations.hpp"
 #include "singletrack/limits.hpp"
 #include "singletrack/number_format.hpp"
+#include "singletrack/text_format.hpp"
 
 namespace singletrack {
 
@@ -134,22 +135,19 @@ void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,
   // The figures are the summary's, as [expect.summary] names them (summary_figures).
   const std::size_t figure_count = summary_figures(RunSummary{}).size();
   out << "run";
-  for (const SweepAxis& a : axes) out << ',' << a.key;
+  for (const SweepAxis& a : axes) out << ',' << io::csv_field(a.key);
   out << ",exit_code";
   for (const auto& [name, value] : summary_figures(RunSummary{})) out << ',' << name;
   out << ",error\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const BatchResult& r = results[i];
-    out << names[i];
+    out << io::csv_field(names[i]);
     for (std::size_t j = 0; j < axes.size(); ++j)
       out << ',' << (i < points.size() ? io::format_double(points[i][j]) : "");
     out << ',' << r.exit_code;
     if (r.exit_code != 0) {
-      out << std::string(figure_count, ',');
-      std::string msg = r.error;
-      for (char& ch : msg)
-        if (ch == '"' || ch == '\n' || ch == ',') ch = ch == '"' ? '\'' : ' ';
-      out << ",\"" << msg << "\"\n";
+      // The error as the program printed it: quotes, commas and line breaks kept (RFC 4180).
+      out << std::string(figure_count, ',') << ',' << io::csv_field(r.error) << '\n';
       continue;
     }
     for (const auto& [name, value] : summary_figures(r.summary)) {

@@ -13,6 +13,7 @@
 
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
+#include "singletrack/text_format.hpp"
 #include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
@@ -68,11 +69,9 @@ std::string round_trip_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-// One line of the header: a value without line breaks.
+// One line of the header: the value escaped onto it (format 3).
 void header_line(std::ostream& out, const char* key, const std::string& value) {
-  if (value.find_first_of("\r\n") != std::string::npos)
-    throw InputError("replay", key, "value holds a line break");
-  out << key << ' ' << value << '\n';
+  out << key << ' ' << io::escape_line(value) << '\n';
 }
 
 bool same(const Controls& a, const Controls& b) {
@@ -223,6 +222,7 @@ class ReplayParser {
       std::istringstream first(next_line());
       std::string magic;
       first >> magic >> h.format;
+      format_ = h.format;
       if (magic != kMagic)
         fail("not a Singletrack replay (expected '" + std::string(kMagic) + " N')");
       if (h.format < 1 || h.format > kReplayFormat)
@@ -242,7 +242,7 @@ class ReplayParser {
       split(next_line(), key, value);
       if (key != "set") break;
       if (h.assignments.size() >= 10000) fail("too many 'set' lines");
-      h.assignments.push_back(value);
+      h.assignments.push_back(header_value(key, value));
     }
     if (key != "scenario_bytes") fail("expected 'scenario_bytes N', found '" + key + "'");
     const auto bytes = std::size_t(integer(value, 0, std::int64_t(limits::kMaxTextFileBytes)));
@@ -341,7 +341,13 @@ class ReplayParser {
     std::string key, value;
     split(next_line(), key, value);
     if (key != expected) fail("expected '" + expected + "', found '" + key + "'");
-    return value;
+    return header_value(key, value);
+  }
+  // A header value as written: escaped from format 3 on.
+  std::string header_value(const std::string& key, const std::string& value) const {
+    return format_ >= 3
+               ? io::unescape_line(value, name_, "line " + std::to_string(line_) + ": " + key)
+               : value;
   }
   long long integer(const std::string& s, long long lo, long long hi) const {
     long long v = 0;
@@ -367,6 +373,7 @@ class ReplayParser {
   std::string name_;
   std::size_t pos_ = 0;
   long long line_ = 0;
+  int format_ = 0;
 };
 
 }  // namespace

@@ -3,12 +3,12 @@
 #include <stdexcept>
 
 #include "singletrack/number_format.hpp"
+#include "singletrack/text_format.hpp"
 
 namespace singletrack {
 
 void CsvTelemetry::begin(const std::vector<std::string>& columns) {
-  for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
-  out_ << '\n';
+  out_ << io::csv_record(columns) << '\n';
 }
 
 void CsvTelemetry::row(const TelemetryRow& row) {
@@ -17,11 +17,12 @@ void CsvTelemetry::row(const TelemetryRow& row) {
     line += io::format_double(v);
     line += ',';
   }
+  // Text fields (a surface's name, the events) quoted where they must be (RFC 4180).
   for (const auto& t : row.texts) {
-    line += t;
+    line += io::csv_field(t);
     line += ',';
   }
-  line += row.events;
+  line += io::csv_field(row.events);
   line += '\n';
   out_ << line;
 }

@@ -7,6 +7,7 @@
 
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
+#include "singletrack/text_format.hpp"
 #include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
@@ -17,19 +18,6 @@ bool read_number(const std::string& s, double& v) {
   if (s.empty()) return false;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(
-        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 }  // namespace
@@ -62,34 +50,30 @@ bool TelemetryTable::numeric(const std::string& column) const {
 TelemetryTable parse_telemetry_csv(const std::string& text, const std::string& name) {
   TelemetryTable t;
   t.file = name;
-  std::size_t pos = 0, line_no = 0;
-  const auto fail = [&](const std::string& why) {
-    throw InputError(name, "line " + std::to_string(line_no), why);
-  };
-  while (pos < text.size()) {
-    const std::size_t end = text.find('\n', pos);
-    std::string line = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    pos = end == std::string::npos ? text.size() : end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line_no == 1) {
-      t.columns = split_fields(line);
+  // Records, not lines: a quoted text field may hold commas and line breaks (RFC 4180).
+  const std::vector<io::CsvRecord> records = io::csv_records(text, name);
+  if (records.empty()) throw InputError(name, "line 0", "empty file");
+  for (std::size_t n = 0; n < records.size(); ++n) {
+    const auto fail = [&](const std::string& why) {
+      throw InputError(name, "line " + std::to_string(records[n].line), why);
+    };
+    const std::vector<std::string>& fields = records[n].fields;
+    if (n == 0) {
+      t.columns = fields;
       if (t.columns.size() < 2 || t.columns.front() != "t")
         fail("not telemetry CSV: the header must begin with 't,'");
       for (const auto& c : t.columns)
         if (c.empty()) fail("an empty column name in the header");
       continue;
     }
-    if (line.empty()) continue;
-    auto fields = split_fields(line);
+    if (fields.size() == 1 && fields.front().empty()) continue;  // a blank line
     if (fields.size() != t.columns.size())
       fail(std::to_string(fields.size()) + " fields, the header has " +
            std::to_string(t.columns.size()));
     double v;
     if (!read_number(fields.front(), v) || !std::isfinite(v)) fail("t is not a finite number");
-    t.rows.push_back(std::move(fields));
+    t.rows.push_back(fields);
   }
-  if (t.columns.empty()) fail("empty file");
   return t;
 }
 

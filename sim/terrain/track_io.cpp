@@ -19,6 +19,7 @@
 #include "singletrack/number_format.hpp"
 #include "singletrack/png_image.hpp"
 #include "singletrack/surfaces.hpp"
+#include "singletrack/text_format.hpp"
 #include "singletrack/toml_reader.hpp"
 #include "singletrack/track.hpp"
 
@@ -393,13 +394,14 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
   std::ofstream t(folder / "track.toml", std::ios::trunc);
   t << "# Track written by Singletrack. Heights: z = z_offset + z_scale * png_value (metres);\n"
     << "# the 16-bit quantisation step is z_scale.\n"
-    << "name = \"" << track.name << "\"\n";
-  if (!track.mesh_file.empty()) t << "mesh = \"" << track.mesh_file << "\"  # render mesh\n";
+    << "name = " << io::toml_string(track.name) << "\n";
+  if (!track.mesh_file.empty())
+    t << "mesh = " << io::toml_string(track.mesh_file) << "  # render mesh\n";
   if (!track.centerline.empty()) {
     const std::string cl = track.centerline_file.empty() ? "centerline.csv" : track.centerline_file;
     write_centerline(io::resolve_inside(folder, cl, (folder / "track.toml").string(), "centerline"),
                      track.centerline);
-    t << "centerline = \"" << cl << "\"  # x,y,z rows along the riding line, m\n"
+    t << "centerline = " << io::toml_string(cl) << "  # x,y,z rows along the riding line, m\n"
       << "centerline_closed = " << (track.centerline_closed ? "true" : "false")
       << "  # true: a loop (laps)\n";
   }
@@ -440,7 +442,7 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
       << "\nheading_deg = " << io::toml_float(c.heading_rad / kRadPerDeg) << "\n";
   std::set<std::string> written_meshes;
   for (const auto& o : track.obstacles) {
-    t << "\n[[obstacle]]\nname = \"" << o.name << "\"\n";
+    t << "\n[[obstacle]]\nname = " << io::toml_string(o.name) << "\n";
     if (o.shape == ObstacleShape::box) {
       t << "shape = \"box\"\n"
         << "center = " << vec3(o.position) << "  # m\n"
@@ -456,14 +458,14 @@ HeightQuantisation save_track_folder(const Track& track, const fs::path& folder,
         fs::create_directories(out.parent_path());
         write_obj(out, *o.mesh);
       }
-      t << "shape = \"mesh\"\nmesh = \"" << rel.generic_string() << "\"\n"
+      t << "shape = \"mesh\"\nmesh = " << io::toml_string(rel.generic_string()) << "\n"
         << "position = " << vec3(o.position) << "  # m\n"
         << "scale = " << vec3(o.scale) << "\n";
     }
     t << "yaw_deg = " << io::toml_float(o.yaw_rad / kRadPerDeg) << "\n";
     if (o.pitch_rad != 0.0) t << "pitch_deg = " << io::toml_float(o.pitch_rad / kRadPerDeg) << "\n";
     if (o.roll_rad != 0.0) t << "roll_deg = " << io::toml_float(o.roll_rad / kRadPerDeg) << "\n";
-    t << "surface = \"" << SurfaceTable::standard().by_id(o.surface).name << "\"\n";
+    t << "surface = " << io::toml_string(SurfaceTable::standard().by_id(o.surface).name) << "\n";
   }
   if (!t) throw std::runtime_error((folder / "track.toml").string() + ": cannot write");
   return q;

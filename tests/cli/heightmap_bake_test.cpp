@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "singletrack/surfaces.hpp"
+#include "singletrack/text_format.hpp"
 #include "singletrack/track.hpp"
 #include "test_support.hpp"
 
@@ -62,6 +63,39 @@ TEST(HeightmapBakeCli, BakesALoadableTrackWithSummary) {
   EXPECT_EQ(t.checkpoints.size(), 1u);
   EXPECT_EQ(t.centerline.size(), 3u);
   EXPECT_DOUBLE_EQ(t.start.x, 1.0);
+}
+
+// Every name the bake writes into track.toml reads back as it went in: the track's name (quotes,
+// a backslash, a comma, a line break, non-ASCII letters), the render mesh's file name and the
+// centerline's.
+TEST(HeightmapBakeCli, NamesWithAnyCharactersReadBack) {
+  test::TempDir dir;
+  const std::string mesh = "plane \"q\", \\ Øre.obj", line = "line 'a' \"b\".csv";
+  write_plane_obj(dir / "plane.obj");
+  fs::rename(dir / "plane.obj", dir / mesh);
+  const std::string name = "my \"quoted\" track, with \\ and\na second line: Zürich";
+  const auto r =
+      test::run_process({HEIGHTMAP_BAKE_PATH, (dir / mesh).string(), "--out",
+                         (dir / "out").string(), "--cell", "0.5", "--name", name, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Track t = load_track_folder(dir / "out");
+  EXPECT_EQ(t.name, name);
+  EXPECT_EQ(t.mesh_file, mesh);
+  EXPECT_TRUE(fs::exists(dir / "out" / mesh));
+  // A layout (make_track's, or a person's) naming the track and its centerline file.
+  const std::string layout_name = "lap \"2\", \\ Øre";
+  test::write_file(dir / "layout.toml", "name = " + io::toml_string(layout_name) +
+                                            "\ncenterline = " + io::toml_string(line) +
+                                            "\n[start]\nx = 1.0\ny = 3.0\nheading_deg = 0.0\n");
+  test::write_file(dir / line, "x,y,z\n1,3,0.1\n2,3,0.2\n3,3,0.3\n");
+  const auto l = test::run_process({HEIGHTMAP_BAKE_PATH, (dir / mesh).string(), "--out",
+                                    (dir / "out2").string(), "--cell", "0.5", "--layout",
+                                    (dir / "layout.toml").string(), "--quiet"});
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  const Track u = load_track_folder(dir / "out2");
+  EXPECT_EQ(u.name, layout_name);
+  EXPECT_EQ(u.centerline.size(), 3u);
+  EXPECT_EQ(u.centerline_file, line);
 }
 
 TEST(HeightmapBakeCli, QuietModePrintsNothing) {

@@ -304,13 +304,15 @@ TEST(PlotTelemetry, DrawsEachPlotAndComparesTwoRuns) {
                   .exit_code,
               0);
   const auto r = test::run_process({kPlotter, (dir / "11.csv").string(), (dir / "9.csv").string(),
-                                    "--label", "fast", "--label", "slow", "--track", "velodrome",
-                                    "--out-dir", (dir / "p").string(), "-q"});
+                                    "--label", "fast", "--label", "slow 'one', \"two\"", "--track",
+                                    "velodrome", "--out-dir", (dir / "p").string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* png : {"speed.png", "roll.png", "steer.png", "power.png", "path.png"})
     EXPECT_TRUE(is_png(dir / "p" / png)) << png;
   const std::string script = test::read_file(dir / "p" / "plots.gp");
   EXPECT_NE(script.find("'fast'"), std::string::npos);
+  // A label with quotes is one gnuplot string, its single quotes doubled.
+  EXPECT_NE(script.find("'slow ''one'', \"two\"'"), std::string::npos) << script;
   EXPECT_NE(script.find("with image"), std::string::npos);  // the heightmap behind the path
   // A file that is not telemetry: exit 2 naming it.
   test::write_file(dir / "junk.csv", "hello\n");

@@ -214,8 +214,8 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
   };
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"empty", ""},
-      {"magic", replaced("singletrack-replay 2", "singletrack-replay-x 2")},
-      {"format", replaced("singletrack-replay 2", "singletrack-replay 7")},
+      {"magic", replaced("singletrack-replay 3", "singletrack-replay-x 3")},
+      {"format", replaced("singletrack-replay 3", "singletrack-replay 7")},
       {"step_hz", replaced("step_hz 240", "step_hz -1")},
       {"bytes", replaced("scenario_bytes ", "scenario_bytes 99999")},
       {"truncated", good.substr(0, good.size() / 2)},
@@ -232,7 +232,9 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
       {"tuning key", replaced("h 240 ", "t 240 steering.cs;rm 1\nh 240 ")},
       {"tuning value", replaced("h 240 ", "t 240 steering.cs nan\nh 240 ")},
       {"tuning short", replaced("h 240 ", "t 240 steering.cs\nh 240 ")},
-      {"tuning in format 1", replaced("singletrack-replay 2", "singletrack-replay 1")
+      {"escape", replaced("\nvehicle sphere", "\nvehicle sph\\qere")},
+      {"cut escape", replaced("\nvehicle sphere", "\nvehicle sphere\\")},
+      {"tuning in format 1", replaced("singletrack-replay 3", "singletrack-replay 1")
                                  .replace(good.find("h 240 "), 6, "t 240 steering.cs 5\nh 240 ")},
   };
   for (const auto& [name, text] : cases) {
@@ -244,6 +246,22 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
       EXPECT_EQ(e.key().rfind("line ", 0), 0u) << name << ": " << e.key();
     }
   }
+}
+
+// The header's values read back whatever they hold: a scenario named with quotes, a backslash,
+// a comma, a line break and non-ASCII letters keeps its name and folder through the file.
+TEST(Replay, HeaderValuesWithAnyCharactersReadBack) {
+  const std::string name = "my \"quoted\", back\\slash\nline two: Zürich Øre";
+  const Recorded rec = record(parse_scenario_text(
+      "track = \"flat\"\nvehicle = \"sphere\"\nduration_s = 0.5\n", name, "dir\nwith\\odd\r"));
+  std::ostringstream out;
+  write_replay(rec.replay, out);
+  const Replay back = parse_replay(out.str(), "x.replay");
+  EXPECT_EQ(back.header.scenario_name, name);
+  EXPECT_EQ(back.header.scenario_name, rec.replay.header.scenario_name);
+  EXPECT_EQ(back.header.scenario_dir, rec.replay.header.scenario_dir);
+  EXPECT_EQ(back.header.track, rec.replay.header.track);
+  EXPECT_EQ(back.controls.size(), rec.replay.controls.size());
 }
 
 TEST(ContentHash, FolderHashFollowsEveryFileAndName) {

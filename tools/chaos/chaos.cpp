@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "singletrack/simulation.hpp"
+#include "singletrack/text_format.hpp"
 
 namespace singletrack::chaos {
 
@@ -51,7 +52,6 @@ double total_energy_j(Simulation& sim) {
 EpisodeResult run_episode(const EpisodeSpec& spec) {
   EpisodeResult out;
   Rng rng{spec.seed * 0x9E3779B97F4A7C15ull + 1};
-  std::string text = "track = \"";
   std::string track = spec.track;
   double start_speed = 0;
   if (spec.kind == EpisodeKind::wall) {
@@ -59,8 +59,9 @@ EpisodeResult run_episode(const EpisodeSpec& spec) {
             ",size_m=400";
     start_speed = 40;
   }
-  text.append(track).append("\"\nvehicle = \"").append(spec.vehicle);
-  text.append("\"\nduration_s = ").append(std::to_string(spec.duration_s));
+  std::string text = "track = " + io::toml_string(track) +
+                     "\nvehicle = " + io::toml_string(spec.vehicle) + "\nduration_s = ";
+  text.append(std::to_string(spec.duration_s));
   text.append("\n[start]\nspeed_mps = ").append(std::to_string(start_speed)).append("\n");
   try {
     Simulation sim(parse_scenario_text(text, "chaos"));

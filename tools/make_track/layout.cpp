@@ -8,6 +8,7 @@
 
 #include "singletrack/angles.hpp"
 #include "singletrack/number_format.hpp"
+#include "singletrack/text_format.hpp"
 
 namespace singletrack::tools {
 
@@ -57,7 +58,7 @@ void write_layout(const std::filesystem::path& dir, const Layout& layout) {
   }
   std::ofstream t(dir / "layout.toml", std::ios::trunc);
   t << "# Written by make_track: the layout heightmap_bake puts into track.toml.\n"
-    << "name = \"" << layout.name << "\"\n"
+    << "name = " << io::toml_string(layout.name) << "\n"
     << "centerline = \"centerline.csv\"  # x,y,z rows along the riding line, m\n"
     << "centerline_closed = " << (path.closed ? "true" : "false") << "\n\n";
   const auto pose = [&](const char* table, double s) {

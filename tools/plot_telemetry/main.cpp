@@ -89,10 +89,16 @@ void write_data(Run& r, const fs::path& dir, int n) {
   }
 }
 
-std::string quoted(const fs::path& p) {
-  std::string s = p.string(), out = "'";
-  for (char ch : s) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+// A gnuplot single-quoted string: quotes doubled; a line break (which would end the command)
+// shown as a space, as a title could not show it anyway.
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s)
+    out += ch == '\'' ? std::string("''") : ch == '\n' || ch == '\r' ? " " : std::string(1, ch);
   return out + "'";
+}
+std::string quoted(const fs::path& p) {
+  return quoted(p.string());
 }
 
 // One time plot: `series` are (column, title, axis) of every run.
@@ -109,7 +115,7 @@ bool time_plot(std::ostream& gp, const std::vector<Run>& runs, const fs::path& p
       const std::string label = runs.size() > 1 ? name + " (" + runs[r].label + ")" : name;
       parts.push_back(quoted(runs[r].data) + " using 1:" + std::to_string(c) +
                       (y2 ? " axes x1y2" : "") + " with lines lw 2 dt " + std::to_string(r + 1) +
-                      " lc " + std::to_string(int(s) + 1) + " title '" + label + "'");
+                      " lc " + std::to_string(int(s) + 1) + " title " + quoted(label));
     }
   if (parts.empty()) return false;
   gp << "set output " << quoted(png) << "\nset title '" << title << "'\nset xlabel 't, s'\n"
@@ -158,10 +164,10 @@ bool path_plot(std::ostream& gp, const std::vector<Run>& runs, const fs::path& p
     const std::string ev = quoted(data_dir / ("run" + std::to_string(r) + "_events.dat"));
     gp << (first ? "" : ", \\\n     ") << quoted(runs[r].data) << " using "
        << data_column(runs[r], "x") << ":" << data_column(runs[r], "y") << " with lines lw 2 dt "
-       << r + 1 << " lc " << r + 1 << " title '" << runs[r].label << "'"
-       << ", \\\n     " << ev << " using 1:2 with points pt 7 ps 1.2 lc " << r + 1
-       << " title 'events (" << runs[r].label << ")'"
-       << ", \\\n     " << ev << " using 1:2:4 with labels offset 1,1 font ',9' notitle";
+       << r + 1 << " lc " << r + 1 << " title " << quoted(runs[r].label) << ", \\\n     " << ev
+       << " using 1:2 with points pt 7 ps 1.2 lc " << r + 1 << " title "
+       << quoted("events (" + runs[r].label + ")") << ", \\\n     " << ev
+       << " using 1:2:4 with labels offset 1,1 font ',9' notitle";
     first = false;
   }
   gp << "\nset size noratio\nunset cblabel\n";
@@ -197,7 +203,6 @@ int run(int argc, char** argv) {
     Run r;
     r.table = read_telemetry_csv(files[i]);
     r.label = i < labels.size() ? labels[i] : fs::path(files[i]).stem().string();
-    std::replace(r.label.begin(), r.label.end(), '\'', '`');
     runs.push_back(std::move(r));
   }
   const fs::path dir(out_dir), data = dir / "data";
