@@ -44,6 +44,18 @@ double Drivetrain::drive_force_n(DrivetrainState& state, const Controls& control
   return step.torque_nm * step.wheel_torque_factor * cb / params_.rear.radius_m;
 }
 
+void Drivetrain::show_instant(DrivetrainState& state, const Controls& controls,
+                              double rear_spin) const {
+  DrivetrainState preview = state;
+  drive_force_n(preview, controls, rear_spin, 0.0, 0.0);
+  state.power_w = preview.power_w;
+  state.max_available_power_w = preview.max_available_power_w;
+  state.available_power_w = preview.available_power_w;
+  // Both recomputed from the spin at the start of every update, before they are used.
+  state.pedalling.cadence_rpm = preview.pedalling.cadence_rpm;
+  state.engine.rpm = preview.engine.rpm;
+}
+
 double Drivetrain::thrust_n(double drive_force, const WheelState& rear, double mu) {
   if (!rear.contact || drive_force == 0.0) return 0.0;
   return std::clamp(drive_force, -mu * rear.load_n, mu * rear.load_n);

@@ -24,6 +24,10 @@ class Drivetrain {
   // give (into `state`), and the propulsion force that power makes at `speed_mps`, N.
   double drive_force_n(DrivetrainState& state, const Controls& controls, double rear_spin_rad_s,
                        double speed_mps, double dt) const;
+  // The figures of this instant before any step (a start's or a reset's t = 0 row): the power
+  // the rider or engine could give at this spin, the cadence or rpm -- what the next step works
+  // out first, from a copy, so that nothing the physics carries on from changes.
+  void show_instant(DrivetrainState& state, const Controls& controls, double rear_spin_rad_s) const;
   // What of that force the rear tyre passes to the ground: at most mu N (0 in the air).
   static double thrust_n(double drive_force_n, const WheelState& rear, double mu);
 

@@ -202,6 +202,9 @@ void SingleTrackBody::place(const StartState& start) {
   state_.lean_filter = LeanFilterState{start.roll_rad, 0.0};
   state_.stabiliser.roll_washout_rad = 0;
   state_.stabiliser.has_last_angles = false;
+  // The row before the first step shows the drivetrain as it is (Pm(F), what can be given at
+  // this cadence), not zeros.
+  drivetrain_.show_instant(state_.drivetrain, state_.controls, state_.rear.spin_rad_s);
 }
 
 // One step, in the order of docs/ARCHITECTURE.md: the rider's lean and the bars, the rider's

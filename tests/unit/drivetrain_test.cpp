@@ -292,6 +292,26 @@ TEST(Indicators, TelemetryCarriesTheDrivetrainAndIndicatorColumns) {
   EXPECT_TRUE(run.summary.params.count("p_max_w"));
 }
 
+// The row before the first step shows the drivetrain as it is: a fresh rider's Pm(0) (p_max) and
+// half of it at a standstill (the cadence factor at 0 rpm), the cadence of a rolling start; the
+// engine at idle, what full throttle gives there. Zeros there read as a broken gauge.
+TEST(Indicators, TheFirstRowShowsTheDrivetrainAsItIs) {
+  const test::Run rest = test::run_text(long_flat("bicycle", 1.0, 0.0, ""));
+  const double p_max = rest.summary.params.at("p_max_w");
+  EXPECT_DOUBLE_EQ(rest.telemetry.column("max_available_power_w").front(), p_max);
+  EXPECT_DOUBLE_EQ(rest.telemetry.column("available_power_w").front(), 0.5 * p_max);
+  const test::Run rolling = test::run_text(long_flat("bicycle", 1.0, 8.0, ""));
+  const double cadence = rolling.telemetry.column("cadence_rpm").front();
+  EXPECT_GT(cadence, 20.0);
+  EXPECT_DOUBLE_EQ(rolling.telemetry.column("available_power_w").front(),
+                   p_max * cadence_factor(bicycle_pedalling(), cadence));
+  // The value of the second row comes from the step, as before: the first only shows it sooner.
+  EXPECT_NEAR(rolling.telemetry.column("cadence_rpm")[1], cadence, 0.05 * cadence);
+  const test::Run engine = test::run_text(long_flat("motocross", 1.0, 0.0, ""));
+  EXPECT_GT(engine.telemetry.column("engine_rpm").front(), 500.0);
+  EXPECT_GT(engine.telemetry.column("available_power_w").front(), 1000.0);
+}
+
 // --- The drivetrain: one interface over the rider, the engine and the power_w override
 // ---------------------------------------------------------------------------------
 
