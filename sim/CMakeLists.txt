@@ -63,7 +63,11 @@ add_library(singletrack_sim STATIC
 )
 add_library(singletrack::sim ALIAS singletrack_sim)
 find_package(Threads REQUIRED)
+# singletrack/version.hpp: the project's version, for every program's --version.
+configure_file(version/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/singletrack/version.hpp
+               @ONLY)
 target_include_directories(singletrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                  ${CMAKE_CURRENT_BINARY_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singletrack_sim PUBLIC PkgConfig::BULLET PkgConfig::TOMLPP
                                       PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json embree assimp::assimp

@@ -83,8 +83,16 @@ singletrack_test(cli_tests
   cli/heightmap_bake_test.cpp
   cli/make_hills_test.cpp
   cli/make_track_test.cpp
+  cli/manners_test.cpp
   cli/singletrack_run_test.cpp)
-add_dependencies(cli_tests singletrack-run plot_telemetry controller_example make_hills heightmap_bake make_track)
+target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/common)  # progress.hpp
+target_compile_definitions(cli_tests PRIVATE
+  TRACK_PREVIEW_PATH="$<TARGET_FILE:track_preview>"
+  MAKE_MODELS_PATH="$<TARGET_FILE:make_models>"
+  CHAOS_RUNNER_PATH="$<TARGET_FILE:chaos_runner>"
+  PLAYER_PATH="$<TARGET_FILE:singletrack>")
+add_dependencies(cli_tests singletrack-run plot_telemetry controller_example make_hills heightmap_bake
+  make_track track_preview make_models chaos_runner singletrack)
 
 # Benchmarks: built with the tests, run by hand (docs/PERFORMANCE.md), never a ctest.
 if(SINGLETRACK_BUILD_BENCHMARKS)

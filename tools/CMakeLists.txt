@@ -4,8 +4,12 @@ add_library(singletrack_cli_pch OBJECT common/cli_pch.cpp)
 target_link_libraries(singletrack_cli_pch PRIVATE singletrack::sim PkgConfig::CLI11)
 target_precompile_headers(singletrack_cli_pch PRIVATE <CLI/CLI.hpp>)
 singletrack_warnings(singletrack_cli_pch)
+target_include_directories(singletrack_cli_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+# A program with the shared command-line manners (common/program_cli.hpp: defaults in --help,
+# --version, one-line misuse) and the precompiled CLI11 header.
 function(singletrack_cli_program name)
   target_precompile_headers(${name} REUSE_FROM singletrack_cli_pch)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tools/common)
 endfunction()
 
 add_executable(singletrack-run singletrack_run/main.cpp)

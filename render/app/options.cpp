@@ -1,14 +1,15 @@
 #include "app/options.hpp"
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 
+#include "program_cli.hpp"
 #include "singletrack/error.hpp"
 
 namespace singletrack::render {
 
 std::optional<int> parse_options(int argc, char** argv, Options& o) {
   CLI::App app{"Singletrack: ride a bicycle or a motocross bike over real terrain"};
+  standard_cli(app, "singletrack");
   auto* track_opt = app.add_option("--track", o.track, "track name or folder (skips the menu)");
   auto* vehicle_opt =
       app.add_option("--vehicle", o.vehicle, "bicycle or motocross (skips the menu)");
@@ -39,21 +40,18 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_option("--assist", o.assist,
                  "the stabiliser's level, 0 (off) to 1 (default: the vehicle file's)")
       ->check(CLI::Range(0.0, 1.0));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto stop = parse_cli(app, argc, argv)) return *stop;
   const bool scripted_frames = o.frames > 0 || o.bench_frames > 0;
   o.menu = !(track_opt->count() || vehicle_opt->count() || !o.script.empty() || scripted_frames ||
              !o.replay.empty());
   for (const double v : o.view)
-    if (!std::isfinite(v)) throw InputError("singletrack", "--view", "every number must be finite");
+    if (!std::isfinite(v))
+      throw InputError("command line", "--view", "every number must be finite");
   if (o.view.size() == 6 && o.view[0] == o.view[3] && o.view[1] == o.view[4] &&
       o.view[2] == o.view[5])
-    throw InputError("singletrack", "--view", "the eye and the target are the same point");
+    throw InputError("command line", "--view", "the eye and the target are the same point");
   if (!o.screenshot.empty() && o.frames == 0)
-    throw InputError("singletrack", "--screenshot", "needs --frames N");
+    throw InputError("command line", "--screenshot", "needs --frames N");
   return std::nullopt;
 }
 

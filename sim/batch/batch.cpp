@@ -50,11 +50,15 @@ BatchResult run_job(const BatchJob& job) {
 
 }  // namespace
 
-std::vector<BatchResult> run_batch(const std::vector<BatchJob>& jobs, int threads) {
+std::vector<BatchResult> run_batch(const std::vector<BatchJob>& jobs, int threads,
+                                   const std::function<void()>& on_done) {
   std::vector<BatchResult> results(jobs.size());
   std::atomic<std::size_t> next{0};
   const auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) results[i] = run_job(jobs[i]);
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      results[i] = run_job(jobs[i]);
+      if (on_done) on_done();
+    }
   };
   const int n = std::max(1, std::min<int>(threads, int(jobs.size())));
   std::vector<std::thread> pool;

@@ -5,7 +5,6 @@
 //                [--vehicles bicycle,motocross] [--jobs 2] [--seed 1] [--only-episodes 7,100]
 //
 // Prints one line per failing episode and the campaign's figures; exit 1 if any rule broke.
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -13,6 +12,8 @@
 #include <thread>
 
 #include "chaos.hpp"
+#include "program_cli.hpp"
+#include "progress.hpp"
 #include "singletrack/program.hpp"
 
 namespace {
@@ -21,6 +22,7 @@ using namespace singletrack;
 
 int run(int argc, char** argv) {
   CLI::App app{"Random-input episodes that try to break the physics"};
+  singletrack::standard_cli(app, "chaos_runner");
   int per_pair = 500, jobs = 2;
   double duration = 60;
   std::uint64_t seed = 1;
@@ -33,15 +35,15 @@ int run(int argc, char** argv) {
   app.add_option("--vehicles", vehicles, "vehicles")->delimiter(',');
   app.add_option("--jobs", jobs, "threads")->check(CLI::Range(1, 256));
   app.add_option("--seed", seed, "campaign seed");
+  bool quiet = false, progress = false;
+  app.add_flag("-q,--quiet", quiet, "print nothing but failures and the last line (no progress)");
+  app.add_flag("--progress", progress,
+               "show done/total, rate and time left even when stderr is not a terminal");
   std::vector<std::uint64_t> only;
   app.add_option("--only-episodes", only,
                  "run only these episodes of the campaign (the seeds its FAIL lines print)")
       ->delimiter(',');
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   auto specs = chaos::campaign(tracks, vehicles, per_pair, duration, seed);
   if (!only.empty())
     std::erase_if(specs, [&](const chaos::EpisodeSpec& s) {
@@ -50,14 +52,18 @@ int run(int argc, char** argv) {
   std::vector<chaos::EpisodeResult> results(specs.size());
   std::atomic<std::size_t> next{0};
   const auto start = std::chrono::steady_clock::now();
+  ProgressMeter meter(specs.size(), "episodes", !quiet && (progress || stderr_is_terminal()));
   auto worker = [&] {
-    for (std::size_t i = next++; i < specs.size(); i = next++)
+    for (std::size_t i = next++; i < specs.size(); i = next++) {
       results[i] = chaos::run_episode(specs[i]);
+      meter.done_one();
+    }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < jobs; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  meter.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   long long steps = 0;

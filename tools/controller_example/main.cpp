@@ -4,7 +4,6 @@
 // how they went. A learned policy would sit where ride() is.
 //
 //   controller_example [--episodes 1000] [--scenario S.toml] [--action-repeat 4] [--csv out.csv]
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +11,7 @@
 #include <iostream>
 #include <numbers>
 
+#include "program_cli.hpp"
 #include "singletrack/controller_env.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/number_format.hpp"
@@ -57,6 +57,7 @@ struct Rider {
 
 int run(int argc, char** argv) {
   CLI::App app{"Runs episodes through the controller API"};
+  singletrack::standard_cli(app, "controller_example");
   int episodes = 1000, action_repeat = 4;
   std::string scenario_path, csv_path;
   app.add_option("--episodes", episodes, "episodes to run")->check(CLI::Range(1, 10000000));
@@ -64,12 +65,7 @@ int run(int argc, char** argv) {
   app.add_option("--action-repeat", action_repeat, "physics steps per action")
       ->check(CLI::Range(1, 1000));
   app.add_option("--csv", csv_path, "one row per episode");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   const Scenario scenario = scenario_path.empty()
                                 ? parse_scenario_text(kDefaultScenario, "controller_example")
                                 : load_scenario(scenario_path);

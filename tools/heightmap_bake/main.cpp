@@ -9,7 +9,6 @@
 // writable).
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -18,6 +17,7 @@
 #include <thread>
 
 #include "bake.hpp"
+#include "program_cli.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/program.hpp"
 #include "singletrack/surfaces.hpp"
@@ -56,6 +56,7 @@ void progress_bar(int done, int total) {
 
 int run(int argc, char** argv) {
   CLI::App app{"Bake a mesh into a Singletrack track folder (heightmap, surfaces, obstacles)"};
+  singletrack::standard_cli(app, "heightmap_bake");
   std::string mesh_path, out_dir, pick = "highest", up = "file", layout_path, materials_path,
                                   default_surface, name;
   double cell = 0;
@@ -90,12 +91,7 @@ int run(int argc, char** argv) {
   app.add_option("--quality", quality, "Embree BVH quality: low (fastest build), medium, high")
       ->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_flag("--single-rays", single_rays, "one rtcIntersect1 per ray (for comparison)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   // A layout may carry the bake's cell size ([bake] cell_m); the command line wins.
   if (!layout_path.empty() && cell == 0 && resolution == 0) {
     const toml::table doc = io::parse_toml_file(layout_path);

@@ -2,12 +2,12 @@
 // shallow bowl with a dirt path -- deterministically from a seed.
 //
 //   make_hills --out DIR [--seed N] [--samples N] [--cell M]
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <numbers>
 
+#include "program_cli.hpp"
 #include "singletrack/surfaces.hpp"
 #include "singletrack/track.hpp"
 
@@ -34,6 +34,7 @@ struct Hill {
 
 int main(int argc, char** argv) {
   CLI::App app{"Generate the hills track"};
+  singletrack::standard_cli(app, "make_hills");
   std::string out;
   std::uint64_t seed = 2013;
   int samples = 257;
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "random seed");
   app.add_option("--samples", samples, "samples per side")->check(CLI::Range(16, 4097));
   app.add_option("--cell", cell, "sample spacing, m")->check(CLI::Range(0.05, 10.0));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
 
   try {
     // Shape of the terrain, all in metres: a bowl (so everything rolls inwards, never off the

@@ -2,10 +2,10 @@
 // named nodes) as glTF, sized from content/generators/models.toml and the vehicle files.
 //
 //   make_models --config content/generators/models.toml --vehicles content/vehicles --out DIR
-#include <CLI/CLI.hpp>
 #include <filesystem>
 
 #include "bike_writer.hpp"
+#include "program_cli.hpp"
 #include "rider_writer.hpp"
 #include "singletrack/program.hpp"
 #include "singletrack/toml_reader.hpp"
@@ -17,16 +17,13 @@ using namespace singletrack::tools;
 
 int run(int argc, char** argv) {
   CLI::App app{"Write the rider and bike models as glTF"};
+  singletrack::standard_cli(app, "make_models");
   std::string config_path, vehicles, out;
   app.add_option("--config", config_path, "models configuration (TOML)")->required();
   app.add_option("--vehicles", vehicles, "folder of the vehicle files")->required();
   app.add_option("--out", out, "folder to write rider.glb, bicycle.glb, motocross.glb into")
       ->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   const toml::table doc = io::parse_toml_file(config_path);
   const io::TableReader root(doc, config_path);
   std::filesystem::create_directories(out);

@@ -4,10 +4,10 @@
 //
 // then heightmap_bake DIR/track.glb --out DIR --layout DIR/layout.toml bakes it (the build does
 // both: cmake --build build --target content). Exit status: 0, 2 bad input, 1 failure.
-#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "generators.hpp"
+#include "program_cli.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/program.hpp"
 
@@ -15,6 +15,7 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"Generate a Singletrack track's mesh, centerline and layout"};
+  singletrack::standard_cli(app, "make_track");
   std::string kind, config_path, out;
   app.add_option("kind", kind, "velodrome, mountain_road or offroad")
       ->required()
@@ -22,12 +23,7 @@ int run(int argc, char** argv) {
   app.add_option("--config", config_path, "generator configuration (TOML)")->required();
   app.add_option("--out", out, "folder to write track.glb, centerline.csv, layout.toml into")
       ->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   const toml::table doc = singletrack::io::parse_toml_file(config_path);
   const singletrack::io::TableReader config(doc, config_path);
   if (kind == "velodrome") singletrack::tools::generate_velodrome(config, out);

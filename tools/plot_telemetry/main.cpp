@@ -7,12 +7,12 @@
 //
 // Writes DIR/speed.png, roll.png, steer.png, power.png, path.png (those whose columns the runs
 // have) and the data and gnuplot script that made them (DIR/data/, DIR/plots.gp).
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 
+#include "program_cli.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/number_format.hpp"
 #include "singletrack/program.hpp"
@@ -176,6 +176,7 @@ bool path_plot(std::ostream& gp, const std::vector<Run>& runs, const fs::path& p
 
 int run(int argc, char** argv) {
   CLI::App app{"Telemetry CSVs to PNG plots (gnuplot)"};
+  singletrack::standard_cli(app, "plot_telemetry");
   std::vector<std::string> files, labels;
   std::string out_dir, track;
   int width = 1200, height = 700;
@@ -189,12 +190,7 @@ int run(int argc, char** argv) {
   app.add_option("--width", width, "image width, px")->check(CLI::Range(200, 8000));
   app.add_option("--height", height, "image height, px")->check(CLI::Range(150, 8000));
   app.add_flag("-q,--quiet", quiet, "print nothing but errors");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     throw std::runtime_error("gnuplot not found (tools/install_deps.sh installs gnuplot-nox)");
 

@@ -10,13 +10,14 @@
 //   singletrack-run --diff A.csv B.csv [--tolerance COL=TOL]... [--default-tolerance T]
 //
 // Exit status: 0 success, 2 bad input ("error: FILE: KEY: reason" on stderr), 1 internal failure.
-#include <CLI/CLI.hpp>
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "program_cli.hpp"
+#include "progress.hpp"
 #include "singletrack/batch.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/expectations.hpp"
@@ -39,6 +40,7 @@ struct Options {
   double default_tolerance = 0;
   int jobs = 1;
   bool quiet = false, force = false, check = false, update_golden = false, list_params = false;
+  bool progress = false;  // --progress: show it even when stderr is not a terminal
 };
 
 // The plot tool beside this program (the build puts them in one folder), else on PATH.
@@ -80,8 +82,7 @@ void plot_failure(const Options& o, const CheckCase& c, const std::string& csv) 
 }
 
 int run_check(const Options& o) {
-  if (o.scenarios.size() != 1)
-    throw InputError("--check", "scenario", "--check takes one case file");
+  if (o.scenarios.size() != 1) throw InputError("command line", "--check", "takes one case file");
   const CheckCase c = load_check_case(o.scenarios.front(), o.sets);
   std::ostringstream csv;
   CsvTelemetry sink(csv);
@@ -213,9 +214,15 @@ int report(const std::vector<BatchResult>& results, const std::vector<std::strin
   return code;
 }
 
+// Progress on a terminal (or asked for), never with --quiet.
+bool show_progress(const Options& o) {
+  return !o.quiet && (o.progress || stderr_is_terminal());
+}
+
 int run_many(const Options& o) {
   if (o.out_dir.empty())
-    throw InputError("--out-dir", "--out-dir", "several scenarios need --out-dir");
+    throw InputError("command line", "--out-dir",
+                     "several scenarios need a folder for their outputs");
   fs::create_directories(o.out_dir);
   std::vector<BatchJob> jobs;
   std::vector<std::string> names;
@@ -228,7 +235,9 @@ int run_many(const Options& o) {
     jobs.push_back(
         {s, o.sets, fs::path(o.out_dir) / (stem + ".csv"), fs::path(o.out_dir) / (stem + ".json")});
   }
-  const auto results = run_batch(jobs, o.jobs);
+  ProgressMeter meter(jobs.size(), "runs", show_progress(o));
+  const auto results = run_batch(jobs, o.jobs, [&] { meter.done_one(); });
+  meter.finish();
   if (!o.quiet)
     for (std::size_t i = 0; i < results.size(); ++i)
       if (results[i].exit_code == 0) std::cout << names[i] << ": ok\n";
@@ -236,8 +245,7 @@ int run_many(const Options& o) {
 }
 
 int run_sweep(const Options& o) {
-  if (o.scenarios.size() != 1)
-    throw InputError("--sweep", "scenario", "a sweep takes one scenario");
+  if (o.scenarios.size() != 1) throw InputError("command line", "--sweep", "takes one scenario");
   std::vector<SweepAxis> axes;
   for (const std::string& s : o.sweeps) axes.push_back(parse_sweep(s));
   const auto grid = sweep_grid(axes);
@@ -257,7 +265,9 @@ int run_sweep(const Options& o) {
     }
     jobs.push_back(std::move(job));
   }
-  const auto results = run_batch(jobs, o.jobs);
+  ProgressMeter meter(jobs.size(), "runs", show_progress(o));
+  const auto results = run_batch(jobs, o.jobs, [&] { meter.done_one(); });
+  meter.finish();
   const std::string table = !o.results_path.empty() ? o.results_path
                             : !o.out_dir.empty()    ? (fs::path(o.out_dir) / "results.csv").string()
                                                     : "";
@@ -274,35 +284,65 @@ int run_sweep(const Options& o) {
 
 int run(int argc, char** argv) {
   CLI::App app{"Singletrack headless scenario runner"};
+  singletrack::standard_cli(app, "singletrack-run");
   Options o;
-  app.add_option("scenario", o.scenarios, "scenario files (TOML)");
-  app.add_option("--out", o.out_path, "telemetry CSV to write (one scenario)");
-  app.add_option("--summary", o.summary_path, "summary JSON to write (one scenario)");
-  app.add_option("--set", o.sets, "override a scenario key: KEY=VALUE (repeatable)");
-  app.add_option("--record", o.record_path, "record the run's replay to this file");
-  app.add_option("--replay", o.replay_path, "re-simulate a replay file");
-  app.add_flag("--force", o.force, "replay even if the header does not match the content");
-  app.add_option("--jobs", o.jobs, "scenarios run at once (threads)")->check(CLI::Range(1, 1024));
-  app.add_option("--out-dir", o.out_dir, "folder for each run's CSV and JSON (several scenarios)");
-  app.add_option("--sweep", o.sweeps, "parameter grid axis KEY=FROM:TO:COUNT (repeatable)");
-  app.add_option("--results", o.results_path, "the sweep's results table (CSV)");
-  app.add_flag("--check", o.check, "run a regression case and hold it to its [expect] table");
-  app.add_flag("--update-golden", o.update_golden, "with --check: rewrite the case's golden trace");
-  app.add_option("--plot-dir", o.plot_dir, "with --check: plots of a failing case go here");
-  app.add_option("--diff", o.diff, "which columns of telemetry B moved from A")->expected(2);
-  app.add_option("--tolerance", o.tolerances, "with --diff: COLUMN=TOLERANCE (repeatable)");
+  // The modes, each its own group in --help: run (one scenario or several), batch and sweep,
+  // replay, check a regression case, diff two telemetry files; and what goes with all.
+  const std::string run_mode = "Run a scenario (one, or several with --out-dir)";
+  const std::string batch_mode = "Batch and sweep";
+  const std::string replay_mode = "Replay";
+  const std::string check_mode = "Regression check";
+  const std::string diff_mode = "Diff two telemetry files";
+  app.add_option("scenario", o.scenarios, "scenario files (TOML)")->group(run_mode);
+  app.add_option("--out", o.out_path, "telemetry CSV to write (one scenario)")->group(run_mode);
+  app.add_option("--summary", o.summary_path, "summary JSON to write (one scenario)")
+      ->group(run_mode);
+  app.add_option("--set", o.sets, "override a scenario key: KEY=VALUE (repeatable)")
+      ->group(run_mode);
+  app.add_option("--record", o.record_path, "record the run's replay to this file")
+      ->group(run_mode);
+  app.add_option("--jobs", o.jobs, "scenarios run at once (threads)")
+      ->check(CLI::Range(1, 1024))
+      ->group(batch_mode);
+  app.add_option("--out-dir", o.out_dir, "folder for each run's CSV and JSON (several scenarios)")
+      ->group(batch_mode);
+  app.add_option("--sweep", o.sweeps, "parameter grid axis KEY=FROM:TO:COUNT (repeatable)")
+      ->group(batch_mode);
+  app.add_option("--results", o.results_path, "the sweep's results table (CSV)")->group(batch_mode);
+  app.add_flag("--progress", o.progress,
+               "show done/total, rate and time left even when stderr is not a terminal")
+      ->group(batch_mode);
+  app.add_option("--replay", o.replay_path, "re-simulate a replay file")->group(replay_mode);
+  app.add_flag("--force", o.force, "replay even if the header does not match the content")
+      ->group(replay_mode);
+  app.add_flag("--check", o.check, "run a regression case and hold it to its [expect] table")
+      ->group(check_mode);
+  app.add_flag("--update-golden", o.update_golden, "with --check: rewrite the case's golden trace")
+      ->group(check_mode);
+  app.add_option("--plot-dir", o.plot_dir, "with --check: plots of a failing case go here")
+      ->group(check_mode);
+  app.add_option("--diff", o.diff, "which columns of telemetry B moved from A")
+      ->expected(2)
+      ->group(diff_mode);
+  app.add_option("--tolerance", o.tolerances, "with --diff: COLUMN=TOLERANCE (repeatable)")
+      ->group(diff_mode);
   app.add_option("--default-tolerance", o.default_tolerance, "with --diff: for other columns")
-      ->check(CLI::NonNegativeNumber);
-  app.add_flag("-q,--quiet", o.quiet, "do not print the summary");
+      ->check(CLI::NonNegativeNumber)
+      ->group(diff_mode);
+  app.add_flag("-q,--quiet", o.quiet, "print nothing but failures (no summary, no progress)");
   app.add_flag("--list-params", o.list_params,
                "print every vehicle-file parameter (key, unit, range, live, summary name) as "
                "Markdown");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
+  app.footer(
+      "Examples:\n"
+      "  singletrack-run content/scenarios/default.toml --out run.csv --summary run.json\n"
+      "  singletrack-run lap.toml --set autopilot.speed_mps=9 --record lap.replay\n"
+      "  singletrack-run a.toml b.toml --jobs 2 --out-dir runs/\n"
+      "  singletrack-run lap.toml --sweep params.steering.cs=20:60:5 --results sweep.csv\n"
+      "  singletrack-run --replay lap.replay --out again.csv\n"
+      "  singletrack-run --check tests/regression/bicycle_steady_turn.toml\n"
+      "  singletrack-run --diff a.csv b.csv --tolerance speed_mps=1e-6");
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   const bool single_out = !o.out_path.empty() || !o.summary_path.empty();
   if (o.list_params) {
     std::cout << vehicle_parameter_table_markdown();
@@ -310,16 +350,17 @@ int run(int argc, char** argv) {
   }
   if (!o.diff.empty()) return run_diff(o);
   if (o.check) return run_check(o);
-  if (o.update_golden) throw InputError("--update-golden", "--update-golden", "goes with --check");
+  if (o.update_golden) throw InputError("command line", "--update-golden", "goes with --check");
   if (!o.replay_path.empty()) {
     if (!o.scenarios.empty() || !o.sweeps.empty() || !o.record_path.empty())
-      throw InputError("--replay", "--replay", "takes no scenario, --sweep or --record");
+      throw InputError("command line", "--replay", "takes no scenario, --sweep or --record");
     return run_replay_file(o);
   }
   if (o.scenarios.empty()) throw InputError("singletrack-run", "scenario", "no scenario given");
   if (!o.sweeps.empty()) {
     if (single_out || !o.record_path.empty())
-      throw InputError("--sweep", "--sweep", "writes a results table: use --results/--out-dir");
+      throw InputError("command line", "--sweep",
+                       "writes a results table: use --results/--out-dir");
     return run_sweep(o);
   }
   if (o.scenarios.size() > 1 || !o.out_dir.empty()) {

@@ -3,13 +3,13 @@
 // For looking at what a bake produced without starting the game.
 //
 //   track_preview TRACK --out preview.png [--width 1600]
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 
 #include "gltf_writer.hpp"
+#include "program_cli.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/program.hpp"
 #include "singletrack/surfaces.hpp"
@@ -21,16 +21,13 @@ using namespace singletrack;
 
 int run(int argc, char** argv) {
   CLI::App app{"Top-view PNG of a Singletrack track folder"};
+  singletrack::standard_cli(app, "track_preview");
   std::string track_path, out;
   int width = 1600;
   app.add_option("track", track_path, "track folder (or name, or procedural spec)")->required();
   app.add_option("--out", out, "PNG to write")->required();
   app.add_option("--width", width, "image width in pixels")->check(CLI::Range(16, 8192));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto stop = singletrack::parse_cli(app, argc, argv)) return *stop;
   const Track t = resolve_track(track_path, ".", "track_preview", "track");
   const Heightmap& hm = t.heightmap;
   const double metres_per_px = (hm.max_x() - hm.origin_x()) / (width - 1);

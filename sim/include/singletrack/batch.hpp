@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <utility>
@@ -25,8 +26,10 @@ struct BatchResult {
   RunSummary summary;
 };
 
-// Runs every job, `threads` at a time; results in the jobs' order.
-std::vector<BatchResult> run_batch(const std::vector<BatchJob>& jobs, int threads);
+// Runs every job, `threads` at a time; results in the jobs' order. `on_done` (if given) is
+// called from the worker threads as each job ends (a progress meter: it must be thread-safe).
+std::vector<BatchResult> run_batch(const std::vector<BatchJob>& jobs, int threads,
+                                   const std::function<void()>& on_done = {});
 
 // One axis of a sweep, "KEY=a:b:n": n values from a to b, evenly spaced, both ends included.
 struct SweepAxis {
