@@ -127,6 +127,7 @@ int run(int argc, char** argv) {
         }
         if (keys.action("menu")) glfwSetWindowShouldClose(window, 1);
       } else {
+        if (session->first_ride && key_presses.any()) session->first_ride = false;
         bool shot = false;
         if (ride_hotkeys(keys, window, o, session, camera, flags, now, shot) ==
             AfterHotkeys::new_frame) {

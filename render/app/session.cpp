@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "input/key_help.hpp"
 #include "singletrack/autopilot.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
@@ -81,6 +82,8 @@ Session start_session(const Options& o) {
   bool written = false;
   s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));
   if (written) std::cerr << "singletrack: wrote your input settings to " << config.string() << "\n";
+  // A first ride (not an unattended one) starts with the hint of the keys that matter.
+  s.first_ride = written && !s.scripted;
   s.current = s.previous = s.sim().body().pose();
   s.columns = s.sim().columns();
   return s;
@@ -119,6 +122,8 @@ HudValues session_hud(Session& s, const std::string& camera, bool paused, bool h
   hud.split_s = or_zero(lap.last_split_s);
   hud.paused = paused;
   hud.help = help;
+  if (help) hud.help_lines = key_help_lines(s.mapper->settings());
+  if (s.first_ride) hud.first_ride_hint = first_ride_hint_lines(s.mapper->settings());
   hud.camera = camera;
   hud.message = message;
   set_vehicle(hud, s.sim().body());

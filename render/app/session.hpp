@@ -35,6 +35,7 @@ struct Session {
   double accumulator = 0;
   int gear = 0;  // the player's choice: 0 automatic, else 1..n (the vehicle caps it)
   bool scripted = false;
+  bool first_ride = false;  // no settings file before this run: the hint shows until a key
   std::string vehicle;
 };
 

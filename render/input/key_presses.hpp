@@ -19,6 +19,8 @@ class KeyPresses {
   void on_key(int key, int action);
   // In the frame: whether `key` was pressed since the last end_frame() (once per press).
   bool pressed(int key) const;
+  // Whether any key was pressed since the last end_frame() (a hint dismissed by any key).
+  bool any() const { return !queued_.empty(); }
   // After the frame has read its presses.
   void end_frame() { queued_.clear(); }
 

@@ -22,30 +22,7 @@ double get(const HudValues& h, const char* key) {
   return it == h.v.end() ? 0.0 : it->second;
 }
 
-const char* const kHelp[] = {"W / Up        throttle (pedal harder)",
-                             "S / Down      both brakes",
-                             "Q / E         front / rear brake",
-                             "A D / Left Right   lean left / right",
-                             "Z / X         rider lean back / forward",
-                             "1-5           gear (0: automatic)   PgUp/PgDn shift",
-                             "C             camera: chase / first person / orbit",
-                             "Mouse drag    orbit (orbit camera)",
-                             "R             reset to the last checkpoint",
-                             "P             pause",
-                             "Shift+D / F3  debug overlay: contacts, forces, probes, graphs",
-                             "T             tuning panel: steering gains, stabiliser, rider spring",
-                             "F5 / F6       keep this run as a replay / watch the last kept",
-                             "Replays: P pause, Left/Right 5 s, [ ] slower/faster, Home restart",
-                             "F1            this help",
-                             "F12           screenshot (PNG)",
-                             "Esc           quit",
-                             nullptr};
-
 }  // namespace
-
-const char* const* key_help_lines() {
-  return kHelp;
-}
 
 void set_columns(HudValues& hud, const std::vector<std::string>& columns, const TelemetryRow& row) {
   for (std::size_t i = 0; i < row.values.size() && i < columns.size(); ++i)
@@ -184,7 +161,16 @@ void draw_hud(const HudValues& h, int width, int height) {
     ImGui::Begin("Keys", nullptr,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                      ImGuiWindowFlags_NoCollapse);
-    for (const char* const* line = kHelp; *line; ++line) ImGui::TextUnformatted(*line);
+    for (const std::string& line : h.help_lines) ImGui::TextUnformatted(line.c_str());
+    ImGui::End();
+  }
+  if (!h.first_ride_hint.empty() && !h.help) {
+    ImGui::SetNextWindowPos(ImVec2(float(width) / 2, float(height) * 0.62f), 0, ImVec2(0.5f, 0));
+    ImGui::SetNextWindowBgAlpha(0.8f);
+    ImGui::Begin("first ride", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                     ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+    for (const std::string& line : h.first_ride_hint) ImGui::TextUnformatted(line.c_str());
     ImGui::End();
   }
 }

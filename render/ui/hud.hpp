@@ -26,6 +26,9 @@ struct HudValues {
   bool finished = false;
   bool paused = false;
   bool help = false;
+  std::vector<std::string> help_lines;  // the keys overlay: the bindings in force
+  // The first ride's hint (no settings file yet), until any key is pressed.
+  std::vector<std::string> first_ride_hint;
   std::string camera;
   std::string message;  // e.g. "screenshot saved"
   // From the vehicle, not the telemetry: the pedalling rider's best cadence (0: an engine), and
@@ -66,8 +69,5 @@ void set_vehicle(HudValues& hud, const Body& body);
 
 // Inside an ImGui frame.
 void draw_hud(const HudValues& hud, int width, int height);
-
-// The keys of play, for the help overlay and the docs.
-const char* const* key_help_lines();
 
 }  // namespace singletrack::render
