@@ -37,8 +37,14 @@ if(SINGLETRACK_FUZZ)
   add_link_options(-fsanitize=${SINGLETRACK_FUZZ_SANITIZERS})
 endif()
 
+# The sanitizer build ("asan" preset, -O1 -g1): ASan and UBSan less its null and alignment
+# checks. Measured on 2026-12-21 on the sim library's largest unit: 55 s at -O2 -g, 12 s at
+# -O1 -g1, 8.5 s without those two checks, which instrument every pointer use: a null
+# dereference still stops the run, as ASan's SEGV report with its stack, and x86-64 loads
+# misaligned data (our binary readers copy with memcpy).
 if(SINGLETRACK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -60,5 +66,14 @@ if(SINGLETRACK_UNITY_BUILD)
   foreach(library singletrack_sim singletrack_input singletrack_render singletrack_tools
                   singletrack_generators)
     set_target_properties(${library} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+  endforeach()
+  # The test binaries, the player and the model generator too (eight sources a unit): measured
+  # on 2026-12-21, their sources spent most of their compile on the same GoogleTest, sim and
+  # ImGui headers again (unit_tests 96 s -> 44 s of compile in the release build).
+  foreach(program unit_tests input_tests cli_tests content_tests reliability_tests singletrack
+                  make_models)
+    if(TARGET ${program})
+      set_target_properties(${program} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
   endforeach()
 endif()

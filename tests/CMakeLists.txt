@@ -5,9 +5,12 @@ target_include_directories(singletrack_test_support PUBLIC support ${CMAKE_SOURC
 target_link_libraries(singletrack_test_support PUBLIC singletrack::sim GTest::gtest GTest::gtest_main)
 singletrack_warnings(singletrack_test_support)
 
-# One binary per area; every TEST becomes its own ctest entry.
+# One binary per area; every TEST becomes its own ctest entry. The tests named after
+# RELEASE_ONLY are labelled `release-only`: the sanitizer pass (test preset "asan") leaves them
+# to the release suite.
 function(singletrack_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "RELEASE_ONLY")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE singletrack_test_support nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     SINGLETRACK_RUN_PATH="$<TARGET_FILE:singletrack-run>"
@@ -23,7 +26,14 @@ function(singletrack_test name)
   # binary: a fifth off the test binaries' build.
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <btBulletDynamicsCommon.h>
     <algorithm> <cmath> <functional> <map> <memory> <optional> <string> <vector>)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_RELEASE_ONLY)
+    list(JOIN arg_RELEASE_ONLY ":" release_only)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${release_only}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${release_only}"
+                         PROPERTIES LABELS release-only)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 singletrack_test(unit_tests
@@ -74,7 +84,15 @@ singletrack_test(input_tests render/input_test.cpp render/bike_rig_test.cpp rend
                  render/debug_overlay_test.cpp render/splat_map_test.cpp render/key_help_test.cpp)
 target_link_libraries(input_tests PRIVATE singletrack_render)
 add_dependencies(input_tests content)  # the rider and bike models for the rig and IK tests
-singletrack_test(render_tests render/render_test.cpp render/display.cpp)
+# The real window under Xvfb: llvmpipe draws each frame on the CPU, and these are most of the
+# suite's time (under the sanitizers 230 s of 630). The sanitizer pass keeps the broadest frame
+# (sky, track, bike, rider, HUD) and the bad arguments; the rest draw the same code again
+# (twice, a replay, every track, a fixed view, the bench) and run in the release suite only.
+singletrack_test(render_tests render/render_test.cpp render/display.cpp
+  RELEASE_ONLY Render.TheDebugOverlayDrawsOverTheScene Render.TheSameFrameTwiceIsTheSameImage
+               Render.EveryGeneratedTrackAndAHeightmapOnlyTrackRender
+               Render.ARunIsKeptAndWatchedAsAReplay Render.GroundSurfacesBlendAcrossTheirBorders
+               Render.AFixedViewIsCheckedAndHoldsStill Render.BenchFramesPrintsTheFiguresWithinTheGoal)
 target_link_libraries(render_tests PRIVATE PkgConfig::STB)
 target_compile_definitions(render_tests PRIVATE SINGLETRACK_PATH="$<TARGET_FILE:singletrack>")
 add_dependencies(render_tests singletrack content)

@@ -24,10 +24,12 @@ TEST(Batch, TwoThreadsGiveTheBytesOfOneAtATime) {
       "= 7.0\n"};
   std::vector<BatchJob> serial, parallel;
   for (std::size_t i = 0; i < texts.size(); ++i) {
-    const auto s = dir / ("s" + std::to_string(i) + ".toml");
+    // (the number named first: GCC 12 warns falsely of "literal" + std::string&& once inlined)
+    const std::string n = std::to_string(i);
+    const auto s = dir / ("s" + n + ".toml");
     test::write_file(s, texts[i]);
-    serial.push_back({s, {}, dir / ("a" + std::to_string(i) + ".csv"), {}});
-    parallel.push_back({s, {}, dir / ("b" + std::to_string(i) + ".csv"), {}});
+    serial.push_back({s, {}, dir / ("a" + n + ".csv"), {}});
+    parallel.push_back({s, {}, dir / ("b" + n + ".csv"), {}});
   }
   const auto one = run_batch(serial, 1), two = run_batch(parallel, 2);
   for (std::size_t i = 0; i < texts.size(); ++i) {
