@@ -12,6 +12,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 option(SINGLETRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SINGLETRACK_VALIDATE "Enable expensive whole-structure checks" OFF)
 option(SINGLETRACK_BUILD_TESTS "Build the test suite" ON)
+# The Python module (python/, docs/PYTHON.md). Off in the sanitizer and fuzz builds: an
+# instrumented extension needs the sanitizer's runtime loaded into the interpreter first.
+option(SINGLETRACK_PYTHON "Build the Python module" ON)
+if(SINGLETRACK_SANITIZE OR SINGLETRACK_FUZZ)
+  set(SINGLETRACK_PYTHON OFF)
+endif()
+# Debian's own interpreter (the one that sees python3-numpy and python3-pytest), not whichever
+# python3 is first on PATH.
+if(SINGLETRACK_PYTHON AND NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the interpreter the module is built for")
+endif()
 option(SINGLETRACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 include(cmake/Dependencies.cmake)
@@ -56,6 +67,11 @@ add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(content)
 add_subdirectory(render)
+if(SINGLETRACK_PYTHON)
+  # The module links the sim library into a shared object: position-independent code.
+  set_target_properties(singletrack_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
 
 if(SINGLETRACK_BUILD_TESTS)
   enable_testing()

@@ -60,6 +60,12 @@ add_library(singletrack_sim STATIC
   scenario/telemetry_csv.cpp
   scenario/expectations.cpp
   scenario/controller_env.cpp
+  tasks/centerline_progress.cpp
+  tasks/lap_task.cpp
+  tasks/task_file.cpp
+  tasks/task_registry.cpp
+  tasks/vector_task_env.cpp
+  tasks/worker_pool.cpp
 )
 add_library(singletrack::sim ALIAS singletrack_sim)
 find_package(Threads REQUIRED)

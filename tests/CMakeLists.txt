@@ -57,6 +57,7 @@ singletrack_test(unit_tests
   unit/snapshot_test.cpp
   unit/sphere_physics_test.cpp
   unit/stabiliser_test.cpp
+  unit/task_test.cpp
   unit/structure_test.cpp
   unit/surfaces_environment_test.cpp
   unit/text_format_test.cpp
@@ -124,6 +125,17 @@ if(SINGLETRACK_BUILD_BENCHMARKS)
   add_executable(bake_bench bench/bake_bench.cpp)
   target_link_libraries(bake_bench PRIVATE singletrack_bake singletrack_tools)
   singletrack_warnings(bake_bench)
+endif()
+# The Python module (python/): pytest against the build's package, one ctest per test file.
+if(SINGLETRACK_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(stem ${file} NAME_WE)
+    add_test(NAME python.${stem}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(python.${stem} PROPERTIES LABELS python ENVIRONMENT
+      "PYTHONPATH=${SINGLETRACK_PYTHON_DIR};SINGLETRACK_RUN=$<TARGET_FILE:singletrack-run>")
+  endforeach()
 endif()
 add_subdirectory(regression)
 singletrack_test(reliability_tests reliability/long_run_test.cpp reliability/chaos_test.cpp

@@ -20,6 +20,7 @@ packages=(
   clang-format
   xvfb xauth libgl1-mesa-dri mesa-utils  # headless rendering tests
   gnuplot-nox            # tools/plot_telemetry
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
 )
 
 missing=()

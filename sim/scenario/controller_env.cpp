@@ -8,6 +8,10 @@ ControllerEnv::ControllerEnv(int action_repeat) : action_repeat_(action_repeat) 
   if (action_repeat < 1) throw std::invalid_argument("ControllerEnv: action_repeat must be >= 1");
 }
 
+ControllerEnv::ControllerEnv(int action_repeat, TrackCache cache) : ControllerEnv(action_repeat) {
+  cache_ = std::move(cache);
+}
+
 ControllerEnv::~ControllerEnv() = default;
 
 const Simulation& ControllerEnv::simulation() const {

@@ -22,14 +22,23 @@ double speed_of(const Vec3d& v) {
 }
 }  // namespace
 
+std::shared_ptr<const Track> load_track_for(const Scenario& scenario, TrackCache& cache) {
+  const std::string cache_key = scenario.track + "\n" + scenario.dir.string();
+  if (!cache.track || cache.key != cache_key) {
+    cache = {cache_key,
+             std::make_shared<const Track>(
+                 resolve_track(scenario.track, scenario.dir, scenario.file, "track")),
+             nullptr};
+  }
+  return cache.track;
+}
+
 Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(scenario) {
-  const std::string cache_key = scenario_.track + "\n" + scenario_.dir.string();
-  if (cache && cache->track && cache->key == cache_key) {
-    track_ = cache->track;
+  if (cache) {
+    track_ = load_track_for(scenario_, *cache);
   } else {
     track_ = std::make_shared<const Track>(
         resolve_track(scenario_.track, scenario_.dir, scenario_.file, "track"));
-    if (cache) *cache = {cache_key, track_, nullptr};
   }
   environment_ = load_environment(&scenario_.environment, scenario_.file);
   vehicle_ =

@@ -28,6 +28,8 @@ struct Observation {
 class ControllerEnv {
  public:
   explicit ControllerEnv(int action_repeat = 1);
+  // With a track already loaded (load_track_for): its episodes do not load it again.
+  ControllerEnv(int action_repeat, TrackCache cache);
   ~ControllerEnv();
 
   // Starts an episode of `scenario` (its [[input]] timeline and [autopilot] do not act: the

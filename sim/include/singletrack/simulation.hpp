@@ -50,6 +50,10 @@ struct TrackCache {
   std::shared_ptr<ProbeScene> probes;
 };
 
+// The scenario's track from the cache, or loaded into it (and its probe scene forgotten) when
+// the cache holds another. Throws InputError for bad content.
+std::shared_ptr<const Track> load_track_for(const Scenario& scenario, TrackCache& cache);
+
 // A live-tuning change (play's T panel): from this step on the parameter has this value.
 struct TuningChange {
   long long step = 0;  // applied before this step
