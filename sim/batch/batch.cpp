@@ -132,6 +132,38 @@ std::vector<std::string> sweep_assignments(const std::vector<SweepAxis>& axes,
   return out;
 }
 
+Shard parse_shard(const std::string& spec) {
+  const auto fail = [&]() -> Shard {
+    throw InputError("command line", "--shard",
+                     "expected K/N with 1 <= K <= N <= " + std::to_string(limits::kMaxShards) +
+                         " (the K-th of N slices, e.g. 3/8), got '" + spec + "'");
+  };
+  const auto slash = spec.find('/');
+  if (slash == std::string::npos) return fail();
+  const auto whole = [](const std::string& t, long long& out) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    out = std::stoll(t);
+    return true;
+  };
+  Shard shard;
+  if (!whole(spec.substr(0, slash), shard.index) || !whole(spec.substr(slash + 1), shard.count))
+    return fail();
+  if (shard.count < 1 || shard.count > limits::kMaxShards || shard.index < 1 ||
+      shard.index > shard.count)
+    return fail();
+  return shard;
+}
+
+std::pair<std::size_t, std::size_t> shard_range(std::size_t total, const Shard& shard) {
+  // floor((K-1) M / N) .. floor(K M / N): contiguous, in order, sizes differing by one at most.
+  // (total and K are at most 10^6 each, a sweep's runs and kMaxShards: the product fits.)
+  const auto at = [&](long long k) {
+    return std::size_t(std::uint64_t(total) * std::uint64_t(k) / std::uint64_t(shard.count));
+  };
+  return {at(shard.index - 1), at(shard.index)};
+}
+
 void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,
                          const std::vector<std::vector<double>>& points,
                          const std::vector<std::string>& names,

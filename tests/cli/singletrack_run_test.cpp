@@ -1,8 +1,12 @@
 // singletrack-run as a user runs it: exit codes, error messages, output files, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "singletrack/batch.hpp"
+#include "singletrack/error.hpp"
 #include "test_support.hpp"
 
 namespace singletrack {
@@ -338,6 +342,79 @@ TEST(ControllerExample, RunsEpisodesThroughTheApi) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 21);
   // The straight-ahead episode (the middle one) holds its heading.
   EXPECT_NE(csv.find("\n10,0,"), std::string::npos) << csv;
+}
+
+}  // namespace
+}  // namespace singletrack
+
+namespace singletrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kShardRunner = SINGLETRACK_RUN_PATH;
+
+// The code block after a marker in a document (the docs' worked examples are tests).
+std::string example_after(const fs::path& doc, const std::string& marker) {
+  const std::string text = test::read_file(doc);
+  const auto at = text.find(marker);
+  if (at == std::string::npos) return "";
+  const auto open = text.find("```sh\n", at);
+  const auto close = text.find("\n```", open + 6);
+  if (open == std::string::npos || close == std::string::npos) return "";
+  return text.substr(open + 6, close - open - 6) + "\n";
+}
+
+TEST(SingletrackRunShard, TheDocsWorkedExampleMakesTheWholeTable) {
+  const fs::path source = fs::path(SINGLETRACK_SOURCE_CONTENT_DIR).parent_path();
+  const std::string example =
+      example_after(source / "docs" / "SCENARIOS.md", "<!-- shard-example -->");
+  ASSERT_NE(example.find("--shard"), std::string::npos) << example;
+  // The repository root as the example sees it: build/singletrack-run and tests/regression/.
+  test::TempDir root;
+  fs::create_directories(root / "build");
+  fs::create_symlink(kShardRunner, root / "build" / "singletrack-run");
+  fs::create_directories(root / "tests");
+  fs::create_directory_symlink(source / "tests" / "regression", root / "tests" / "regression");
+  test::write_file(root / "example.sh",
+                   "set -euo pipefail\ncd '" + root.path().string() + "'\n" + example);
+  const auto ran = test::run_process({"/bin/bash", (root / "example.sh").string()});
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+
+  const auto whole = test::run_process(
+      {kShardRunner, (source / "tests/regression/motocross_steady_turn.toml").string(), "--sweep",
+       "start.speed_mps=4:8:5", "--sweep", "duration_s=1:2:2", "--results",
+       (root / "whole.csv").string(), "--quiet"});
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const std::string table = test::read_file(root / "results.csv");
+  EXPECT_EQ(table, test::read_file(root / "whole.csv"));
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 11);  // a header and 10 runs
+  // Each slice holds its own contiguous runs, named by their place in the whole grid.
+  EXPECT_NE(test::read_file(root / "shards" / "results_3.csv").find("motocross_steady_turn_9,"),
+            std::string::npos);
+}
+
+TEST(SingletrackRunShard, SlicesAreCheckedAndCoverEveryRunOnce) {
+  for (const auto& [total, n] : std::vector<std::pair<std::size_t, long long>>{
+           {10, 3}, {7, 7}, {3, 5}, {1000000, 999983}, {0, 4}}) {
+    std::size_t next = 0;
+    for (long long k = 1; k <= n; ++k) {
+      const auto [first, last] = shard_range(total, Shard{k, n});
+      ASSERT_EQ(first, next) << total << " " << k << "/" << n;
+      ASSERT_LE(last - first, total / std::size_t(n) + 1);
+      next = last;
+    }
+    EXPECT_EQ(next, total);
+  }
+  for (const std::string bad : {"0/3", "4/3", "3", "a/b", "1/0", "-1/2", "1/2/3", "", "1/9999999"})
+    EXPECT_THROW(parse_shard(bad), InputError) << bad;
+  const auto r = test::run_process({kShardRunner, SINGLETRACK_DEFAULT_SCENARIO, "--shard", "1/2"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--shard: slices a sweep or several scenarios"), std::string::npos) << r.err;
+  const auto bad = test::run_process({kShardRunner, SINGLETRACK_DEFAULT_SCENARIO, "--sweep",
+                                      "duration_s=1:2:2", "--shard", "3/2"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("got '3/2'"), std::string::npos) << bad.err;
 }
 
 }  // namespace

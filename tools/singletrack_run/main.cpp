@@ -36,6 +36,7 @@ using namespace singletrack;
 struct Options {
   std::vector<std::string> scenarios;
   std::string out_path, summary_path, record_path, replay_path, out_dir, results_path, plot_dir;
+  std::string shard;  // "K/N": run only the K-th of N slices of a batch or sweep
   std::vector<std::string> sets, sweeps, diff, tolerances;
   double default_tolerance = 0;
   int jobs = 1;
@@ -214,6 +215,10 @@ int report(const std::vector<BatchResult>& results, const std::vector<std::strin
   return code;
 }
 
+Shard shard_of(const Options& o) {
+  return o.shard.empty() ? Shard{} : parse_shard(o.shard);
+}
+
 // Progress on a terminal (or asked for), never with --quiet.
 bool show_progress(const Options& o) {
   return !o.quiet && (o.progress || stderr_is_terminal());
@@ -235,6 +240,12 @@ int run_many(const Options& o) {
     jobs.push_back(
         {s, o.sets, fs::path(o.out_dir) / (stem + ".csv"), fs::path(o.out_dir) / (stem + ".json")});
   }
+  // A scheduler's slice: the K-th of N runs of the scenarios, in their order.
+  const auto [first, last] = shard_range(jobs.size(), shard_of(o));
+  jobs = std::vector<BatchJob>(jobs.begin() + std::ptrdiff_t(first),
+                               jobs.begin() + std::ptrdiff_t(last));
+  names = std::vector<std::string>(names.begin() + std::ptrdiff_t(first),
+                                   names.begin() + std::ptrdiff_t(last));
   ProgressMeter meter(jobs.size(), "runs", show_progress(o));
   const auto results = run_batch(jobs, o.jobs, [&] { meter.done_one(); });
   meter.finish();
@@ -253,7 +264,12 @@ int run_sweep(const Options& o) {
   if (!o.out_dir.empty()) fs::create_directories(o.out_dir);
   std::vector<BatchJob> jobs;
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
+  // A scheduler's slice of the grid (all of it without --shard); runs keep their grid index in
+  // their names, so the slices' files and rows never collide and concatenate in order.
+  const auto [first, last] = shard_range(grid.size(), shard_of(o));
+  const std::vector<std::vector<double>> points(grid.begin() + std::ptrdiff_t(first),
+                                                grid.begin() + std::ptrdiff_t(last));
+  for (std::size_t i = first; i < last; ++i) {
     std::vector<std::string> sets = o.sets;
     for (const std::string& a : sweep_assignments(axes, grid[i])) sets.push_back(a);
     const std::string name = scenario.stem().string() + "_" + std::to_string(i);
@@ -272,10 +288,10 @@ int run_sweep(const Options& o) {
                             : !o.out_dir.empty()    ? (fs::path(o.out_dir) / "results.csv").string()
                                                     : "";
   if (table.empty()) {
-    write_results_table(std::cout, axes, grid, names, results);
+    write_results_table(std::cout, axes, points, names, results);
   } else {
     std::ofstream out(table, std::ios::binary | std::ios::trunc);
-    write_results_table(out, axes, grid, names, results);
+    write_results_table(out, axes, points, names, results);
     if (!out) throw InputError(table, "--results", "cannot write");
     if (!o.quiet) std::cout << table << ": " << results.size() << " runs\n";
   }
@@ -309,6 +325,10 @@ int run(int argc, char** argv) {
   app.add_option("--sweep", o.sweeps, "parameter grid axis KEY=FROM:TO:COUNT (repeatable)")
       ->group(batch_mode);
   app.add_option("--results", o.results_path, "the sweep's results table (CSV)")->group(batch_mode);
+  app.add_option("--shard", o.shard,
+                 "K/N: run only the K-th of N slices of the batch or sweep (a Slurm array task, "
+                 "a GNU parallel job); the slices' result rows in K order make the whole table")
+      ->group(batch_mode);
   app.add_flag("--progress", o.progress,
                "show done/total, rate and time left even when stderr is not a terminal")
       ->group(batch_mode);
@@ -339,6 +359,7 @@ int run(int argc, char** argv) {
       "  singletrack-run lap.toml --set autopilot.speed_mps=9 --record lap.replay\n"
       "  singletrack-run a.toml b.toml --jobs 2 --out-dir runs/\n"
       "  singletrack-run lap.toml --sweep params.steering.cs=20:60:5 --results sweep.csv\n"
+      "  singletrack-run lap.toml --sweep start.speed_mps=4:12:99 --shard 3/8 --results r3.csv\n"
       "  singletrack-run --replay lap.replay --out again.csv\n"
       "  singletrack-run --check tests/regression/bicycle_steady_turn.toml\n"
       "  singletrack-run --diff a.csv b.csv --tolerance speed_mps=1e-6");
@@ -348,6 +369,8 @@ int run(int argc, char** argv) {
     std::cout << vehicle_parameter_table_markdown();
     return 0;
   }
+  if (!o.shard.empty() && (!o.diff.empty() || o.check || !o.replay_path.empty()))
+    throw InputError("command line", "--shard", "slices a sweep or several scenarios");
   if (!o.diff.empty()) return run_diff(o);
   if (o.check) return run_check(o);
   if (o.update_golden) throw InputError("command line", "--update-golden", "goes with --check");
@@ -362,6 +385,10 @@ int run(int argc, char** argv) {
       throw InputError("command line", "--sweep",
                        "writes a results table: use --results/--out-dir");
     return run_sweep(o);
+  }
+  if (!o.shard.empty() && o.scenarios.size() < 2) {
+    parse_shard(o.shard);  // a malformed K/N is named as such first
+    throw InputError("command line", "--shard", "slices a sweep or several scenarios");
   }
   if (o.scenarios.size() > 1 || !o.out_dir.empty()) {
     if (single_out || !o.record_path.empty())

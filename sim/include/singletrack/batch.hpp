@@ -45,6 +45,18 @@ std::vector<std::vector<double>> sweep_grid(const std::vector<SweepAxis>& axes);
 std::vector<std::string> sweep_assignments(const std::vector<SweepAxis>& axes,
                                            const std::vector<double>& point);
 
+// One slice of a batch or sweep for a scheduler's task (singletrack-run --shard K/N, a Slurm
+// array's task K of N): the K-th of N contiguous runs of the jobs, 1 <= K <= N. Slices cover
+// every job once, in order, so the shards' result rows concatenated in K order are the whole
+// run's table.
+struct Shard {
+  long long index = 1;  // K
+  long long count = 1;  // N
+};
+Shard parse_shard(const std::string& spec);  // "K/N"; throws InputError("command line", ...)
+// The jobs [first, last) of `total` that shard holds (empty where N exceeds the jobs).
+std::pair<std::size_t, std::size_t> shard_range(std::size_t total, const Shard& shard);
+
 // The results table: one row per run, the swept values then the summary figures
 // (docs/SCENARIOS.md lists the columns). Numbers in shortest round-trip form.
 void write_results_table(std::ostream& out, const std::vector<SweepAxis>& axes,

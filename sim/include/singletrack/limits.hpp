@@ -47,6 +47,8 @@ inline constexpr std::uintmax_t kMaxTelemetryFileBytes = std::uintmax_t{1} << 30
 // Sweeps: values along one axis, and runs in a whole grid.
 inline constexpr int kMaxSweepValues = 10000;
 inline constexpr std::size_t kMaxSweepRuns = 1000000;
+// --shard K/N: the most slices (no more than the runs a sweep can hold).
+inline constexpr long long kMaxShards = 1000000;
 // Files of a track folder hashed for a replay's header, at most.
 inline constexpr std::size_t kMaxHashedFiles = 10000;
 
