@@ -21,6 +21,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri mesa-utils  # headless rendering tests
   gnuplot-nox            # tools/plot_telemetry
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+  python3-pandas python3-distributed                     # its sweeps: tables, Dask clusters
 )
 
 missing=()

@@ -8,16 +8,20 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "singletrack/controller_env.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/expectations.hpp"
 #include "singletrack/replay.hpp"
 #include "singletrack/simulation.hpp"
 #include "singletrack/task_env.hpp"
 #include "singletrack/telemetry.hpp"
 #include "singletrack/vector_task_env.hpp"
 #include "singletrack/version.hpp"
+#include "tasks/worker_pool.hpp"
 #include "toml_from_python.hpp"
 
 namespace py = pybind11;
@@ -91,6 +95,71 @@ py::tuple run(const py::object& scenario_arg, const py::object& set) {
   }
   const py::object json = py::module_::import("json");
   return py::make_tuple(columns, json.attr("loads")(summary_json(summary)));
+}
+
+// Runs of one scenario, each with its own --set assignments, `threads` at a time (a sweep's
+// local runs, or one run on a Dask worker): for each, (exit_code, error, [(figure, value)],
+// telemetry CSV text or None). exit_code 0 ran, 2 bad input, 1 another failure, as in a batch.
+py::list run_sweep_points(const py::object& scenario_arg,
+                          const std::vector<std::vector<std::string>>& points, int threads,
+                          bool telemetry) {
+  // The scenario as text (a dict's TOML, or the file's path) so that every run parses it anew.
+  std::optional<std::string> text;
+  std::string path;
+  if (py::isinstance<py::dict>(scenario_arg))
+    text = python::toml_text(python::toml_table(scenario_arg.cast<py::dict>(), "scenario"));
+  else if (py::isinstance<py::str>(scenario_arg) || py::hasattr(scenario_arg, "__fspath__"))
+    path = py::str(scenario_arg).cast<std::string>();
+  else
+    throw InputError("scenario", "scenario",
+                     "expected a scenario file's path or a dict of its keys");
+  struct Outcome {
+    int exit_code = 0;
+    std::string error;
+    std::vector<std::pair<std::string, double>> figures;
+    std::optional<std::string> csv;
+  };
+  std::vector<Outcome> outcomes(points.size());
+  {
+    py::gil_scoped_release free;
+    const auto run_one = [&](std::size_t i) {
+      Outcome& o = outcomes[i];
+      try {
+        const Scenario scenario =
+            text ? parse_scenario_text(*text, "scenario (dict)", std::filesystem::current_path(),
+                                       points[i])
+                 : load_scenario(path, points[i]);
+        std::ostringstream csv;
+        CsvTelemetry sink(csv);
+        const RunSummary summary = run_scenario(scenario, telemetry ? &sink : nullptr);
+        o.figures = summary_figures(summary);
+        if (telemetry) o.csv = csv.str();
+      } catch (const InputError& e) {
+        o.exit_code = 2;
+        o.error = e.what();
+      } catch (const std::exception& e) {
+        o.exit_code = 1;
+        o.error = e.what();
+      }
+    };
+    WorkerPool pool(std::max(1, std::min<int>(threads, int(points.size()))));
+    pool.run(points.size(), run_one);
+  }
+  py::list out;
+  for (const Outcome& o : outcomes) {
+    py::list figures;
+    for (const auto& [name, value] : o.figures) figures.append(py::make_tuple(name, value));
+    out.append(py::make_tuple(o.exit_code, o.error, figures,
+                              o.csv ? py::object(py::str(*o.csv)) : py::object(py::none())));
+  }
+  return out;
+}
+
+// The summary figures' names, in the results table's order.
+std::vector<std::string> summary_figure_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : summary_figures(RunSummary{})) names.push_back(name);
+  return names;
 }
 
 Array vector(const std::vector<double>& v) {
@@ -256,6 +325,11 @@ PYBIND11_MODULE(_singletrack, m) {
   m.def("run", &run, py::arg("scenario"), py::arg("set") = py::none(),
         "Runs a scenario (a path or a dict of its keys) to its end: (telemetry, summary).");
   m.def("task_ids", &task_ids);
+  m.def("run_sweep_points", &run_sweep_points, py::arg("scenario"), py::arg("points"),
+        py::arg("threads"), py::arg("telemetry"));
+  m.def("summary_figure_names", &summary_figure_names);
+  m.def("toml_value_text", &python::toml_value_text, py::arg("value"), py::arg("what"),
+        py::arg("key"));
   m.def("controller_env_baseline", &controller_env_baseline, py::arg("id"), py::arg("options"),
         py::arg("throttle"), py::arg("steps"));
 
