@@ -138,7 +138,8 @@ if(SINGLETRACK_PYTHON)
   endforeach()
 endif()
 add_subdirectory(regression)
+# Floating-point traps are the release build's property (the sanitizers add nothing to them).
 singletrack_test(reliability_tests reliability/long_run_test.cpp reliability/chaos_test.cpp
-  reliability/fp_traps_test.cpp)
+  reliability/fp_traps_test.cpp RELEASE_ONLY FloatingPointTraps.ChaosEpisodesRunWithTrapsOn)
 target_link_libraries(reliability_tests PRIVATE singletrack_chaos)
 add_subdirectory(fuzz)

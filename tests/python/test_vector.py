@@ -32,7 +32,8 @@ def test_shapes_and_spaces():
 def test_rows_are_the_single_environments_and_threads_do_not_matter():
     n, steps = 4, 120
     rng = np.random.default_rng(3)
-    actions = [actions_for(singletrack.VectorEnv(1).action_space, rng, n) for _ in range(steps)]
+    space = singletrack.VectorEnv(n, time_limit_s=1.5).action_space
+    actions = [actions_for(space, rng, n) for _ in range(steps)]
     results = []
     for threads in (1, 3):
         vec = singletrack.VectorEnv(n, threads=threads, time_limit_s=1.5)

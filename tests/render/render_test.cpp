@@ -143,13 +143,19 @@ TEST_F(Render, EveryGeneratedTrackAndAHeightmapOnlyTrackRender) {
 // Every run is recorded and kept; watching it re-simulates it with the replay line on the HUD,
 // and the frame shows the same ride (the bike where the run had it).
 TEST_F(Render, ARunIsKeptAndWatchedAsAReplay) {
-  const Image ride = render(dir, "ride", {"--track", "velodrome", "--vehicle", "bicycle"}, 90);
+  // A small window: the comparison is of scenes, and llvmpipe's time goes with the pixels.
+  const std::vector<std::string> size = {"--width", "640", "--height", "360"};
+  std::vector<std::string> ride_args = {"--track", "velodrome", "--vehicle", "bicycle"};
+  ride_args.insert(ride_args.end(), size.begin(), size.end());
+  const Image ride = render(dir, "ride", ride_args, 90);
   const auto folder = dir.path() / "singletrack" / "replays";
   std::vector<std::filesystem::path> kept;
   for (const auto& e : std::filesystem::directory_iterator(folder)) kept.push_back(e.path());
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_EQ(kept[0].extension(), ".replay");
-  const Image watch = render(dir, "watch", {"--replay", kept[0].string()}, 90);
+  std::vector<std::string> watch_args = {"--replay", kept[0].string()};
+  watch_args.insert(watch_args.end(), size.begin(), size.end());
+  const Image watch = render(dir, "watch", watch_args, 90);
   // The same ride at the same time, so the same scene away from the HUD's lines.
   EXPECT_LT(difference(ride, watch, 0.3, 0.3, 0.7, 0.9), 2.0);
   // The replay line (top right) differs from the ride's HUD there.
