@@ -22,6 +22,7 @@ packages=(
   gnuplot-nox            # tools/plot_telemetry
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
   python3-pandas python3-distributed                     # its sweeps: tables, Dask clusters
+  python3-torch                                          # examples/train_lap.py and its test
 )
 
 missing=()
