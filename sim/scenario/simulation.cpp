@@ -62,7 +62,16 @@ Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(
   settings.gravity_mps2 = environment_.gravity_mps2;
   world_ = std::make_unique<World>(track_, settings, cache ? cache->probes : nullptr);
   if (cache && !cache->probes) cache->probes = world_->shared_probes();
-  body_ = make_body(vehicle_, *world_, environment_, start);
+  try {
+    body_ = make_body(vehicle_, *world_, environment_, start);
+  } catch (const InputError& e) {
+    // A bad value the scenario's [params] put there is the scenario's error, not the file's.
+    const bool overridden =
+        e.file() == vehicle_.file && (scenario_.params.contains(e.key()) ||
+                                      static_cast<bool>(scenario_.params.at_path(e.key())));
+    if (overridden) throw InputError(scenario_.file, "params." + e.key(), e.reason());
+    throw;
+  }
   total_steps_ = std::max<long long>(1, std::llround(scenario_.duration_s * scenario_.step_hz));
   last_position_ = body_->state().position;
   laps_ = LapTimer(*track_);

@@ -106,7 +106,8 @@ def test_hostile_scenarios_raise_the_programs_message(runner, tmp_path, name):
     with pytest.raises(ValueError) as raised:
         singletrack.run(path)
     assert str(raised.value) == program_message[len("error: "):]
-    assert ".toml: " in str(raised.value)  # a file, then the key, then the reason
+    # The scenario's own file, even where the bad value lands in a vehicle file ([params]).
+    assert str(raised.value).startswith(str(path) + ": ")
 
 
 @pytest.mark.parametrize("scenario, key", [
