@@ -35,12 +35,9 @@ CenterlineProgress::Place CenterlineProgress::project(std::size_t segment, const
   place.heading_rad = std::atan2(dy, dx);
   // The cross product of the line's direction with the way to p: + when p is to its left.
   place.offset_m = len > 0 ? (dx * (p.y - a.y) - dy * (p.x - a.x)) / len : 0.0;
+  const double qx = a.x + u * dx - p.x, qy = a.y + u * dy - p.y;
+  place.distance2_m2 = qx * qx + qy * qy;
   return place;
-}
-
-double CenterlineProgress::d2(const Place& place, const Vec3d& p) const {
-  const Vec3d q = point_at(place.s_m);
-  return (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
 }
 
 CenterlineProgress::Place CenterlineProgress::locate(const Vec3d& p) {
@@ -48,8 +45,7 @@ CenterlineProgress::Place CenterlineProgress::locate(const Vec3d& p) {
   double best_d2 = INFINITY;
   const auto consider = [&](std::size_t segment) {
     const Place place = project(segment, p);
-    const double d = d2(place, p);
-    if (d < best_d2) best_d2 = d, best = place;
+    if (place.distance2_m2 < best_d2) best_d2 = place.distance2_m2, best = place;
   };
   if (located_) {
     // Segments within the window either way of the last one.

@@ -22,6 +22,7 @@ class CenterlineProgress {
     double s_m = 0;           // distance along the line from its first point
     double offset_m = 0;      // + = left of the line's direction
     double heading_rad = 0;   // the line's direction there, counter-clockwise from +x
+    double distance2_m2 = 0;  // the squared horizontal distance from the point located
   };
   // The place nearest p (horizontally), searched near the last one found.
   Place locate(const Vec3d& p);
@@ -44,7 +45,6 @@ class CenterlineProgress {
   std::size_t segment_count() const { return closed_ ? points_.size() : points_.size() - 1; }
   std::size_t next(std::size_t i) const { return (i + 1) % points_.size(); }
   Place project(std::size_t segment, const Vec3d& p) const;
-  double d2(const Place& place, const Vec3d& p) const;
 
   std::vector<Vec3d> points_;
   std::vector<double> s_;  // distance along the line at each point

@@ -9,6 +9,7 @@
 
 #include "singletrack/angles.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/number_format.hpp"
 #include "singletrack/toml_reader.hpp"
 
 namespace singletrack {
@@ -100,15 +101,16 @@ void LapTask::read_params() {
 }
 
 void LapTask::make_spaces() {
-  const std::string lean = "lean_deg";
-  for (const ControlSpec& c : control_specs()) {
-    const std::string name = c.name;
-    if (name == "throttle" || name == "brake_front" || name == "brake_rear" || name == lean ||
-        name == "rider_lean") {
-      action_space_.names.push_back(name);
-      action_space_.low.push_back(c.min);
-      action_space_.high.push_back(c.max);
-    }
+  // The controls a scenario's inputs set, with their ranges (control_specs); steer torque and
+  // gears are not the rider's to choose here.
+  for (const std::string name :
+       {"throttle", "brake_front", "brake_rear", "lean_deg", "rider_lean"}) {
+    const auto& specs = control_specs();
+    const auto c = std::find_if(specs.begin(), specs.end(),
+                                [&](const ControlSpec& spec) { return name == spec.name; });
+    action_space_.names.push_back(name);
+    action_space_.low.push_back(c->min);
+    action_space_.high.push_back(c->max);
   }
   const auto add = [this](const std::string& name, double lo, double hi) {
     observation_space_.names.push_back(name);
@@ -129,20 +131,13 @@ void LapTask::make_spaces() {
   add("front_contact", 0, 1);
   add("rear_contact", 0, 1);
   for (double ahead : params_.lookahead_m) {
-    const std::string at = "ahead_" + format_metres(ahead);
+    const std::string at = "ahead_" + io::format_double(ahead) + "m";
     add(at + "_x_m", -kInf, kInf);
     add(at + "_y_m", -kInf, kInf);
   }
 }
 
 LapTask::~LapTask() = default;
-
-std::string LapTask::format_metres(double m) {
-  std::string s = std::to_string(m);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s + "m";
-}
 
 const std::string& LapTask::id() const {
   static const std::string id = "Singletrack/Lap-v0";
@@ -171,15 +166,14 @@ std::vector<double> LapTask::reset(std::optional<std::uint64_t> seed) {
   episode.start_heading_deg = (heading + turn) * kDegPerRad;
   episode.start_speed_mps = speed;
   const Observation first = env_->reset(episode);
-  bind_features();
   line_->relocate();
-  const auto place = line_->locate(first.body.position);
-  s_start_m_ = s_last_m_ = place.s_m;
+  std::vector<double> obs = observe(first, 0.0);
+  s_start_m_ = s_last_m_ = last_place_s_m_;
   progress_m_ = 0;
   last_roll_rad_ = first.body.roll_rad;
   last_roll_rate_ = 0;
   ended_ = false;
-  return observe(first, 0.0);
+  return obs;
 }
 
 void LapTask::bind_features() {
@@ -236,14 +230,16 @@ TaskStep LapTask::step(const std::vector<double>& action) {
   if (action.size() != action_space_.size())
     throw std::invalid_argument("Lap-v0: an action has " + std::to_string(action_space_.size()) +
                                 " components, not " + std::to_string(action.size()));
-  Controls controls;
-  double* targets[] = {&controls.throttle, &controls.brake_front, &controls.brake_rear,
-                       &controls.lean_deg, &controls.rider_lean};
+  // The action as an input entry naming each control (the scenario's own path to the controls).
+  InputEntry entry;
   for (std::size_t i = 0; i < action.size(); ++i) {
     if (std::isnan(action[i]))
       throw std::invalid_argument("Lap-v0: action component " + action_space_.names[i] + " is NaN");
-    *targets[i] = std::clamp(action[i], action_space_.low[i], action_space_.high[i]);
+    entry.values.emplace_back(action_space_.names[i],
+                              std::clamp(action[i], action_space_.low[i], action_space_.high[i]));
   }
+  Controls controls;
+  apply_input(entry, controls);
   const Observation o = env_->step(controls);
   const double dt = params_.action_repeat / double(scenario_.step_hz);
   const double roll_rate = wrap_angle(o.body.roll_rad - last_roll_rad_) / dt;
@@ -299,7 +295,6 @@ std::vector<double> LapTask::restore(const TaskSnapshot& snapshot) {
   if (snapshot.task_id != id())
     throw std::invalid_argument("Lap-v0: a snapshot of " + snapshot.task_id);
   const Observation o = env_->restore(snapshot.episode);
-  bind_features();
   line_->restore(snapshot.line_segment, snapshot.line_located);
   s_start_m_ = snapshot.s_start_m;
   s_last_m_ = snapshot.s_last_m;

@@ -44,7 +44,6 @@ class LapTask : public TaskEnv {
   double time_limit_s() const override { return params_.time_limit_s; }
 
  private:
-  static std::string format_metres(double m);
   void read_params();
   void make_spaces();
   void bind_features();

@@ -114,15 +114,15 @@ TaskFile load_task_file(const std::string& name, const std::string& options_toml
       throw InputError(kOptions, key, "unknown option (not a key of " + relative.string() + ")");
     }
   }
-  // Lists whose length is the user's to choose (the lookahead points) replace the file's; the
-  // rest keep the file's kinds and lengths.
+  // A list replaces the file's whole (the task's reader checks its length: a [low, high]
+  // range, the lookahead points); the rest keep the file's kinds.
   for (auto it = others.begin(); it != others.end();) {
     const std::string key(it->first.str());
     const auto dot = key.find('.');
     auto* table = task.doc.get_as<toml::table>(key.substr(0, dot));
     const std::string leaf = key.substr(dot + 1);
     const toml::node* old = table->get(leaf);
-    if (old && old->is_array() && it->second.is_array() && leaf == "lookahead_m") {
+    if (old && old->is_array() && it->second.is_array()) {
       table->insert_or_assign(leaf, *it->second.as_array());
       task.from_options.insert(key);
       it = others.erase(it);
