@@ -25,6 +25,7 @@ if(SINGLETRACK_PYTHON AND NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 option(SINGLETRACK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
@@ -63,6 +64,17 @@ endif()
 set(SINGLETRACK_SOURCE_CONTENT_DIR ${CMAKE_SOURCE_DIR}/content)
 set(SINGLETRACK_BUILD_CONTENT_DIR ${CMAKE_BINARY_DIR}/content)
 
+# The installed layout (cmake/Install.cmake): programs in <prefix>/bin, content in
+# <prefix>/share/singletrack, the Python package in <prefix>/lib/python3/dist-packages. An
+# installed program finds its content by these relative paths, so the tree can be moved.
+set(SINGLETRACK_INSTALL_CONTENT_DIR ${CMAKE_INSTALL_DATADIR}/singletrack)
+set(SINGLETRACK_INSTALL_PYTHON_DIR lib/python3/dist-packages
+    CACHE STRING "where cmake --install puts the Python package, under the prefix")
+file(RELATIVE_PATH SINGLETRACK_CONTENT_FROM_PROGRAM /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${SINGLETRACK_INSTALL_CONTENT_DIR})
+file(RELATIVE_PATH SINGLETRACK_CONTENT_FROM_PYTHON_MODULE
+     /prefix/${SINGLETRACK_INSTALL_PYTHON_DIR}/singletrack /prefix/${SINGLETRACK_INSTALL_CONTENT_DIR})
+
 add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(content)
@@ -72,6 +84,8 @@ if(SINGLETRACK_PYTHON)
   set_target_properties(singletrack_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 endif()
+
+include(cmake/Install.cmake)
 
 if(SINGLETRACK_BUILD_TESTS)
   enable_testing()

@@ -53,6 +53,7 @@ add_library(singletrack_sim STATIC
   vehicle/vehicle_file.cpp
   vehicle/vehicle_write.cpp
   scenario/environment.cpp
+  scenario/override_table.cpp
   scenario/lap_timer.cpp
   scenario/scenario.cpp
   scenario/simulation.cpp
@@ -72,18 +73,30 @@ find_package(Threads REQUIRED)
 # singletrack/version.hpp: the project's version, for every program's --version.
 configure_file(version/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/singletrack/version.hpp
                @ONLY)
-target_include_directories(singletrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                                  ${CMAKE_CURRENT_BINARY_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(singletrack_sim PUBLIC PkgConfig::BULLET PkgConfig::TOMLPP
-                                      PRIVATE PkgConfig::SPNG nlohmann_json::nlohmann_json embree assimp::assimp
-                                              Threads::Threads)
+# Two kinds of headers: include/singletrack/ is the public API, installed, and names no Bullet or
+# toml++ type (a project that links Singletrack::sim compiles without either); internal/ holds
+# the headers the library shares with its own programs and tests (the Bullet world, the vehicle
+# file, the TOML readers), not installed.
+target_include_directories(singletrack_sim
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Bullet and toml++ are public to the build tree's programs (the internal headers use them) and
+# link-only for an installed consumer.
+target_link_libraries(singletrack_sim
+  PUBLIC $<BUILD_INTERFACE:PkgConfig::BULLET> $<BUILD_INTERFACE:PkgConfig::TOMLPP>
+  PRIVATE PkgConfig::BULLET PkgConfig::TOMLPP PkgConfig::SPNG nlohmann_json::nlohmann_json embree assimp::assimp
+          Threads::Threads)
 target_compile_definitions(singletrack_sim PRIVATE
   SINGLETRACK_SOURCE_CONTENT_DIR="${SINGLETRACK_SOURCE_CONTENT_DIR}"
-  SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}")
-# toml++ is compiled header-only in every user of the public config API (toml_reader.hpp):
+  SINGLETRACK_BUILD_CONTENT_DIR="${SINGLETRACK_BUILD_CONTENT_DIR}"
+  SINGLETRACK_CONTENT_FROM_PROGRAM="${SINGLETRACK_CONTENT_FROM_PROGRAM}"
+  SINGLETRACK_CONTENT_FROM_PYTHON_MODULE="${SINGLETRACK_CONTENT_FROM_PYTHON_MODULE}")
+# toml++ is compiled header-only in every user of the internal TOML readers (toml_reader.hpp):
 # its exceptions on in all of them alike.
-target_compile_definitions(singletrack_sim PUBLIC TOML_EXCEPTIONS=1)
+target_compile_definitions(singletrack_sim PUBLIC $<BUILD_INTERFACE:TOML_EXCEPTIONS=1>)
 if(SINGLETRACK_VALIDATE)
   target_compile_definitions(singletrack_sim PUBLIC SINGLETRACK_VALIDATE=1)
 endif()

@@ -142,6 +142,16 @@ if(SINGLETRACK_PYTHON)
       "PYTHONPATH=${SINGLETRACK_PYTHON_DIR};SINGLETRACK_RUN=$<TARGET_FILE:singletrack-run>")
   endforeach()
 endif()
+# The installed tree (tests/install/install_test.cmake): install, move, and use it from outside
+# -- the programs, find_package(Singletrack) from a separate project, the Python package.
+# Release only: the sanitizer build installs the same files.
+add_test(NAME InstalledTree.MovedPrefixRunsProgramsConsumerAndPython
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test -DGENERATOR=${CMAKE_GENERATOR}
+                 -DPYTHON=$<$<BOOL:${SINGLETRACK_PYTHON}>:${Python_EXECUTABLE}>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(InstalledTree.MovedPrefixRunsProgramsConsumerAndPython
+                     PROPERTIES LABELS release-only)
 add_subdirectory(regression)
 # Floating-point traps are the release build's property (the sanitizers add nothing to them).
 singletrack_test(reliability_tests reliability/long_run_test.cpp reliability/chaos_test.cpp

@@ -10,6 +10,7 @@
 #include "input/key_help.hpp"
 #include "singletrack/autopilot.hpp"
 #include "singletrack/content_paths.hpp"
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/number_format.hpp"
 #include "singletrack/scenario.hpp"

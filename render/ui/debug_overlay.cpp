@@ -9,6 +9,7 @@
 
 #include "scene/bike_rig.hpp"
 #include "singletrack/angles.hpp"
+#include "singletrack/world.hpp"
 
 namespace singletrack::render {
 

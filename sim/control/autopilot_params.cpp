@@ -2,6 +2,7 @@
 #include "io/overrides.hpp"
 #include "singletrack/autopilot.hpp"
 #include "singletrack/content_paths.hpp"
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/toml_reader.hpp"
 

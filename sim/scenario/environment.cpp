@@ -4,6 +4,7 @@
 
 #include "io/overrides.hpp"
 #include "singletrack/content_paths.hpp"
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/toml_reader.hpp"
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/limits.hpp"
 #include "singletrack/toml_reader.hpp"
@@ -131,11 +132,11 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
     falls->finish();
   }
   if (auto env = r.table("environment")) {
-    s.environment = env->raw();
+    toml_of(s.environment) = env->raw();
     for (const auto& [k, v] : env->raw()) env->accept(std::string(k.str()));
   }
   if (auto params = r.table("params")) {
-    s.params = params->raw();
+    toml_of(s.params) = params->raw();
     for (const auto& [k, v] : params->raw()) params->accept(std::string(k.str()));
   }
   // [assist]: the stabiliser's level per axis, 0 (off) .. 1 -- the vehicle file's
@@ -143,8 +144,8 @@ Scenario read_scenario(const toml::table& doc, const std::string& file, const fs
   if (auto assist = r.table("assist")) {
     for (const char* axis : {"roll", "pitch"})
       if (assist->has(axis))
-        s.params.insert_or_assign(std::string("stabiliser.") + axis + ".assist",
-                                  assist->number(axis, io::between(0.0, 1.0)));
+        toml_of(s.params).insert_or_assign(std::string("stabiliser.") + axis + ".assist",
+                                           assist->number(axis, io::between(0.0, 1.0)));
     assist->finish();
   }
 

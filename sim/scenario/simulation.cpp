@@ -8,7 +8,10 @@
 #include <stdexcept>
 
 #include "singletrack/angles.hpp"
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/vehicle.hpp"
+#include "singletrack/world.hpp"
 
 namespace singletrack {
 
@@ -40,9 +43,9 @@ Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(
     track_ = std::make_shared<const Track>(
         resolve_track(scenario_.track, scenario_.dir, scenario_.file, "track"));
   }
-  environment_ = load_environment(&scenario_.environment, scenario_.file);
-  vehicle_ =
-      load_vehicle(scenario_.vehicle, scenario_.dir, scenario_.file, "vehicle", &scenario_.params);
+  environment_ = load_environment(&toml_of(scenario_.environment), scenario_.file);
+  vehicle_ = std::make_unique<const VehicleDescription>(load_vehicle(
+      scenario_.vehicle, scenario_.dir, scenario_.file, "vehicle", &toml_of(scenario_.params)));
 
   StartState start;
   start.x = scenario_.start_x.value_or(track_->start.x);
@@ -63,12 +66,10 @@ Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(
   world_ = std::make_unique<World>(track_, settings, cache ? cache->probes : nullptr);
   if (cache && !cache->probes) cache->probes = world_->shared_probes();
   try {
-    body_ = make_body(vehicle_, *world_, environment_, start);
+    body_ = make_body(*vehicle_, *world_, environment_, start);
   } catch (const InputError& e) {
     // A bad value the scenario's [params] put there is the scenario's error, not the file's.
-    const bool overridden =
-        e.file() == vehicle_.file && (scenario_.params.contains(e.key()) ||
-                                      static_cast<bool>(scenario_.params.at_path(e.key())));
+    const bool overridden = e.file() == vehicle_->file && scenario_.params.sets(e.key());
     if (overridden) throw InputError(scenario_.file, "params." + e.key(), e.reason());
     throw;
   }
@@ -82,6 +83,10 @@ Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(
     autopilot_ =
         std::make_unique<Autopilot>(*track_, scenario_.autopilot_params, environment_.gravity_mps2);
   }
+}
+
+const std::string& Simulation::vehicle_file() const {
+  return vehicle_->file;
 }
 
 Simulation::~Simulation() {
@@ -213,7 +218,7 @@ std::uint64_t Simulation::state_hash() const {
 SimulationSnapshot Simulation::save() const {
   SimulationSnapshot s;
   s.scenario = scenario_.file;
-  s.vehicle = vehicle_.name;
+  s.vehicle = vehicle_->name;
   s.step = step_;
   s.controls = controls_;
   s.next_input = next_input_;
@@ -229,17 +234,19 @@ SimulationSnapshot Simulation::save() const {
   s.laps = laps_.state();
   if (autopilot_) s.autopilot = autopilot_->state();
   s.tunings = tunings_;
-  s.dynamics = world_->save_dynamics();
+  s.dynamics = std::make_shared<const DynamicsSnapshot>(world_->save_dynamics());
   s.body = body_->save_state();
   return s;
 }
 
 void Simulation::restore(const SimulationSnapshot& s) {
-  if (s.scenario != scenario_.file || s.vehicle != vehicle_.name ||
+  if (s.scenario != scenario_.file || s.vehicle != vehicle_->name ||
       s.autopilot.has_value() != bool(autopilot_))
     throw std::invalid_argument("snapshot of '" + s.scenario + "' (" + s.vehicle +
                                 ") does not fit a simulation of '" + scenario_.file + "' (" +
-                                vehicle_.name + ")");
+                                vehicle_->name + ")");
+  if (!s.dynamics)
+    throw std::invalid_argument("snapshot of '" + s.scenario + "' holds no world state");
   // The tuned parameters first: re-tuning resets state derived from them, which the saved state
   // then overwrites.
   tunings_.clear();
@@ -248,7 +255,7 @@ void Simulation::restore(const SimulationSnapshot& s) {
       throw std::invalid_argument("snapshot: tuning " + t.key + " = " + std::to_string(t.value) +
                                   " does not apply to this simulation's body");
   tunings_ = s.tunings;  // with the steps they were made at, not this restore's
-  world_->restore_dynamics(s.dynamics);
+  world_->restore_dynamics(*s.dynamics);
   body_->restore_state(s.body);
   step_ = s.step;
   controls_ = s.controls;
@@ -319,7 +326,7 @@ RunSummary Simulation::summary() const {
   RunSummary out;
   out.scenario = scenario_.file;
   out.track = track_->name;
-  out.vehicle = vehicle_.name;
+  out.vehicle = vehicle_->name;
   out.duration_s = time_s();
   out.steps = step_;
   out.final_state = body_->state();

@@ -25,6 +25,7 @@
 #include "singletrack/angles.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
+#include "singletrack/world.hpp"
 #include "vehicle/single_track.hpp"
 #include "vehicle_fixture.hpp"
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/simulation.hpp"
 #include "test_support.hpp"

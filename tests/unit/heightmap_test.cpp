@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "singletrack/content_tables.hpp"
 #include "singletrack/environment.hpp"
 #include "singletrack/procedural.hpp"
 #include "singletrack/vehicle.hpp"

@@ -15,6 +15,7 @@
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
 #include "singletrack/vehicle.hpp"
+#include "singletrack/world.hpp"
 
 namespace singletrack {
 namespace {

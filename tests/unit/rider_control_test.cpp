@@ -9,6 +9,7 @@
 
 #include "singletrack/angles.hpp"
 #include "singletrack/autopilot.hpp"
+#include "singletrack/content_tables.hpp"
 #include "singletrack/track.hpp"
 #include "test_support.hpp"
 #include "vehicle/wheelie_guard.hpp"

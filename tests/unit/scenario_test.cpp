@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "test_support.hpp"
 
@@ -68,8 +69,31 @@ TEST(Scenario, SetOverridesAnyKey) {
   EXPECT_DOUBLE_EQ(s.duration_s, 5.0);
   EXPECT_EQ(s.track, "incline:grade_pct=2");
   EXPECT_DOUBLE_EQ(*s.start_x, -3.5);
-  EXPECT_DOUBLE_EQ(s.params.get("sphere.mass_kg")->value_or(0.0), 10.0);
-  EXPECT_DOUBLE_EQ(s.environment.get("altitude_m")->value_or(0.0), 2000.0);
+  EXPECT_DOUBLE_EQ(toml_of(s.params).get("sphere.mass_kg")->value_or(0.0), 10.0);
+  EXPECT_DOUBLE_EQ(toml_of(s.environment).get("altitude_m")->value_or(0.0), 2000.0);
+}
+
+// The public Scenario holds its override tables opaque (no TOML type in the public headers):
+// copies are independent values, and a moved-from table is empty, not broken.
+TEST(Scenario, OverrideTablesAreIndependentValues) {
+  Scenario a = parse_scenario_text(kFull, "s.toml", ".", {"params.sphere.mass_kg=10"});
+  EXPECT_TRUE(a.params.sets("sphere.mass_kg"));   // nested, from --set
+  EXPECT_TRUE(a.params.sets("sphere.radius_m"));  // a quoted dotted key in the file
+  EXPECT_FALSE(a.params.sets("sphere.drag_cd"));
+  EXPECT_FALSE(a.environment.empty());
+  EXPECT_TRUE(
+      parse_scenario_text("vehicle = \"sphere\"\ntrack = \"flat\"\nduration_s = 1\n", "t.toml")
+          .environment.empty());
+  Scenario b = a;
+  toml_of(b.params).insert_or_assign("sphere.mass_kg", 20.0);
+  EXPECT_DOUBLE_EQ(toml_of(a.params).get("sphere.mass_kg")->value_or(0.0), 10.0);
+  EXPECT_DOUBLE_EQ(toml_of(b.params).get("sphere.mass_kg")->value_or(0.0), 20.0);
+  EXPECT_NE(a.params.to_toml().find("10"), std::string::npos);
+  OverrideTable moved = std::move(b.params);
+  EXPECT_TRUE(moved.sets("sphere.mass_kg"));
+  EXPECT_TRUE(b.params.empty());  // NOLINT(bugprone-use-after-move): the state is specified
+  b.params = a.params;
+  EXPECT_TRUE(b.params.sets("sphere.mass_kg"));
 }
 
 TEST(Scenario, ParamsReachTheRun) {

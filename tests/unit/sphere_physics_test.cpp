@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "singletrack/track.hpp"
+#include "singletrack/world.hpp"
 #include "test_support.hpp"
 
 namespace singletrack {

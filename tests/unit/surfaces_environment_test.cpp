@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "singletrack/content_tables.hpp"
 #include "singletrack/environment.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/surfaces.hpp"

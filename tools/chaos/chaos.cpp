@@ -7,6 +7,7 @@
 
 #include "singletrack/simulation.hpp"
 #include "singletrack/text_format.hpp"
+#include "singletrack/world.hpp"
 
 namespace singletrack::chaos {
 

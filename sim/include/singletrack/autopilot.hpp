@@ -7,8 +7,6 @@
 // tunables and their defaults are content/autopilot.toml.
 #pragma once
 
-#include <toml++/toml.h>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,10 +46,8 @@ struct AutopilotParams {
   double landing_look_s = 0;      // ... against the ground this far ahead
   double air_pitch_lead_s = 0;    // ... and the pitch it will have this much later at its rate
 };
-
-// content/autopilot.toml with a scenario's [autopilot] table over it; errors name `file` for
-// keys that came from the overrides. Throws InputError.
-AutopilotParams load_autopilot_params(const toml::table& overrides, const std::string& file);
+// content/autopilot.toml with a scenario's [autopilot] table over it: load_autopilot_params
+// (singletrack/content_tables.hpp, inside the library).
 
 // The line the autopilot rides, with what it needs along it: the track's centerline, the
 // curvature, the ground's cross slope and grip, and the speed plan. Constant once built.

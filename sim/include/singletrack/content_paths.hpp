@@ -1,5 +1,7 @@
 // Where content is found: the folders listed in $SINGLETRACK_CONTENT_PATH (':'-separated), then
-// the source tree's content/, then the build's generated content/.
+// an installed program's own <prefix>/share/singletrack (found from the program's location, so
+// an installed tree can be moved), or, in the build tree, the source tree's content/ and then
+// the build's generated content/.
 #pragma once
 
 #include <filesystem>

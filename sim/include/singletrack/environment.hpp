@@ -2,10 +2,6 @@
 // a scenario's [environment] table overrides any of them by name.
 #pragma once
 
-#include <toml++/toml.h>
-
-#include <string>
-
 namespace singletrack {
 
 struct Environment {
@@ -25,8 +21,7 @@ struct Environment {
   double air_density() const;
 };
 
-// Reads content/environment.toml, then applies `overrides` (a scenario's [environment] table;
-// every key must be one the file defines). Errors name `overrides_file` for override keys.
-Environment load_environment(const toml::table* overrides, const std::string& overrides_file);
+// Read from content/environment.toml with a scenario's [environment] over it by
+// load_environment (singletrack/content_tables.hpp, inside the library).
 
 }  // namespace singletrack

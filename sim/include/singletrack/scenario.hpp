@@ -2,9 +2,8 @@
 // the input timeline that drives it. See docs/SCENARIOS.md for the format.
 #pragma once
 
-#include <toml++/toml.h>
-
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -19,6 +18,33 @@ namespace singletrack {
 struct InputEntry {
   double t = 0.0;
   std::vector<std::pair<std::string, double>> values;  // control name, value
+};
+
+// A table of values that override a content file's by dotted key: a scenario's [environment]
+// over content/environment.toml, its [params] over the vehicle file. Opaque here, so that the
+// public headers need no TOML library; inside the library it is a toml::table
+// (singletrack/content_tables.hpp). A value: copies are independent.
+class OverrideTable {
+ public:
+  OverrideTable();
+  ~OverrideTable();
+  OverrideTable(const OverrideTable& other);
+  OverrideTable& operator=(const OverrideTable& other);
+  OverrideTable(OverrideTable&&) noexcept;
+  OverrideTable& operator=(OverrideTable&&) noexcept;
+
+  bool empty() const;
+  // Whether the table sets this dotted key ("sphere.mass_kg"), nested or quoted.
+  bool sets(const std::string& dotted_key) const;
+  // The table as TOML text.
+  std::string to_toml() const;
+
+  struct Contents;
+  const Contents& contents() const { return *contents_; }
+  Contents& contents() { return *contents_; }
+
+ private:
+  std::unique_ptr<Contents> contents_;
 };
 
 struct Scenario {
@@ -38,8 +64,8 @@ struct Scenario {
   double start_roll_deg = 0.0, start_roll_rate_dps = 0.0;
   double start_steer_deg = 0.0, start_steer_rate_dps = 0.0;
   bool reset_to_checkpoint = false;  // [falls] reset = "checkpoint" (default "start")
-  toml::table environment;           // overrides of content/environment.toml
-  toml::table params;                // overrides of the vehicle file, by dotted key
+  OverrideTable environment;         // overrides of content/environment.toml
+  OverrideTable params;              // overrides of the vehicle file, by dotted key
   std::vector<InputEntry> inputs;
   // [autopilot]: ride the track's centerline instead of following `inputs`.
   bool autopilot = false;
@@ -55,11 +81,6 @@ Scenario load_scenario(const std::filesystem::path& file,
 Scenario parse_scenario_text(const std::string& text, const std::string& name,
                              const std::filesystem::path& dir = ".",
                              const std::vector<std::string>& assignments = {});
-
-// Applies one "KEY=VALUE" assignment to a scenario document. KEY is a dotted path
-// (duration_s, start.x, environment.altitude_m, params.sphere.mass_kg); VALUE is read as a TOML
-// value (number, bool, "string") or, failing that, taken as a bare string.
-void apply_assignment(toml::table& doc, const std::string& assignment);
 
 // The control names a scenario may set, with their ranges.
 struct ControlSpec {

@@ -19,10 +19,15 @@
 #include "singletrack/scenario.hpp"
 #include "singletrack/telemetry.hpp"
 #include "singletrack/track.hpp"
-#include "singletrack/vehicle.hpp"
-#include "singletrack/world.hpp"
 
 namespace singletrack {
+
+// The Bullet world and the vehicle file stay inside the library (singletrack/world.hpp,
+// singletrack/vehicle.hpp): the public headers need neither Bullet nor a TOML library.
+class World;
+class ProbeScene;
+struct VehicleDescription;
+struct DynamicsSnapshot;
 
 struct RunSummary {
   std::string scenario;
@@ -82,8 +87,8 @@ struct SimulationSnapshot {
   LapState laps;
   std::optional<AutopilotState> autopilot;
   std::vector<TuningChange> tunings;  // the parameters tuned so far, re-applied on restore
-  DynamicsSnapshot dynamics;
-  std::any body;  // Body::save_state
+  std::shared_ptr<const DynamicsSnapshot> dynamics;  // the Bullet world's bodies and contacts
+  std::any body;                                     // Body::save_state
 };
 
 class Simulation {
@@ -112,7 +117,7 @@ class Simulation {
   bool set_tunable(const std::string& key, double value);
   const std::vector<TuningChange>& tunings() const { return tunings_; }
   Body& mutable_body() { return *body_; }
-  const std::string& vehicle_file() const { return vehicle_.file; }
+  const std::string& vehicle_file() const;
 
   const Scenario& scenario() const { return scenario_; }
   const Track& track() const { return *track_; }
@@ -150,7 +155,7 @@ class Simulation {
   Scenario scenario_;
   std::shared_ptr<const Track> track_;
   Environment environment_;
-  VehicleDescription vehicle_;
+  std::unique_ptr<const VehicleDescription> vehicle_;
   std::unique_ptr<World> world_;
   std::unique_ptr<Body> body_;
   LapTimer laps_;
