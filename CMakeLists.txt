@@ -80,8 +80,10 @@ add_subdirectory(tools)
 add_subdirectory(content)
 add_subdirectory(render)
 if(SINGLETRACK_PYTHON)
-  # The module links the sim library into a shared object: position-independent code.
-  set_target_properties(singletrack_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # The modules link the sim and render libraries into shared objects: position-independent
+  # code.
+  set_target_properties(singletrack_sim singletrack_input singletrack_render
+                        PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 endif()
 

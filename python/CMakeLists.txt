@@ -14,6 +14,14 @@ set_target_properties(_singletrack PROPERTIES LIBRARY_OUTPUT_DIRECTORY
                                               ${SINGLETRACK_PYTHON_DIR}/singletrack)
 singletrack_warnings(_singletrack)
 
+# Frames for render(): the player's renderer off screen, in a module of its own so that
+# importing singletrack needs no OpenGL (render/scene/offscreen_view.hpp).
+pybind11_add_module(_singletrack_render NO_EXTRAS bindings/render_module.cpp)
+target_link_libraries(_singletrack_render PRIVATE singletrack_render)
+set_target_properties(_singletrack_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                                                     ${SINGLETRACK_PYTHON_DIR}/singletrack)
+singletrack_warnings(_singletrack_render)
+
 # The pure-Python files beside it (copied at build time, so an edit is picked up by a build).
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/singletrack/*.py)
 foreach(f ${package_files})
@@ -23,4 +31,4 @@ foreach(f ${package_files})
                      DEPENDS ${f})
   list(APPEND package_outputs ${SINGLETRACK_PYTHON_DIR}/singletrack/${name})
 endforeach()
-add_custom_target(python_package ALL DEPENDS ${package_outputs} _singletrack)
+add_custom_target(python_package ALL DEPENDS ${package_outputs} _singletrack _singletrack_render)

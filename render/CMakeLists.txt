@@ -7,13 +7,16 @@ target_link_libraries(singletrack_input PUBLIC singletrack::sim)
 singletrack_warnings(singletrack_input)
 
 add_library(singletrack_render STATIC
+  gl/context.cpp
   gl/mesh.cpp
   gl/shader.cpp
   scene/bike_model.cpp
   scene/bike_rig.cpp
   scene/rider_pose.cpp
+  scene/offscreen_view.cpp
   scene/renderer.cpp
   scene/rider_model.cpp
+  scene/scene_models.cpp
   scene/splat_map.cpp
   scene/track_scene.cpp
   ui/camera.cpp

@@ -61,6 +61,7 @@ add_library(singletrack_sim STATIC
   scenario/telemetry_csv.cpp
   scenario/expectations.cpp
   scenario/controller_env.cpp
+  tasks/balance_task.cpp
   tasks/centerline_progress.cpp
   tasks/lap_task.cpp
   tasks/task_file.cpp

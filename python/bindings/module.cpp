@@ -206,7 +206,7 @@ class Task {
     py::dict info;
     info["t_s"] = s.t_s;
     info["progress_m"] = s.progress_m;
-    info["line_offset_m"] = s.line_offset_m;
+    for (const auto& [name, value] : s.figures) info[py::str(name)] = value;
     info["events"] = s.events;
     return py::make_tuple(vector(s.observation), s.reward, s.terminated, s.truncated, info);
   }
@@ -351,7 +351,13 @@ PYBIND11_MODULE(_singletrack, m) {
       .def_property_readonly("step_hz",
                              [](Task& t) { return t.env().simulation().scenario().step_hz; })
       .def_property_readonly("state_hash",
-                             [](Task& t) { return t.env().simulation().state_hash(); });
+                             [](Task& t) { return t.env().simulation().state_hash(); })
+      .def_property_readonly("time_s", [](Task& t) { return t.env().simulation().time_s(); })
+      // The episode's simulation for _singletrack_render (valid while this task lives).
+      .def("_simulation_capsule", [](Task& t) {
+        return py::capsule(static_cast<const void*>(&t.env().simulation()),
+                           "singletrack.Simulation");
+      });
 
   py::class_<Vector>(m, "Vector")
       .def(py::init<const std::string&, int, const py::dict&, int>(), py::arg("id"),

@@ -7,7 +7,7 @@
 
 from ._singletrack import Snapshot, __version__, physics_version
 from ._singletrack import run as _run
-from .envs import LapEnv, SingletrackEnv, VectorEnv, ids, make, register_with_gymnasium
+from .envs import BalanceEnv, LapEnv, SingletrackEnv, VectorEnv, ids, make, register_with_gymnasium
 from .spaces import Box
 from .sweep import sweep
 
@@ -27,5 +27,5 @@ def run(scenario, set=None):
 
 register_with_gymnasium()
 
-__all__ = ["run", "sweep", "make", "ids", "LapEnv", "SingletrackEnv", "VectorEnv", "Box", "Snapshot",
+__all__ = ["run", "sweep", "make", "ids", "BalanceEnv", "LapEnv", "SingletrackEnv", "VectorEnv", "Box", "Snapshot",
            "__version__", "physics_version", "register_with_gymnasium"]

@@ -17,16 +17,21 @@ from .spaces import make_box
 class SingletrackEnv:
     """A task by id, with the Gymnasium API: reset, step, spaces, render, save/restore."""
 
-    # Rendering to an RGB array from the player's renderer is not built yet (docs/PYTHON.md).
-    metadata = {"render_modes": [], "render_fps": 60}
+    # "rgb_array": render() gives the player's chase view as an array (height, width, 3) of
+    # uint8, drawn off screen (needs a display: X11 or Xvfb).
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 60}
     task_id = None
 
-    def __init__(self, render_mode=None, **options):
+    def __init__(self, render_mode=None, width=640, height=360, **options):
         if self.task_id is None:
             raise TypeError("SingletrackEnv is a base: make a task by id (singletrack.make)")
-        if render_mode is not None:
-            raise ValueError(f"render_mode {render_mode!r} is not available: no render modes yet")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode {render_mode!r} is not available "
+                             f"(there are: {', '.join(self.metadata['render_modes'])})")
         self.render_mode = render_mode
+        self.render_size = (int(width), int(height))
+        self._viewer = None
+        self._rendered_t = None
         self.options = dict(options)
         self._task = _singletrack.Task(self.task_id, self.options)
         self.observation_space = make_box(*self._task.observation_box)
@@ -74,11 +79,25 @@ class SingletrackEnv:
         return self._task.restore(snapshot)
 
     def render(self):
-        """Nothing to render without a render mode (Gymnasium's convention): None."""
-        return None
+        """The state now as the player's chase camera sees it: an RGB array (height, width, 3)
+        of uint8 in render_mode "rgb_array" (the first call opens a hidden OpenGL context:
+        RuntimeError without a display); None without a render mode (Gymnasium's
+        convention)."""
+        if self.render_mode is None:
+            return None
+        if not self._started:
+            raise RuntimeError("reset() before render()")
+        if self._viewer is None:
+            from . import _singletrack_render
+            self._viewer = _singletrack_render.Viewer(*self.render_size)
+        t = self._task.time_s
+        dt = 0.0 if self._rendered_t is None or t < self._rendered_t else t - self._rendered_t
+        self._rendered_t = t
+        return self._viewer.draw(self._task._simulation_capsule(), dt)
 
     def close(self):
-        pass
+        """Closes the render context, if render() opened one."""
+        self._viewer = None
 
     @property
     def state_hash(self):
@@ -105,7 +124,23 @@ class LapEnv(SingletrackEnv):
     task_id = "Singletrack/Lap-v0"
 
 
-_ENVS = {LapEnv.task_id: LapEnv}
+class BalanceEnv(SingletrackEnv):
+    """Singletrack/Balance-v0: the bicycle task of Randløv and Alstrøm (1998): balance a bicycle
+    rolling at 10 km/h, hands off the bars' own loop, and ride it to a goal
+    (content/tasks/balance.toml).
+
+    Action: steer_torque_nm (the torque on the bars, N m, + = right, up to 2 N m) and
+    rider_side_m (the rider's weight shifted sideways, m, + = right, up to 2 cm, plus a uniform
+    noise of up to 2 cm); clipped to the action space. The legs hold the speed. Observation: the
+    bars' angle and rate, the lean, its rate and acceleration, the speed, and the goal's bearing
+    and distance (observation_names). Reward: 0.01 per metre the goal came closer, -1 at a fall
+    (the lean past 12 deg), +1 on reaching the goal (both end the episode); the time limit
+    truncates it."""
+
+    task_id = "Singletrack/Balance-v0"
+
+
+_ENVS = {LapEnv.task_id: LapEnv, BalanceEnv.task_id: BalanceEnv}
 
 
 def make(id, **options):

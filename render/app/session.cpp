@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "input/key_help.hpp"
+#include "scene/scene_models.hpp"
 #include "singletrack/autopilot.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/content_tables.hpp"
@@ -59,26 +60,11 @@ Session start_session(const Options& o) {
     s.own_sim = std::make_unique<Simulation>(scenario);
     s.recorder.begin(*s.own_sim);
   }
-  const Track& t = s.sim().track();
-  const fs::path folder = fs::is_directory(t.source) ? fs::path(t.source) : fs::path();
-  s.scene = std::make_unique<TrackScene>(t, folder);
+  SceneModels models = load_scene_models(s.sim());
+  s.scene = std::move(models.track);
+  s.rider = std::move(models.rider);
+  s.bike = std::move(models.bike);
   s.vehicle = scenario.vehicle;
-  // The rider and bike models from content/models (built by make_models, or an artist's
-  // replacements with the same bone and node names); the test sphere is drawn as a ball.
-  const bool single_track = s.sim().body().pose().wheels.size() >= 2;
-  if (single_track) {
-    const auto rider = find_content("models/rider.glb");
-    const auto bike = find_bike_model(scenario.vehicle);
-    if (!rider || !bike)
-      throw InputError(scenario.vehicle, "model",
-                       std::string("no ") + (rider ? "bike" : "rider") +
-                           " model in content/models (the build writes them: cmake --build "
-                           "--preset release)");
-    s.rider = std::make_unique<RiderModel>(*rider);
-    s.bike = std::make_unique<BikeModel>(std::make_unique<BikeRig>(*bike), s.rider.get());
-  } else {
-    s.bike = std::make_unique<BikeModel>(nullptr, nullptr);
-  }
   std::filesystem::path config;
   bool written = false;
   s.mapper = std::make_unique<ControlsMapper>(InputSettings::user(config, written));

@@ -7,28 +7,18 @@
 
 #include <stdexcept>
 
+#include "gl/context.hpp"
 #include "gl/gl.hpp"
 
 namespace singletrack::render {
 
 GLFWwindow* open_window(int width, int height, bool unattended) {
-  if (!glfwInit()) throw std::runtime_error("GLFW cannot start (no display? run under Xvfb)");
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_RESIZABLE, unattended ? GLFW_FALSE : GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(width, height, "Singletrack", nullptr, nullptr);
-  if (!window) {
-    glfwTerminate();
-    throw std::runtime_error("cannot open an OpenGL 3.3 core window");
-  }
-  glfwMakeContextCurrent(window);
-  glewExperimental = GL_TRUE;
-  if (glewInit() != GLEW_OK) throw std::runtime_error("GLEW cannot load OpenGL");
-  glGetError();  // GLEW's init may leave one behind
-  glfwSwapInterval(unattended ? 0 : 1);
-  return window;
+  WindowOptions options;
+  options.width = width;
+  options.height = height;
+  options.resizable = !unattended;
+  options.vsync = !unattended;
+  return open_gl_window(options);
 }
 
 void start_ui(GLFWwindow* window, KeyPresses& presses) {
@@ -55,8 +45,7 @@ void close_window(GLFWwindow* window) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
+  close_gl_window(window);
 }
 
 void save_screenshot(const std::string& path, int width, int height) {

@@ -174,6 +174,9 @@ Renderer::~Renderer() {
 DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeModel* bike,
                          const BodyPose* pose, const RiderModel* rider, const BodyPose* ghost) {
   DrawStats stats;
+  // The frame goes where the caller bound it (the window's, or an offscreen framebuffer).
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
   // The sun's view: an orthographic box around the target, looking down the sun's direction.
   const glm::mat4 light_view =
       glm::lookAt(view.target + kSunDirection * 150.0f, view.target, glm::vec3(0, 0, 1));
@@ -197,7 +200,7 @@ DrawStats Renderer::draw(const View& view, const TrackScene& track, const BikeMo
     rider->draw(*skinned_depth_, bones);
     ++stats.draw_calls;
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
 
   glViewport(0, 0, view.width, view.height);
   glClearColor(kSkyHorizon.r, kSkyHorizon.g, kSkyHorizon.b, 1);

@@ -22,6 +22,7 @@ const std::vector<ControlSpec>& control_specs() {
       {"rider_lean", -1.0, 1.0},           // rider's weight back (-1) .. forward (+1)
       {"gear", 0.0, 30.0},                 // 1..n selects a gear, 0 = automatic (whole numbers)
       {"steer_torque_nm", -500.0, 500.0},  // the rider's torque on the bars, + = right
+      {"rider_side_m", -0.5, 0.5},  // his weight shifted sideways on the mount, m, + = right
   };
   return specs;
 }
@@ -44,6 +45,8 @@ void apply_input(const InputEntry& entry, Controls& c) {
       c.gear = v;
     else if (name == "steer_torque_nm")
       c.steer_torque_nm = v;
+    else if (name == "rider_side_m")
+      c.rider_side_m = v;
   }
 }
 

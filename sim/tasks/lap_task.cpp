@@ -11,39 +11,10 @@
 #include "singletrack/error.hpp"
 #include "singletrack/number_format.hpp"
 #include "singletrack/toml_reader.hpp"
+#include "tasks/task_snapshot.hpp"
+#include "tasks/task_support.hpp"
 
 namespace singletrack {
-
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = std::numbers::pi;
-
-std::pair<double, double> range(const io::TableReader& t, const std::string& key,
-                                io::Range limits = {}) {
-  const auto v = t.numbers(key, 2, limits);
-  if (v[0] > v[1]) t.fail(key, "expected [low, high] with low <= high");
-  return {v[0], v[1]};
-}
-
-// A uniform draw in [lo, hi] from the generator's next 53 bits: the same on every platform
-// (std::uniform_real_distribution is the library's to define).
-double uniform(std::mt19937_64& rng, std::pair<double, double> r) {
-  const double u = double(rng() >> 11) * 0x1.0p-53;
-  return r.first + u * (r.second - r.first);
-}
-
-}  // namespace
-
-struct TaskSnapshot {
-  std::string task_id;
-  ControllerEnv::Snapshot episode;
-  std::size_t line_segment = 0;
-  bool line_located = false;
-  double s_start_m = 0, s_last_m = 0, progress_m = 0, last_roll_rad = 0, last_roll_rate = 0;
-  bool ended = false;
-  std::mt19937_64 rng;
-};
 
 LapTask::LapTask(TaskFile file) : file_(std::move(file)) {
   try {
@@ -82,12 +53,12 @@ void LapTask::read_params() {
   params_.search_window_m = episode.number("search_window_m", io::positive());
   episode.finish();
   const auto start = root.required_table("start");
-  params_.along_m = range(start, "along_m");
-  params_.offset_m = range(start, "offset_m");
-  params_.heading_rad = range(start, "heading_deg", io::between(-180, 180));
+  params_.along_m = read_range(start, "along_m");
+  params_.offset_m = read_range(start, "offset_m");
+  params_.heading_rad = read_range(start, "heading_deg", io::between(-180, 180));
   params_.heading_rad = {params_.heading_rad.first * kRadPerDeg,
                          params_.heading_rad.second * kRadPerDeg};
-  params_.speed_mps = range(start, "speed_mps", io::between(0, 100));
+  params_.speed_mps = read_range(start, "speed_mps", io::between(0, 100));
   start.finish();
   const auto observation = root.required_table("observation");
   params_.lookahead_m = observation.number_list("lookahead_m", 0, 16, io::positive());
@@ -103,37 +74,28 @@ void LapTask::read_params() {
 void LapTask::make_spaces() {
   // The controls a scenario's inputs set, with their ranges (control_specs); steer torque and
   // gears are not the rider's to choose here.
-  for (const std::string name :
-       {"throttle", "brake_front", "brake_rear", "lean_deg", "rider_lean"}) {
-    const auto& specs = control_specs();
-    const auto c = std::find_if(specs.begin(), specs.end(),
-                                [&](const ControlSpec& spec) { return name == spec.name; });
-    action_space_.names.push_back(name);
-    action_space_.low.push_back(c->min);
-    action_space_.high.push_back(c->max);
-  }
+  for (const std::string name : {"throttle", "brake_front", "brake_rear", "lean_deg", "rider_lean"})
+    add_control(action_space_, name);
   const auto add = [this](const std::string& name, double lo, double hi) {
-    observation_space_.names.push_back(name);
-    observation_space_.low.push_back(lo);
-    observation_space_.high.push_back(hi);
+    add_to_box(observation_space_, name, lo, hi);
   };
-  add("speed_mps", 0, kInf);
-  add("roll_rad", -kPi, kPi);
-  add("roll_rate_rad_s", -kInf, kInf);
-  add("pitch_rad", -kPi, kPi);
-  add("steer_rad", -kPi, kPi);
-  add("steer_rate_rad_s", -kInf, kInf);
-  add("yaw_rate_rad_s", -kInf, kInf);
-  add("line_offset_m", -kInf, kInf);
-  add("heading_error_rad", -kPi, kPi);
-  add("ground_roll_rad", -kPi, kPi);
-  add("mu", 0, kInf);
+  add("speed_mps", 0, kUnbounded);
+  add("roll_rad", -kHalfTurn, kHalfTurn);
+  add("roll_rate_rad_s", -kUnbounded, kUnbounded);
+  add("pitch_rad", -kHalfTurn, kHalfTurn);
+  add("steer_rad", -kHalfTurn, kHalfTurn);
+  add("steer_rate_rad_s", -kUnbounded, kUnbounded);
+  add("yaw_rate_rad_s", -kUnbounded, kUnbounded);
+  add("line_offset_m", -kUnbounded, kUnbounded);
+  add("heading_error_rad", -kHalfTurn, kHalfTurn);
+  add("ground_roll_rad", -kHalfTurn, kHalfTurn);
+  add("mu", 0, kUnbounded);
   add("front_contact", 0, 1);
   add("rear_contact", 0, 1);
   for (double ahead : params_.lookahead_m) {
     const std::string at = "ahead_" + io::format_double(ahead) + "m";
-    add(at + "_x_m", -kInf, kInf);
-    add(at + "_y_m", -kInf, kInf);
+    add(at + "_x_m", -kUnbounded, kUnbounded);
+    add(at + "_y_m", -kUnbounded, kUnbounded);
   }
 }
 
@@ -153,10 +115,10 @@ std::vector<double> LapTask::reset(std::optional<std::uint64_t> seed) {
   }
   seeded_ = true;
   // The start: a place along the line near the track's start, off it and turned a little.
-  const double s0 = s_track_start_ + uniform(rng_, params_.along_m);
-  const double offset = uniform(rng_, params_.offset_m);
-  const double turn = uniform(rng_, params_.heading_rad);
-  const double speed = uniform(rng_, params_.speed_mps);
+  const double s0 = s_track_start_ + draw_uniform(rng_, params_.along_m);
+  const double offset = draw_uniform(rng_, params_.offset_m);
+  const double turn = draw_uniform(rng_, params_.heading_rad);
+  const double speed = draw_uniform(rng_, params_.speed_mps);
   const Vec3d at = line_->point_at(s0);
   const Vec3d next = line_->point_at(s0 + 0.5);
   const double heading = std::atan2(next.y - at.y, next.x - at.x);
@@ -270,37 +232,47 @@ TaskStep LapTask::step(const std::vector<double>& action) {
   out.truncated = !out.terminated && o.done;
   out.t_s = o.t_s;
   out.progress_m = progress_m_;
-  out.line_offset_m = last_offset_m_;
+  out.figures = {{"line_offset_m", last_offset_m_}};
   ended_ = out.terminated || out.truncated;
   return out;
 }
+
+// The Lap task's own part of a snapshot.
+struct LapTask::Counters {
+  std::size_t line_segment = 0;
+  bool line_located = false;
+  double s_start_m = 0, s_last_m = 0, progress_m = 0, last_roll_rad = 0, last_roll_rate = 0;
+};
 
 std::shared_ptr<const TaskSnapshot> LapTask::save() const {
   auto snapshot = std::make_shared<TaskSnapshot>();
   snapshot->task_id = id();
   snapshot->episode = env_->save();
-  snapshot->line_segment = line_->last_segment();
-  snapshot->line_located = line_->located();
-  snapshot->s_start_m = s_start_m_;
-  snapshot->s_last_m = s_last_m_;
-  snapshot->progress_m = progress_m_;
-  snapshot->last_roll_rad = last_roll_rad_;
-  snapshot->last_roll_rate = last_roll_rate_;
-  snapshot->ended = ended_;
   snapshot->rng = rng_;
+  snapshot->ended = ended_;
+  Counters c;
+  c.line_segment = line_->last_segment();
+  c.line_located = line_->located();
+  c.s_start_m = s_start_m_;
+  c.s_last_m = s_last_m_;
+  c.progress_m = progress_m_;
+  c.last_roll_rad = last_roll_rad_;
+  c.last_roll_rate = last_roll_rate_;
+  snapshot->counters = c;
   return snapshot;
 }
 
 std::vector<double> LapTask::restore(const TaskSnapshot& snapshot) {
-  if (snapshot.task_id != id())
+  const Counters* c = std::any_cast<Counters>(&snapshot.counters);
+  if (snapshot.task_id != id() || !c)
     throw std::invalid_argument("Lap-v0: a snapshot of " + snapshot.task_id);
   const Observation o = env_->restore(snapshot.episode);
-  line_->restore(snapshot.line_segment, snapshot.line_located);
-  s_start_m_ = snapshot.s_start_m;
-  s_last_m_ = snapshot.s_last_m;
-  progress_m_ = snapshot.progress_m;
-  last_roll_rad_ = snapshot.last_roll_rad;
-  last_roll_rate_ = snapshot.last_roll_rate;
+  line_->restore(c->line_segment, c->line_located);
+  s_start_m_ = c->s_start_m;
+  s_last_m_ = c->s_last_m;
+  progress_m_ = c->progress_m;
+  last_roll_rad_ = c->last_roll_rad;
+  last_roll_rate_ = c->last_roll_rate;
   ended_ = snapshot.ended;
   rng_ = snapshot.rng;
   seeded_ = true;

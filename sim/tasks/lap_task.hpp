@@ -44,6 +44,7 @@ class LapTask : public TaskEnv {
   double time_limit_s() const override { return params_.time_limit_s; }
 
  private:
+  struct Counters;
   void read_params();
   void make_spaces();
   void bind_features();

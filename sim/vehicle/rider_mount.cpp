@@ -84,12 +84,15 @@ double RiderMount::sag_m(const RiderMountState& state) const {
   return params_.rider.body.mass_kg * gravity_mps2_ / std::max(state.stiffness_n_per_m[2], 1e-9);
 }
 
-btVector3 RiderMount::stretch(const RiderMountState& state, double rider_lean) const {
+btVector3 RiderMount::stretch(const RiderMountState& state, const Controls& controls) const {
   // The rider's offset from his rest point in the frame's axes, less the equilibrium: moved
-  // forward by the rider's lean, and up by his weight on the springs (the unloaded spring's
-  // rest, so that under his weight he sits where the vehicle file puts him).
-  const btVector3 equilibrium(btScalar(rider_lean * params_.rider.lean_shift_m), 0,
-                              btScalar(sag_m(state)));
+  // forward by the rider's lean, sideways by his shift (the frame's y is to the left; within
+  // the lateral travel), and up by his weight on the springs (the unloaded spring's rest, so
+  // that under his weight he sits where the vehicle file puts him).
+  const double side_travel = params_.rider.travel_m.y;
+  const double side = std::clamp(controls.rider_side_m, -side_travel, side_travel);
+  const btVector3 equilibrium(btScalar(controls.rider_lean * params_.rider.lean_shift_m),
+                              btScalar(-side), btScalar(sag_m(state)));
   return offset() - equilibrium;
 }
 
@@ -97,7 +100,7 @@ btVector3 RiderMount::shift(const RiderMountState& state) const {
   return offset() - btVector3(0, 0, btScalar(sag_m(state)));
 }
 
-void RiderMount::apply_spring_forces(RiderMountState& state, double rider_lean, double dt) {
+void RiderMount::apply_spring_forces(RiderMountState& state, const Controls& controls, double dt) {
   // Bullet's spring rows are velocity targets inside the solver and did net work on frame and
   // rider (+60 W in a steady tight turn, 5 to 50 solver iterations alike: chaos episodes gained
   // energy coasting). A pair of equal and opposite forces along one line from the potential
@@ -112,7 +115,7 @@ void RiderMount::apply_spring_forces(RiderMountState& state, double rider_lean, 
   const double k_max = reduced_mass / (16.0 * dt * dt);
   const Vec3d& k = params_.rider.spring_n_per_m;
   state.stiffness_n_per_m = {std::min(k.x, k_max), std::min(k.y, k_max), std::min(k.z, k_max)};
-  const btVector3 s = stretch(state, rider_lean);
+  const btVector3 s = stretch(state, controls);
   btVector3 in_frame;
   for (int i = 0; i < 3; ++i) in_frame[i] = btScalar(-state.stiffness_n_per_m[i] * s[i]);
   const btVector3 on_rider =
@@ -147,8 +150,8 @@ void RiderMount::gate_stops(double dt) {
   constraint_->setLinearUpperLimit(upper);
 }
 
-double RiderMount::stored_energy_j(const RiderMountState& state, double rider_lean) const {
-  const btVector3 s = stretch(state, rider_lean);
+double RiderMount::stored_energy_j(const RiderMountState& state, const Controls& controls) const {
+  const btVector3 s = stretch(state, controls);
   double e = 0;
   for (int i = 0; i < 3; ++i) e += 0.5 * state.stiffness_n_per_m[i] * double(s[i]) * double(s[i]);
   return e;

@@ -37,9 +37,9 @@ class RiderMount {
 
   // One step's spring forces on rider and frame (rider_lean moves the rest point forward), and
   // the travel stops the rider is near.
-  void apply_spring_forces(RiderMountState& state, double rider_lean, double dt);
+  void apply_spring_forces(RiderMountState& state, const Controls& controls, double dt);
   // The springs' energy about their equilibrium, J.
-  double stored_energy_j(const RiderMountState& state, double rider_lean) const;
+  double stored_energy_j(const RiderMountState& state, const Controls& controls) const;
 
   // Where the rider is against where he sits at rest with rider_lean 0 (his weight on the
   // springs), in body axes, m: his weight shift, forward with rider_lean.
@@ -54,7 +54,7 @@ class RiderMount {
   void gate_stops(double dt);
   // The rider's offset from his rest point, in body axes, m.
   btVector3 offset() const;
-  btVector3 stretch(const RiderMountState& state, double rider_lean) const;
+  btVector3 stretch(const RiderMountState& state, const Controls& controls) const;
   // How far his weight moves the offset from the unloaded spring's rest, m (up, +).
   double sag_m(const RiderMountState& state) const;
 

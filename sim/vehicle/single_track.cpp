@@ -231,7 +231,7 @@ void SingleTrackBody::pre_step(double dt) {
   const double zeta =
       front_assembly_ ? 0.0 : ground_steer_angle(state_.steer_rad, params_.caster_rad());
   if (rider_mount_)
-    rider_mount_->apply_spring_forces(state_.rider_mount, state_.controls.rider_lean, dt);
+    rider_mount_->apply_spring_forces(state_.rider_mount, state_.controls, dt);
 
   // Wheels: casts, suspension, tyres.
   // Anti-squat: the swingarm and chain carry this share of the rear load transfer under thrust,
@@ -438,7 +438,7 @@ double SingleTrackBody::stored_energy_j() const {
   double e = front_.stored_energy_j(state_.front) + rear_.stored_energy_j(state_.rear);
   // The rider's mount: a spring per axis about its equilibrium, while the rider holds on.
   if (!state_.crash.falling && rider_mount_)
-    e += rider_mount_->stored_energy_j(state_.rider_mount, state_.controls.rider_lean);
+    e += rider_mount_->stored_energy_j(state_.rider_mount, state_.controls);
   return e;
 }
 

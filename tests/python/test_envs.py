@@ -200,8 +200,8 @@ def test_bad_actions_and_options_are_value_errors():
     with pytest.raises(ValueError):
         env.reset(seed=-1)
     assert env.render() is None
-    with pytest.raises(ValueError, match="render"):
-        singletrack.make(LAP, render_mode="rgb_array")
+    with pytest.raises(ValueError, match="render_mode 'ansi'"):
+        singletrack.make(LAP, render_mode="ansi")
 
 
 def test_options_choose_the_track_vehicle_and_observation():

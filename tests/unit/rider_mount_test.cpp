@@ -1,7 +1,8 @@
 // The rider's mount (vehicle/rider_mount): its springs are an equal and opposite pair of forces
 // from 1/2 k stretch^2 per frame axis about the equilibrium (the rest point moved forward by the
-// rider's lean and up by his weight's sag), they hold the energy that potential says, and a
-// stiffness one step cannot sample is capped at reduced_mass / (16 dt^2); its travel stops hold.
+// rider's lean, sideways by his shift and up by his weight's sag), they hold the energy that
+// potential says, and a stiffness one step cannot sample is capped at reduced_mass / (16 dt^2);
+// its travel stops hold.
 #include "vehicle/rider_mount.hpp"
 
 #include <gtest/gtest.h>
@@ -42,7 +43,9 @@ TEST(RiderMount, TheSpringsPushRiderAndFrameEquallyAndOppositelyFromTheirPotenti
   // rider_lean 0.5 and 70 g / 30000 above it. Displace him 2 cm forward and 1 cm left of that.
   const double sag = 70.0 * 9.81 / 30000;
   rig.rider.body->getWorldTransform().setOrigin(btVector3(0.05f + 0.02f, 0.01f, btScalar(6 + sag)));
-  rig.mount->apply_spring_forces(s, 0.5, kDt);
+  Controls leaning;
+  leaning.rider_lean = 0.5;
+  rig.mount->apply_spring_forces(s, leaning, kDt);
   const btVector3 on_rider = rig.rider.body->getTotalForce();
   const btVector3 on_frame = rig.frame.body->getTotalForce();
   EXPECT_NEAR(double(on_rider.x()), -20000 * 0.02, 0.5);
@@ -53,8 +56,30 @@ TEST(RiderMount, TheSpringsPushRiderAndFrameEquallyAndOppositelyFromTheirPotenti
   const btVector3 arm =
       rig.rider.body->getCenterOfMassPosition() - rig.frame.body->getCenterOfMassPosition();
   EXPECT_NEAR(double((rig.frame.body->getTotalTorque() - arm.cross(on_frame)).length()), 0.0, 0.05);
-  EXPECT_NEAR(rig.mount->stored_energy_j(s, 0.5),
+  EXPECT_NEAR(rig.mount->stored_energy_j(s, leaning),
               0.5 * 20000 * 0.02 * 0.02 + 0.5 * 15000 * 0.01 * 0.01, 1e-3);
+}
+
+// rider_side_m moves his equilibrium sideways in the frame (+ = right, the frame's -y), as far as
+// the mount's lateral travel and no further.
+TEST(RiderMount, ASideShiftMovesTheEquilibriumWithinTheLateralTravel) {
+  Rig rig;
+  RiderMountState s = rig.mount->initial_state();
+  const double sag = 70.0 * 9.81 / 30000;
+  rig.rider.body->getWorldTransform().setOrigin(btVector3(0, 0.01f, btScalar(6 + sag)));
+  Controls right;
+  right.rider_side_m = 0.03;
+  rig.mount->apply_spring_forces(s, right, kDt);
+  // Stretched 0.04 m to the left of a point 0.03 m right of the rest: pulled to the right.
+  EXPECT_NEAR(double(rig.rider.body->getTotalForce().y()), -15000 * 0.04, 0.5);
+  EXPECT_NEAR(rig.mount->stored_energy_j(s, right), 0.5 * 15000 * 0.04 * 0.04, 1e-3);
+  rig.rider.body->clearForces();
+  rig.frame.body->clearForces();
+  Controls far;
+  far.rider_side_m = -0.4;  // beyond the bicycle's 0.08 m of lateral travel
+  rig.mount->apply_spring_forces(s, far, kDt);
+  const double travel = rig.params.rider.travel_m.y;
+  EXPECT_NEAR(double(rig.rider.body->getTotalForce().y()), -15000 * (0.01 - travel), 0.5);
 }
 
 TEST(RiderMount, AStiffnessOneStepCannotSampleIsCapped) {
@@ -62,7 +87,7 @@ TEST(RiderMount, AStiffnessOneStepCannotSampleIsCapped) {
   rig.params.rider.spring_n_per_m = {200000, 1000, 200000};  // the tuning panel's top
   rig.params.frame.mass_kg = 2.0;                            // on a very light frame
   RiderMountState s = rig.mount->initial_state();
-  rig.mount->apply_spring_forces(s, 0.0, kDt);
+  rig.mount->apply_spring_forces(s, Controls{}, kDt);
   const double reduced = 2.0 * 70.0 / 72.0;
   const double cap = reduced / (16 * kDt * kDt);
   EXPECT_NEAR(s.stiffness_n_per_m[0], cap, 1e-6);
@@ -95,7 +120,7 @@ TEST(RiderMount, TheTravelStopsHoldTheRiderAtEachEndOfHisTravel) {
                                         : rig.params.rider.travel_m.z;
       double furthest = 0, last = 0;
       for (int i = 0; i < 120; ++i) {
-        rig.mount->apply_spring_forces(rig.state, 0.0, kDt);
+        rig.mount->apply_spring_forces(rig.state, Controls{}, kDt);
         rig.world->step(kDt);
         const btVector3 offset = rig.frame.body->getWorldTransform().invXform(
                                      rig.rider.body->getCenterOfMassPosition()) -

@@ -28,10 +28,14 @@ struct Controls {
   // The rider's own torque on the bars about the head axis, N m, + = bars to the right (a
   // free-steering vehicle's; added to what his arms give towards eq. 3's angle).
   double steer_torque_nm = 0.0;
+  // The rider's weight shifted sideways on his mount, m, + = right (Randløv and Alstrøm's
+  // displacement d): his rest point in the frame moves this far, within the mount's lateral
+  // travel.
+  double rider_side_m = 0.0;
 
   auto fields() const {
     return std::tie(throttle, power_w, power_override, brake_front, brake_rear, lean_deg,
-                    rider_lean, gear, steer_torque_nm);
+                    rider_lean, gear, steer_torque_nm, rider_side_m);
   }
 };
 

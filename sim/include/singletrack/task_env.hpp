@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "singletrack/simulation.hpp"
@@ -29,11 +30,11 @@ struct TaskStep {
   bool terminated = false;  // a fall, off the line, the finish of an open line
   bool truncated = false;   // the time limit
   // What the step did, for the info dict: the simulation's events since the last step
-  // ("fall_start", "lap", ...), the time, the distance along the line and the offset from it.
+  // ("fall_start", "lap", ...), the time, the progress made and the task's own figures.
   std::vector<std::string> events;
   double t_s = 0;
-  double progress_m = 0;  // along the centerline since the episode's start
-  double line_offset_m = 0;
+  double progress_m = 0;  // since the episode's start: along the centerline, or towards the goal
+  std::vector<std::pair<std::string, double>> figures;  // Lap: line_offset_m; Balance: goal_...
 };
 
 // A task's whole state: the episode (its scenario and simulation) and the task's own counters

@@ -1,0 +1,55 @@
+// What the tasks share: the random starts of their episodes ([low, high] ranges read from a
+// task file, and uniform draws in them that are the same on every platform), the bounds of
+// their spaces, and their action spaces' ranges from the controls'.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <string>
+#include <utility>
+
+#include "singletrack/scenario.hpp"
+#include "singletrack/task_env.hpp"
+#include "singletrack/toml_reader.hpp"
+
+namespace singletrack {
+
+// An unbounded side of a Box, and the bound of an angle.
+inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+inline constexpr double kHalfTurn = std::numbers::pi;
+
+// Adds a named component with its bounds to a Box.
+inline void add_to_box(Box& box, const std::string& name, double low, double high) {
+  box.names.push_back(name);
+  box.low.push_back(low);
+  box.high.push_back(high);
+}
+
+// Adds the control of this name to an action Box, with its range (control_specs), or, where
+// the task narrows it, `low` and `high` within that range.
+inline void add_control(Box& box, const std::string& name,
+                        std::pair<double, double> narrowed = {-kUnbounded, kUnbounded}) {
+  const auto& specs = control_specs();
+  const auto c = std::find_if(specs.begin(), specs.end(),
+                              [&](const ControlSpec& spec) { return name == spec.name; });
+  add_to_box(box, name, std::max(c->min, narrowed.first), std::min(c->max, narrowed.second));
+}
+
+// A [low, high] pair from a task file's table (low <= high, both within `limits`).
+inline std::pair<double, double> read_range(const io::TableReader& t, const std::string& key,
+                                            io::Range limits = {}) {
+  const auto v = t.numbers(key, 2, limits);
+  if (v[0] > v[1]) t.fail(key, "expected [low, high] with low <= high");
+  return {v[0], v[1]};
+}
+
+// A uniform draw in [lo, hi] from the generator's next 53 bits: the same on every platform
+// (std::uniform_real_distribution is the library's to define).
+inline double draw_uniform(std::mt19937_64& rng, std::pair<double, double> r) {
+  const double u = double(rng() >> 11) * 0x1.0p-53;
+  return r.first + u * (r.second - r.first);
+}
+
+}  // namespace singletrack
