@@ -1,6 +1,8 @@
 # render: the interactive player, built on sim. Input mapping is kept free of the window system
 # (singletrack_input) so that it is tested without a display.
-add_library(singletrack_input STATIC input/controls_mapping.cpp input/key_help.cpp input/key_presses.cpp
+add_library(singletrack_input STATIC input/controls_mapping.cpp input/gamepad_buttons.cpp
+  input/gamepad_mappings.cpp
+  input/key_help.cpp input/key_presses.cpp
   play/run_recording.cpp)
 target_include_directories(singletrack_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(singletrack_input PUBLIC singletrack::sim)

@@ -59,6 +59,12 @@ KeyState read_keys(GLFWwindow* w, const InputSettings& settings) {
   return k;
 }
 
+std::vector<double> joystick_axes(int joystick) {
+  int n = 0;
+  const float* a = joystick >= 0 ? glfwGetJoystickAxes(joystick, &n) : nullptr;
+  return a ? std::vector<double>(a, a + n) : std::vector<double>();
+}
+
 bool read_joystick(std::vector<double>& axes) {
   for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
     int n = 0;
@@ -85,13 +91,47 @@ bool read_gamepad(GamepadState& pad) {
   return false;
 }
 
+// input/gamepad_buttons.hpp numbers the buttons as GLFW does.
+static_assert(GLFW_GAMEPAD_BUTTON_A == 0 && GLFW_GAMEPAD_BUTTON_Y == 3 &&
+              GLFW_GAMEPAD_BUTTON_LEFT_BUMPER == 4 && GLFW_GAMEPAD_BUTTON_BACK == 6 &&
+              GLFW_GAMEPAD_BUTTON_START == 7 && GLFW_GAMEPAD_BUTTON_GUIDE == 8 &&
+              GLFW_GAMEPAD_BUTTON_RIGHT_THUMB == 10 && GLFW_GAMEPAD_BUTTON_DPAD_UP == 11 &&
+              GLFW_GAMEPAD_BUTTON_DPAD_LEFT == 14 &&
+              GLFW_GAMEPAD_BUTTON_LAST + 1 == kGamepadButtons);
+
+bool read_gamepad_buttons(GamepadButtonState& buttons) {
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+    GLFWgamepadstate st;
+    if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &st)) {
+      for (int b = 0; b < kGamepadButtons; ++b)
+        buttons[std::size_t(b)] = st.buttons[b] == GLFW_PRESS;
+      return true;
+    }
+  }
+  return false;
+}
+
 Controls sample_controls(GLFWwindow* window, ControlsMapper& mapper, const std::string& input,
                          bool unattended, double dt) {
   GamepadState pad;
   std::vector<double> axes;
   if (input == "gamepad" && read_gamepad(pad)) return mapper.from_gamepad(pad);
   if (input == "joystick" && read_joystick(axes)) return mapper.from_joystick(axes);
-  if (input == "wheel" && read_joystick(axes)) return mapper.from_wheel(axes);
+  if (input == "wheel") {
+    // The wheel and, where they are a device of their own, the pedals.
+    std::vector<std::string> names(GLFW_JOYSTICK_LAST + 1);
+    for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j)
+      if (glfwJoystickPresent(j)) {
+        const char* name = glfwGetJoystickName(j);
+        names[std::size_t(j)] = name && *name ? name : "joystick";
+      }
+    const WheelDevices d = choose_wheel_devices(names, mapper.settings());
+    if (d.wheel >= 0) {
+      std::vector<double> wheel = joystick_axes(d.wheel);
+      std::vector<double> pedals = d.pedals == d.wheel ? wheel : joystick_axes(d.pedals);
+      return mapper.from_wheel(wheel, pedals);
+    }
+  }
   if (unattended) {
     Controls c;
     c.throttle = kUnattendedThrottle;

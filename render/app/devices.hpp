@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "input/controls_mapping.hpp"
+#include "input/gamepad_buttons.hpp"
 
 namespace singletrack::render {
 
@@ -19,7 +20,11 @@ int glfw_key(const std::string& name);
 KeyState read_keys(GLFWwindow* window, const InputSettings& settings);
 // The first joystick plugged in (one plugged in later is found the next frame), its raw axes.
 bool read_joystick(std::vector<double>& axes);
+// A joystick's raw axes by its slot (empty when it is not plugged in).
+std::vector<double> joystick_axes(int joystick);
 bool read_gamepad(GamepadState& pad);
+// The first gamepad's buttons (GLFW's standard layout); false with no gamepad plugged in.
+bool read_gamepad_buttons(GamepadButtonState& buttons);
 
 // This frame's controls from the device `input` names (keyboard, gamepad, joystick, wheel),
 // the keyboard's where that device is not plugged in; unattended (--frames) a gentle ride.

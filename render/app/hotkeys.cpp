@@ -18,6 +18,9 @@ bool Hotkeys::action(const char* name) const {
   if (it == settings_.hotkeys.end()) return false;
   for (const std::string& key : it->second)
     if (presses_.pressed(glfw_key(key))) return true;
+  if (const auto b = settings_.gamepad_buttons.find(name); b != settings_.gamepad_buttons.end())
+    for (const std::string& button : b->second)
+      if (buttons_.pressed(*gamepad_button(button))) return true;
   return false;
 }
 

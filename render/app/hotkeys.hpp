@@ -13,6 +13,7 @@
 #include "app/options.hpp"
 #include "app/session.hpp"
 #include "input/controls_mapping.hpp"
+#include "input/gamepad_buttons.hpp"
 #include "input/key_presses.hpp"
 #include "ui/camera.hpp"
 
@@ -20,15 +21,16 @@ namespace singletrack::render {
 
 class Hotkeys {
  public:
-  Hotkeys(const KeyPresses& presses, const InputSettings& settings)
-      : presses_(presses), settings_(settings) {}
-  // Any key bound to the action was pressed since the last frame.
+  Hotkeys(const KeyPresses& presses, const ButtonPresses& buttons, const InputSettings& settings)
+      : presses_(presses), buttons_(buttons), settings_(settings) {}
+  // Any key or gamepad button bound to the action was pressed since the last frame.
   bool action(const char* name) const;
   // The GLFW key was pressed since the last frame (the digit keys' gears, Shift+D).
   bool pressed(int glfw_key) const { return presses_.pressed(glfw_key); }
 
  private:
   const KeyPresses& presses_;
+  const ButtonPresses& buttons_;
   const InputSettings& settings_;
 };
 

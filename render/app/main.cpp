@@ -30,6 +30,7 @@
 #include "app/window.hpp"
 #include "gl/gl.hpp"
 #include "input/controls_mapping.hpp"
+#include "input/gamepad_mappings.hpp"
 #include "input/key_presses.hpp"
 #include "play/run_recording.hpp"
 #include "scene/renderer.hpp"
@@ -64,6 +65,7 @@ int run(int argc, char** argv) {
 
   GLFWwindow* window = open_window(o.width, o.height, scripted_frames);
   KeyPresses key_presses;
+  ButtonPresses button_presses;  // the gamepad's, found from its state each frame
   // The bindings of play's one-shot actions: the user's copy of the input settings.
   std::filesystem::path input_config;
   bool input_written = false;
@@ -71,6 +73,13 @@ int run(int argc, char** argv) {
   if (input_written)
     std::cerr << "singletrack: wrote your input settings to " << input_config.string() << "\n";
   start_ui(window, key_presses);
+  // Pads GLFW does not know: the gamecontrollerdb.txt files on the content path and in the
+  // settings folder.
+  for (const std::string& message :
+       load_gamepad_mappings(gamepad_mapping_files(settings_folder()), [](const std::string& text) {
+         return glfwUpdateGamepadMappings(text.c_str()) == GLFW_TRUE;
+       }))
+    std::cerr << "singletrack: " << message << "\n";
 
   int result = 0;
   {
@@ -99,7 +108,12 @@ int run(int argc, char** argv) {
       const double now = glfwGetTime();
       const double dt = scripted_frames ? kFixedFrameS : std::min(kMaxFrameS, now - last);
       last = now;
-      const Hotkeys keys(key_presses, play_keys);
+      GamepadButtonState pad_buttons{};
+      if (read_gamepad_buttons(pad_buttons))
+        button_presses.update(pad_buttons);
+      else
+        button_presses.lost();
+      const Hotkeys keys(key_presses, button_presses, play_keys);
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
 
@@ -111,9 +125,16 @@ int run(int argc, char** argv) {
         glViewport(0, 0, fb_w, fb_h);
         glClearColor(0.1f, 0.12f, 0.16f, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        if (draw_menu(o, tracks, fb_w, fb_h)) {
+        std::filesystem::path chosen;
+        const MenuChoice choice =
+            draw_menu(o, tracks, recent_replays(replay_folder()), chosen, fb_w, fb_h);
+        if (choice == MenuChoice::quit) glfwSetWindowShouldClose(window, 1);
+        if (choice == MenuChoice::ride || choice == MenuChoice::watch) {
+          Options start = o;
+          if (choice == MenuChoice::watch) start.replay = chosen.string();
           try {
-            session = start_session(o);
+            session = start_session(start);
+            flags.message.clear();
           } catch (const InputError& e) {
             flags.message = e.what();  // back to the menu with the reason
           }
@@ -127,7 +148,8 @@ int run(int argc, char** argv) {
         }
         if (keys.action("menu")) glfwSetWindowShouldClose(window, 1);
       } else {
-        if (session->first_ride && key_presses.any()) session->first_ride = false;
+        if (session->first_ride && (key_presses.any() || button_presses.any()))
+          session->first_ride = false;
         bool shot = false;
         if (ride_hotkeys(keys, window, o, session, camera, flags, now, shot) ==
             AfterHotkeys::new_frame) {

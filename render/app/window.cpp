@@ -58,7 +58,9 @@ void save_screenshot(const std::string& path, int width, int height) {
     throw std::runtime_error(path + ": cannot write the screenshot");
 }
 
-bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, int height) {
+MenuChoice draw_menu(Options& o, const std::vector<std::string>& tracks,
+                     const std::vector<std::filesystem::path>& replays,
+                     std::filesystem::path& watch, int width, int height) {
   const float scale = float(height) / 720.0f;
   ImGui::GetIO().FontGlobalScale = 1.6f * scale;
   ImGui::SetNextWindowPos(ImVec2(float(width) / 2, float(height) / 2), 0, ImVec2(0.5f, 0.5f));
@@ -87,9 +89,25 @@ bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, in
   for (const char* i : {"keyboard", "gamepad", "joystick", "wheel"})
     if (ImGui::RadioButton(i, o.input == i)) o.input = i;
   ImGui::Separator();
-  const bool go = ImGui::Button("Ride (Enter)") || ImGui::IsKeyPressed(ImGuiKey_Enter);
+  MenuChoice choice = MenuChoice::none;
+  if (ImGui::Button("Ride (Enter)") || ImGui::IsKeyPressed(ImGuiKey_Enter))
+    choice = MenuChoice::ride;
+  ImGui::SameLine();
+  if (ImGui::Button("Quit")) choice = MenuChoice::quit;
+  ImGui::Separator();
+  // The runs kept (F5 in a ride, and every ride left by the menu key), newest first.
+  if (replays.empty()) {
+    ImGui::TextDisabled("No replays kept yet (F5 in a ride keeps one)");
+  } else {
+    ImGui::TextUnformatted("Watch a replay");
+    for (const std::filesystem::path& r : replays)
+      if (ImGui::Button(r.stem().string().c_str())) {
+        watch = r;
+        choice = MenuChoice::watch;
+      }
+  }
   ImGui::End();
-  return go;
+  return choice;
 }
 
 }  // namespace singletrack::render

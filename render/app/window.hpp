@@ -5,6 +5,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,12 @@ void close_window(GLFWwindow* window);
 // The back buffer as a PNG. Throws std::runtime_error if it cannot be written.
 void save_screenshot(const std::string& path, int width, int height);
 
-// The start menu: returns true when the player starts a run.
-bool draw_menu(Options& o, const std::vector<std::string>& tracks, int width, int height);
+// The start menu's answer this frame.
+enum class MenuChoice { none, ride, watch, quit };
+// The start menu: the vehicle, assist, track and input of a ride, the replays kept (newest
+// first) to watch, and quit. With MenuChoice::watch, `watch` is the replay chosen.
+MenuChoice draw_menu(Options& o, const std::vector<std::string>& tracks,
+                     const std::vector<std::filesystem::path>& replays,
+                     std::filesystem::path& watch, int width, int height);
 
 }  // namespace singletrack::render

@@ -1,9 +1,11 @@
 #include "input/controls_mapping.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
+#include "input/gamepad_buttons.hpp"
 #include "singletrack/content_paths.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/toml_reader.hpp"
@@ -40,6 +42,23 @@ const std::vector<std::string>& hotkey_actions() {
 }
 
 namespace {
+// A [gamepad.buttons] binding: a list of button names of GLFW's standard layout.
+std::vector<std::string> button_list(const io::TableReader& t, const std::string& action) {
+  const toml::array* a = t.raw()[action].as_array();
+  if (!a) t.fail(action, "missing: a list of button names");
+  std::vector<std::string> buttons;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const auto* name = (*a)[i].as_string();
+    if (!name || !gamepad_button(name->get()))
+      t.fail(action, "entry " + std::to_string(i) +
+                         " is not a gamepad button (a, b, x, y, left_bumper, right_bumper, back, "
+                         "start, guide, left_thumb, right_thumb, dpad_up/right/down/left)");
+    buttons.push_back(name->get());
+  }
+  t.accept(action);
+  return buttons;
+}
+
 // A [keyboard] or [hotkeys] binding: a list of known key names.
 std::vector<std::string> key_list(const io::TableReader& t, const std::string& action) {
   const toml::array* a = t.raw()[action].as_array();
@@ -85,6 +104,18 @@ InputSettings InputSettings::load(const std::filesystem::path& file) {
   }
   const auto g = root.required_table("gamepad");
   s.gamepad_deadzone = g.number("deadzone", io::between(0, 0.9));
+  if (const auto b = g.table("buttons")) {
+    for (const std::string& action : hotkey_actions())
+      s.gamepad_buttons[action] = button_list(*b, action);
+    b->finish();
+  } else {
+    // A copy written before [gamepad.buttons] existed: the shipped bindings.
+    const auto shipped = find_content("input.toml");
+    std::error_code ec;
+    if (!shipped || std::filesystem::equivalent(*shipped, file, ec))
+      g.fail("buttons", "missing table");
+    s.gamepad_buttons = load(*shipped).gamepad_buttons;
+  }
   g.finish();
   const auto j = root.required_table("joystick");
   const std::string mode = j.string("mode");
@@ -108,18 +139,26 @@ InputSettings InputSettings::load(const std::filesystem::path& file) {
   s.wheel_steer_axis = int(w.integer("steer_axis", 0, 31));
   s.wheel_throttle_axis = int(w.integer("throttle_axis", 0, 31));
   s.wheel_brake_axis = int(w.integer("brake_axis", 0, 31));
+  s.wheel_device = w.string_or("device", "");
+  s.pedals_device = w.string_or("pedals_device", "");
+  if (s.wheel_device.size() > 200 || s.pedals_device.size() > 200)
+    w.fail(s.wheel_device.size() > 200 ? "device" : "pedals_device", "longer than 200 characters");
   w.finish();
   root.finish();
   return s;
 }
 
-InputSettings InputSettings::user(std::filesystem::path& path, bool& written) {
+std::filesystem::path settings_folder() {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   const char* home = std::getenv("HOME");
   const std::filesystem::path base =
       xdg && *xdg ? std::filesystem::path(xdg)
                   : std::filesystem::path(home && *home ? home : ".") / ".config";
-  path = base / "singletrack" / "input.toml";
+  return base / "singletrack";
+}
+
+InputSettings InputSettings::user(std::filesystem::path& path, bool& written) {
+  path = settings_folder() / "input.toml";
   written = false;
   if (!std::filesystem::exists(path)) {
     const auto defaults = find_content("input.toml");
@@ -198,15 +237,38 @@ Controls ControlsMapper::from_joystick(const std::vector<double>& axes) const {
   return c;
 }
 
-Controls ControlsMapper::from_wheel(const std::vector<double>& axes) const {
+Controls ControlsMapper::from_wheel(const std::vector<double>& wheel_axes,
+                                    const std::vector<double>& pedal_axes) const {
   Controls c;
   // The wheel's angle, then 1 deg of target per (half rotation / threshold) deg of wheel.
   const double half_rotation = s_.wheel_rotation_deg / 2;
-  const double wheel_deg = axis(axes, s_.wheel_steer_axis) * half_rotation;
+  const double wheel_deg = axis(wheel_axes, s_.wheel_steer_axis) * half_rotation;
   c.lean_deg = wheel_deg * s_.wheel_threshold_deg / half_rotation;
-  c.throttle = 0.5 * (axis(axes, s_.wheel_throttle_axis) + 1.0);
-  c.brake_front = c.brake_rear = 0.5 * (axis(axes, s_.wheel_brake_axis) + 1.0);
+  if (pedal_axes.empty()) return c;  // no pedals: released
+  c.throttle = 0.5 * (axis(pedal_axes, s_.wheel_throttle_axis) + 1.0);
+  c.brake_front = c.brake_rear = 0.5 * (axis(pedal_axes, s_.wheel_brake_axis) + 1.0);
   return c;
+}
+
+namespace {
+std::string lower(std::string s) {
+  for (char& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+// The first plugged-in joystick whose name holds `part` (any, for an empty part).
+int find_device(const std::vector<std::string>& names, const std::string& part) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!names[i].empty() && lower(names[i]).find(lower(part)) != std::string::npos) return int(i);
+  return -1;
+}
+}  // namespace
+
+WheelDevices choose_wheel_devices(const std::vector<std::string>& names,
+                                  const InputSettings& settings) {
+  WheelDevices d;
+  d.wheel = find_device(names, settings.wheel_device);
+  d.pedals = settings.pedals_device.empty() ? d.wheel : find_device(names, settings.pedals_device);
+  return d;
 }
 
 Controls ControlsMapper::from_gamepad(const GamepadState& p) const {

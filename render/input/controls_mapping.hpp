@@ -22,6 +22,9 @@ struct InputSettings {
   double key_brake_rate_s = 4.0;      // brakes likewise
   double rider_lean_rate_s = 2.0;     // rider lean forward/back keys, per second
   double gamepad_deadzone = 0.12;     // stick travel ignored around the centre, fraction
+  // Play's one-shot actions on the gamepad's buttons ([gamepad.buttons]) -> button names
+  // (input/gamepad_buttons.hpp).
+  std::map<std::string, std::vector<std::string>> gamepad_buttons;
   // Keyboard bindings: action name -> key names (content/input.toml lists them).
   std::map<std::string, std::vector<std::string>> keys;
   // Play's one-shot actions ([hotkeys]: screenshot, help, camera, ...) -> key names.
@@ -36,6 +39,9 @@ struct InputSettings {
   // Steering wheels (seed 001 sec. 3.2).
   double wheel_rotation_deg = 900, wheel_threshold_deg = 45;
   int wheel_steer_axis = 0, wheel_throttle_axis = 1, wheel_brake_axis = 2;
+  // Which joysticks they are, by a part of the device's name (case ignored): the wheel (empty:
+  // the first joystick) and separate pedals (empty: the wheel's own axes).
+  std::string wheel_device, pedals_device;
 
   static InputSettings load(const std::filesystem::path& file);
   static InputSettings standard();  // content/input.toml on the content path
@@ -44,11 +50,22 @@ struct InputSettings {
   static InputSettings user(std::filesystem::path& path, bool& written);
 };
 
+// The user's settings folder: $XDG_CONFIG_HOME/singletrack, else ~/.config/singletrack.
+std::filesystem::path settings_folder();
+
 // Whether a key name is one content/input.toml may bind (a-z, 0-9, arrows, f1-f12, ...).
 bool known_key(const std::string& name);
 
 // The one-shot actions of play that [hotkeys] binds, each fired once per key press.
 const std::vector<std::string>& hotkey_actions();
+
+// The joysticks a wheel and its pedals are read from, as indexes into `names` (the joysticks
+// plugged in, by slot; "" where none is): -1 where the device is not found.
+struct WheelDevices {
+  int wheel = -1, pedals = -1;
+};
+WheelDevices choose_wheel_devices(const std::vector<std::string>& names,
+                                  const InputSettings& settings);
 
 // What the keyboard holds at one instant.
 struct KeyState {
@@ -76,7 +93,11 @@ class ControlsMapper {
   // A joystick's raw axes (-1..1) in its 2-axis or 4-axis mode.
   Controls from_joystick(const std::vector<double>& axes) const;
   // A steering wheel's raw axes: the wheel's angle scaled by threshold / half its rotation.
-  Controls from_wheel(const std::vector<double>& axes) const;
+  // The throttle and brake axes come from `pedal_axes` (separate pedals; the wheel's own axes
+  // when they are one device); no pedals (empty): released.
+  Controls from_wheel(const std::vector<double>& axes) const { return from_wheel(axes, axes); }
+  Controls from_wheel(const std::vector<double>& wheel_axes,
+                      const std::vector<double>& pedal_axes) const;
   const InputSettings& settings() const { return s_; }
 
  private:

@@ -4,6 +4,8 @@
 #include <map>
 #include <utility>
 
+#include "input/gamepad_buttons.hpp"
+
 namespace singletrack::render {
 
 namespace {
@@ -45,6 +47,15 @@ std::string keys_of(const std::map<std::string, std::vector<std::string>>& bindi
   if (it == bindings.end() || it->second.empty()) return "(no key)";
   std::string out;
   for (const std::string& k : it->second) out += (out.empty() ? "" : " / ") + key_label(k);
+  return out;
+}
+
+std::string buttons_of(const InputSettings& s, const std::string& action) {
+  const auto it = s.gamepad_buttons.find(action);
+  if (it == s.gamepad_buttons.end() || it->second.empty()) return "";
+  std::string out;
+  for (const std::string& b : it->second)
+    out += (out.empty() ? "" : " / ") + gamepad_button_label(b);
   return out;
 }
 
@@ -99,11 +110,14 @@ std::vector<std::string> key_help_lines(const InputSettings& s) {
   for (const auto& [action, what] : kRiding) out.push_back(line(keys_of(s.keys, action), what));
   for (const auto& [action, what] : kPlay) out.push_back(line(keys_of(s.hotkeys, action), what));
   out.push_back("");
-  out.push_back("Gamepad:");
+  out.push_back("Gamepad (your input.toml's [gamepad.buttons]):");
   out.push_back(line("left stick x", "lean left / right"));
   out.push_back(line("left stick y", "rider's weight forward / back"));
   out.push_back(line("right trigger", "throttle"));
   out.push_back(line("left trigger", "both brakes"));
+  for (const auto& [action, what] : kPlay)
+    if (const std::string buttons = buttons_of(s, action); !buttons.empty())
+      out.push_back(line(buttons, what));
   out.push_back("");
   out.push_back("Leaning steers: hold a lean key and the bike leans and turns that way.");
   return out;

@@ -54,6 +54,13 @@ std::optional<fs::path> latest_replay(const fs::path& folder) {
   return runs.back();
 }
 
+std::vector<fs::path> recent_replays(const fs::path& folder, std::size_t count) {
+  std::vector<fs::path> runs = runs_in(folder);
+  std::reverse(runs.begin(), runs.end());
+  if (runs.size() > count) runs.resize(count);
+  return runs;
+}
+
 ReplayPlayer::ReplayPlayer(Replay replay, fs::path file)
     : replay_(std::move(replay)), file_(std::move(file)) {
   rebuild();

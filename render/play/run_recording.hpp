@@ -26,6 +26,9 @@ std::filesystem::path store_replay(const Replay& replay, const std::filesystem::
                                    const std::string& timestamp, std::size_t keep = kKeptReplays);
 // The newest run-*.replay in `folder`, if any.
 std::optional<std::filesystem::path> latest_replay(const std::filesystem::path& folder);
+// The newest `count` run-*.replay in `folder`, newest first (the start menu's list).
+std::vector<std::filesystem::path> recent_replays(const std::filesystem::path& folder,
+                                                  std::size_t count = kKeptReplays);
 
 // Watching a replay: re-simulates it at a chosen rate; scrubbing re-simulates from the start in
 // a fresh world (the contract is determinism, so any time is reached exactly).
