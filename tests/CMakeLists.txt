@@ -86,8 +86,8 @@ target_link_libraries(content_tests PRIVATE singletrack_bake singletrack_tools a
 add_dependencies(content_tests content)  # the generated tracks are measured
 
 # Play: input mapping, IK and the HUD's figures without a display; the real window under Xvfb.
-singletrack_test(input_tests render/input_test.cpp render/gamepad_test.cpp render/bike_rig_test.cpp
-                 render/hud_test.cpp
+singletrack_test(input_tests render/input_test.cpp render/gamepad_test.cpp
+                 render/newcomer_test.cpp support/newcomer.cpp render/bike_rig_test.cpp render/hud_test.cpp
                  render/debug_overlay_test.cpp render/splat_map_test.cpp render/key_help_test.cpp)
 target_link_libraries(input_tests PRIVATE singletrack_render)
 add_dependencies(input_tests content)  # the rider and bike models for the rig and IK tests

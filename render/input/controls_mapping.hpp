@@ -99,6 +99,9 @@ class ControlsMapper {
   Controls from_wheel(const std::vector<double>& wheel_axes,
                       const std::vector<double>& pedal_axes) const;
   const InputSettings& settings() const { return s_; }
+  // The lean target the keys have ramped to so far, deg (what a rider feels from how long he
+  // has held them).
+  double key_lean_deg() const { return lean_deg_; }
 
  private:
   InputSettings s_;
