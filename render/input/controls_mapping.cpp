@@ -59,6 +59,16 @@ std::vector<std::string> button_list(const io::TableReader& t, const std::string
   return buttons;
 }
 
+// A user's copy written before `table` existed takes the shipped file's bindings for it; the
+// shipped file itself must have it.
+InputSettings shipped_for_old_copy(const std::filesystem::path& file, const io::TableReader& in,
+                                   const std::string& table) {
+  const auto shipped = find_content("input.toml");
+  std::error_code ec;
+  if (!shipped || std::filesystem::equivalent(*shipped, file, ec)) in.fail(table, "missing table");
+  return InputSettings::load(*shipped);
+}
+
 // A [keyboard] or [hotkeys] binding: a list of known key names.
 std::vector<std::string> key_list(const io::TableReader& t, const std::string& action) {
   const toml::array* a = t.raw()[action].as_array();
@@ -95,12 +105,7 @@ InputSettings InputSettings::load(const std::filesystem::path& file) {
     for (const std::string& action : hotkey_actions()) s.hotkeys[action] = key_list(*h, action);
     h->finish();
   } else {
-    // A copy written before [hotkeys] existed: the shipped bindings.
-    const auto shipped = find_content("input.toml");
-    std::error_code ec;
-    if (!shipped || std::filesystem::equivalent(*shipped, file, ec))
-      root.fail("hotkeys", "missing table");
-    s.hotkeys = load(*shipped).hotkeys;
+    s.hotkeys = shipped_for_old_copy(file, root, "hotkeys").hotkeys;
   }
   const auto g = root.required_table("gamepad");
   s.gamepad_deadzone = g.number("deadzone", io::between(0, 0.9));
@@ -109,12 +114,7 @@ InputSettings InputSettings::load(const std::filesystem::path& file) {
       s.gamepad_buttons[action] = button_list(*b, action);
     b->finish();
   } else {
-    // A copy written before [gamepad.buttons] existed: the shipped bindings.
-    const auto shipped = find_content("input.toml");
-    std::error_code ec;
-    if (!shipped || std::filesystem::equivalent(*shipped, file, ec))
-      g.fail("buttons", "missing table");
-    s.gamepad_buttons = load(*shipped).gamepad_buttons;
+    s.gamepad_buttons = shipped_for_old_copy(file, g, "buttons").gamepad_buttons;
   }
   g.finish();
   const auto j = root.required_table("joystick");

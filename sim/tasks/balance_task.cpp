@@ -14,13 +14,7 @@
 namespace singletrack {
 
 BalanceTask::BalanceTask(TaskFile file) : file_(std::move(file)) {
-  try {
-    read_params();
-  } catch (const InputError& e) {
-    // A bad value that came from the options is reported against them.
-    if (file_.from_options.count(e.key())) throw InputError("options", e.key(), e.reason());
-    throw;
-  }
+  read_task_params(file_.from_options, [this] { read_params(); });
   scenario_ = task_scenario(file_, params_.time_limit_s);
   TrackCache cache;
   load_track_for(scenario_, cache);
@@ -104,13 +98,7 @@ void BalanceTask::bind_features() {
 }
 
 std::vector<double> BalanceTask::reset(std::optional<std::uint64_t> seed) {
-  if (seed) {
-    rng_.seed(*seed);
-  } else if (!seeded_) {
-    std::random_device entropy;
-    rng_.seed((std::uint64_t(entropy()) << 32) ^ entropy());
-  }
-  seeded_ = true;
+  seed_episode(rng_, seeded_, seed);
   // The track's start, rolling at the task's speed with a kick of lean, lean rate and bars
   // drawn from the file's ranges; the goal at its distance, a bearing off the start's heading.
   Scenario episode = scenario_;

@@ -17,13 +17,7 @@
 namespace singletrack {
 
 LapTask::LapTask(TaskFile file) : file_(std::move(file)) {
-  try {
-    read_params();
-  } catch (const InputError& e) {
-    // A bad value that came from the options is reported against them.
-    if (file_.from_options.count(e.key())) throw InputError("options", e.key(), e.reason());
-    throw;
-  }
+  read_task_params(file_.from_options, [this] { read_params(); });
   scenario_ = task_scenario(file_, params_.time_limit_s);
   // The track (loaded once, shared by every episode): its centerline is the task.
   TrackCache cache;
@@ -107,13 +101,7 @@ const std::string& LapTask::id() const {
 }
 
 std::vector<double> LapTask::reset(std::optional<std::uint64_t> seed) {
-  if (seed) {
-    rng_.seed(*seed);
-  } else if (!seeded_) {
-    std::random_device entropy;
-    rng_.seed((std::uint64_t(entropy()) << 32) ^ entropy());
-  }
-  seeded_ = true;
+  seed_episode(rng_, seeded_, seed);
   // The start: a place along the line near the track's start, off it and turned a little.
   const double s0 = s_track_start_ + draw_uniform(rng_, params_.along_m);
   const double offset = draw_uniform(rng_, params_.offset_m);

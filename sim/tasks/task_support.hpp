@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <utility>
 
+#include "singletrack/error.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/task_env.hpp"
 #include "singletrack/toml_reader.hpp"
@@ -50,6 +53,30 @@ inline std::pair<double, double> read_range(const io::TableReader& t, const std:
 inline double draw_uniform(std::mt19937_64& rng, std::pair<double, double> r) {
   const double u = double(rng() >> 11) * 0x1.0p-53;
   return r.first + u * (r.second - r.first);
+}
+
+// Reads a task's parameters with `read`; a bad value that came from the options (not the task
+// file) is reported against them: InputError("options", key, reason).
+template <class Read>
+void read_task_params(const std::set<std::string>& from_options, Read&& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    if (from_options.count(e.key())) throw InputError("options", e.key(), e.reason());
+    throw;
+  }
+}
+
+// A reset's generator: restarted from the seed, or, without one, going on (seeded from the
+// system's entropy the first time).
+inline void seed_episode(std::mt19937_64& rng, bool& seeded, std::optional<std::uint64_t> seed) {
+  if (seed) {
+    rng.seed(*seed);
+  } else if (!seeded) {
+    std::random_device entropy;
+    rng.seed((std::uint64_t(entropy()) << 32) ^ entropy());
+  }
+  seeded = true;
 }
 
 }  // namespace singletrack
