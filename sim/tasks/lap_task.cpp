@@ -127,13 +127,8 @@ std::vector<double> LapTask::reset(std::optional<std::uint64_t> seed) {
 }
 
 void LapTask::bind_features() {
-  const auto& names = env_->feature_names();
   const auto find = [&](const std::string& name) {
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it == names.end())
-      throw InputError(file_.file, "scenario.vehicle",
-                       "Lap-v0 needs a single-track vehicle (its telemetry has no " + name + ")");
-    return std::size_t(it - names.begin());
+    return feature_index(env_->feature_names(), name, file_.file, "Lap-v0");
   };
   feature_.speed = find("speed_mps");
   feature_.steer = find("steer_deg");

@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "singletrack/error.hpp"
 #include "singletrack/scenario.hpp"
@@ -53,6 +54,17 @@ inline std::pair<double, double> read_range(const io::TableReader& t, const std:
 inline double draw_uniform(std::mt19937_64& rng, std::pair<double, double> r) {
   const double u = double(rng() >> 11) * 0x1.0p-53;
   return r.first + u * (r.second - r.first);
+}
+
+// Where a telemetry column the task observes is among the episode's features; a vehicle whose
+// telemetry lacks it is the task file's error (InputError naming scenario.vehicle).
+inline std::size_t feature_index(const std::vector<std::string>& features, const std::string& name,
+                                 const std::string& task_file, const std::string& task) {
+  const auto it = std::find(features.begin(), features.end(), name);
+  if (it == features.end())
+    throw InputError(task_file, "scenario.vehicle",
+                     task + " needs a single-track vehicle (its telemetry has no " + name + ")");
+  return std::size_t(it - features.begin());
 }
 
 // Reads a task's parameters with `read`; a bad value that came from the options (not the task
