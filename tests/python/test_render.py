@@ -25,8 +25,16 @@ def display():
     xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24",
                              "-nolisten", "tcp"], pass_fds=(write,), stderr=subprocess.DEVNULL)
     os.close(write)
-    number = os.read(read, 16).decode().strip()
+    # Xvfb writes the number and then the newline, and dies if the pipe is closed between the
+    # two: read up to the newline.
+    text = b""
+    while not text.endswith(b"\n"):
+        chunk = os.read(read, 16)
+        if not chunk:
+            pytest.fail("Xvfb did not start (no display number on -displayfd)")
+        text += chunk
     os.close(read)
+    number = text.decode().strip()
     os.environ["DISPLAY"] = ":" + number
     yield
     del os.environ["DISPLAY"]
