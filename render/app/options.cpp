@@ -37,13 +37,18 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
   app.add_flag("--hide-hud", o.hide_hud, "no HUD (for comparing renders)");
   app.add_flag("--debug-overlay", o.debug, "start with the debug overlay on (Shift+D / F3)");
   app.add_flag("--tuning-panel", o.tuning, "start with the tuning panel open (T)");
+  bool force_menu = false;
+  app.add_flag("--menu", force_menu,
+               "open the start menu even with other options (with --frames: a picture of it)");
   app.add_option("--assist", o.assist,
                  "the stabiliser's level, 0 (off) to 1 (default: the vehicle file's)")
       ->check(CLI::Range(0.0, 1.0));
   if (const auto stop = parse_cli(app, argc, argv)) return *stop;
   const bool scripted_frames = o.frames > 0 || o.bench_frames > 0;
-  o.menu = !(track_opt->count() || vehicle_opt->count() || !o.script.empty() || scripted_frames ||
-             !o.replay.empty());
+  o.menu = force_menu || !(track_opt->count() || vehicle_opt->count() || !o.script.empty() ||
+                           scripted_frames || !o.replay.empty());
+  if (force_menu && (!o.script.empty() || !o.replay.empty() || o.bench_frames > 0))
+    throw InputError("command line", "--menu", "goes with --track, --vehicle and --frames only");
   for (const double v : o.view)
     if (!std::isfinite(v))
       throw InputError("command line", "--view", "every number must be finite");

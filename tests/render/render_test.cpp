@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -108,6 +110,44 @@ TEST_F(Render, VelodromeFrameShowsSkyTrackBikeAndHud) {
       render(dir, "no_hud", {"--track", "velodrome", "--vehicle", "bicycle", "--hide-hud"});
   EXPECT_GT(difference(img, no_hud, 0.0, 0.0, 0.22, 0.2), 10.0);
   EXPECT_LT(difference(img, no_hud, 0.4, 0.35, 0.6, 0.85), 1.0);
+}
+
+// The start menu (--menu with --frames for its picture): the ride's choices, Ride and Quit, and
+// the replays kept, newest first -- two kept runs add their two buttons below the choices.
+TEST_F(Render, TheStartMenuListsTheKeptReplays) {
+  const Image none = render(dir, "menu_none", {"--menu"}, 5);
+  ASSERT_EQ(none.w, 1280);
+  const auto replays = dir / "singletrack" / "replays";
+  std::filesystem::create_directories(replays);
+  for (const char* stamp : {"20261220-101010", "20261221-111111"})
+    std::ofstream(replays / (std::string("run-") + stamp + ".replay")) << "kept";
+  const Image two = render(dir, "menu_two", {"--menu"}, 5);
+  // The menu window is centred; the list grows it at its bottom and top alike, so the two
+  // pictures differ in a band around the middle and not in the corners.
+  EXPECT_GT(difference(none, two, 0.3, 0.1, 0.7, 0.9), 2.0);
+  EXPECT_LT(difference(none, two, 0.0, 0.0, 0.1, 0.1), 0.5);
+  // Button-blue pixels below the title bar (the rows holding a run of 250 of them): the radio
+  // buttons, Ride and Quit in both, and a button 220 pixels wide for each replay kept.
+  const auto button_pixels = [](const Image& img) {
+    long total = 0;
+    for (int y = 0; y < img.h; ++y) {
+      int run = 0, longest = 0, in_row = 0;
+      for (int x = 0; x < img.w; ++x) {
+        const unsigned char* p = img.at(x, y);
+        const bool blue = p[2] > 90 && p[2] > p[0] + 50 && p[0] < 80;
+        run = blue ? run + 1 : 0;
+        longest = std::max(longest, run);
+        in_row += blue;
+      }
+      if (longest < 250) total += in_row;
+    }
+    return total;
+  };
+  EXPECT_GT(button_pixels(two), button_pixels(none) + 3000);
+  // A menu cannot open over a scripted ride or a replay.
+  const auto misuse = test::run_process({SINGLETRACK_PATH, "--menu", "--replay", "x.replay"});
+  EXPECT_EQ(misuse.exit_code, 2);
+  EXPECT_NE(misuse.err.find("--menu"), std::string::npos) << misuse.err;
 }
 
 TEST_F(Render, TheDebugOverlayDrawsOverTheScene) {
