@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "singletrack/batch.hpp"
 #include "singletrack/controller_env.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/expectations.hpp"
@@ -21,7 +22,6 @@
 #include "singletrack/telemetry.hpp"
 #include "singletrack/vector_task_env.hpp"
 #include "singletrack/version.hpp"
-#include "tasks/worker_pool.hpp"
 #include "toml_from_python.hpp"
 
 namespace py = pybind11;
@@ -113,44 +113,33 @@ py::list run_sweep_points(const py::object& scenario_arg,
   else
     throw InputError("scenario", "scenario",
                      "expected a scenario file's path or a dict of its keys");
-  struct Outcome {
-    int exit_code = 0;
-    std::string error;
-    std::vector<std::pair<std::string, double>> figures;
-    std::optional<std::string> csv;
-  };
-  std::vector<Outcome> outcomes(points.size());
+  std::vector<BatchJob> jobs(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    BatchJob& job = jobs[i];
+    job.assignments = points[i];
+    job.keep_telemetry = telemetry;
+    if (text) {
+      job.scenario_text = text;
+      job.scenario_name = "scenario (dict)";
+      job.scenario = std::filesystem::current_path();
+    } else {
+      job.scenario = path;
+    }
+  }
+  std::vector<BatchResult> results;
   {
     py::gil_scoped_release free;
-    const auto run_one = [&](std::size_t i) {
-      Outcome& o = outcomes[i];
-      try {
-        const Scenario scenario =
-            text ? parse_scenario_text(*text, "scenario (dict)", std::filesystem::current_path(),
-                                       points[i])
-                 : load_scenario(path, points[i]);
-        std::ostringstream csv;
-        CsvTelemetry sink(csv);
-        const RunSummary summary = run_scenario(scenario, telemetry ? &sink : nullptr);
-        o.figures = summary_figures(summary);
-        if (telemetry) o.csv = csv.str();
-      } catch (const InputError& e) {
-        o.exit_code = 2;
-        o.error = e.what();
-      } catch (const std::exception& e) {
-        o.exit_code = 1;
-        o.error = e.what();
-      }
-    };
-    WorkerPool pool(std::max(1, std::min<int>(threads, int(points.size()))));
-    pool.run(points.size(), run_one);
+    results = run_batch(jobs, threads);
   }
   py::list out;
-  for (const Outcome& o : outcomes) {
+  for (const BatchResult& r : results) {
     py::list figures;
-    for (const auto& [name, value] : o.figures) figures.append(py::make_tuple(name, value));
-    out.append(py::make_tuple(o.exit_code, o.error, figures,
-                              o.csv ? py::object(py::str(*o.csv)) : py::object(py::none())));
+    if (r.exit_code == 0)
+      for (const auto& [name, value] : summary_figures(r.summary))
+        figures.append(py::make_tuple(name, value));
+    out.append(py::make_tuple(r.exit_code, r.error, figures,
+                              telemetry && r.exit_code == 0 ? py::object(py::str(r.telemetry_csv))
+                                                            : py::object(py::none())));
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <ostream>
+#include <sstream>
 #include <thread>
 
 #include "singletrack/error.hpp"
@@ -20,18 +21,26 @@ namespace {
 BatchResult run_job(const BatchJob& job) {
   BatchResult out;
   try {
-    const Scenario scenario = load_scenario(job.scenario, job.assignments);
+    const Scenario scenario = job.scenario_text
+                                  ? parse_scenario_text(*job.scenario_text, job.scenario_name,
+                                                        job.scenario, job.assignments)
+                                  : load_scenario(job.scenario, job.assignments);
     std::ofstream csv;
+    std::ostringstream kept;
     std::unique_ptr<CsvTelemetry> sink;
     if (!job.csv.empty()) {
       csv.open(job.csv, std::ios::binary | std::ios::trunc);
       if (!csv) throw InputError(job.csv.string(), "--out-dir", "cannot open for writing");
       sink = std::make_unique<CsvTelemetry>(csv);
+    } else if (job.keep_telemetry) {
+      sink = std::make_unique<CsvTelemetry>(kept);
     }
     out.summary = run_scenario(scenario, sink.get());
-    if (sink) {
+    if (!job.csv.empty()) {
       csv.flush();
       if (!csv) throw InputError(job.csv.string(), "--out-dir", "write failed");
+    } else if (job.keep_telemetry) {
+      out.telemetry_csv = kept.str();
     }
     if (!job.json.empty()) {
       std::ofstream json(job.json, std::ios::binary | std::ios::trunc);

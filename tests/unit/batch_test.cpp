@@ -54,6 +54,29 @@ TEST(Batch, ABadScenarioFailsAloneWithItsError) {
   EXPECT_EQ(r[2].exit_code, 2);
 }
 
+// A job may carry its scenario as text (a Python dict's) and keep its telemetry in memory: the
+// same bytes as the file's run writes, and an error names the text's name.
+TEST(Batch, AScenarioAsTextKeepsItsTelemetryInMemory) {
+  test::TempDir dir;
+  const std::string text =
+      "track = \"flat\"\nvehicle = \"sphere\"\nduration_s = 1.0\n[start]\nspeed_mps = 2.0\n";
+  test::write_file(dir / "s.toml", text);
+  BatchJob from_file{dir / "s.toml", {"start.speed_mps=3"}, dir / "file.csv", {}};
+  BatchJob from_text{dir.path(), {"start.speed_mps=3"}, {}, {}};
+  from_text.scenario_text = text;
+  from_text.scenario_name = "scenario (dict)";
+  from_text.keep_telemetry = true;
+  BatchJob bad = from_text;
+  bad.assignments = {"duration_s=-1"};
+  const auto r = run_batch({from_file, from_text, bad}, 2);
+  ASSERT_EQ(r[0].exit_code, 0) << r[0].error;
+  ASSERT_EQ(r[1].exit_code, 0) << r[1].error;
+  EXPECT_EQ(r[1].telemetry_csv, test::read_file(dir / "file.csv"));
+  EXPECT_TRUE(r[0].telemetry_csv.empty());  // written to its file, not kept
+  EXPECT_EQ(r[2].exit_code, 2);
+  EXPECT_NE(r[2].error.find("scenario (dict)"), std::string::npos) << r[2].error;
+}
+
 TEST(Sweep, AxesAndGrid) {
   const SweepAxis a = parse_sweep("start.speed_mps=2:8:4");
   EXPECT_EQ(a.key, "start.speed_mps");

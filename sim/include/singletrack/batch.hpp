@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,16 +15,21 @@
 namespace singletrack {
 
 struct BatchJob {
-  std::filesystem::path scenario;
+  std::filesystem::path scenario;        // the scenario file, or, with scenario_text, its folder
   std::vector<std::string> assignments;  // --set KEY=VALUE over it
   std::filesystem::path csv;             // telemetry to write ("" for none)
   std::filesystem::path json;            // summary to write ("" for none)
+  // The scenario as TOML text instead of a file (a Python dict's), named scenario_name in errors.
+  std::optional<std::string> scenario_text = std::nullopt;
+  std::string scenario_name = {};
+  bool keep_telemetry = false;  // the telemetry CSV in BatchResult::telemetry_csv
 };
 
 struct BatchResult {
   int exit_code = 0;  // 0 ran, 2 bad input, 1 internal failure (run_program's convention)
   std::string error;  // the message, when not 0
   RunSummary summary;
+  std::string telemetry_csv;  // with keep_telemetry
 };
 
 // Runs every job, `threads` at a time; results in the jobs' order. `on_done` (if given) is
