@@ -28,7 +28,9 @@ std::optional<fs::path> installed_content_root() {
     if (!ec) candidates.push_back(object.parent_path() / SINGLETRACK_CONTENT_FROM_PYTHON_MODULE);
   }
   for (const fs::path& root : candidates) {
-    if (fs::is_directory(root / "vehicles", ec)) return fs::weakly_canonical(root, ec);
+    if (!fs::is_directory(root / "vehicles", ec)) continue;
+    const fs::path resolved = fs::weakly_canonical(root, ec);
+    return ec ? root : resolved;
   }
   return std::nullopt;
 }

@@ -155,8 +155,10 @@ TaskStep BalanceTask::step(const std::vector<double>& action) {
   // place his weight exactly), within the control's range.
   const double noise =
       draw_uniform(rng_, {-params_.rider_side_noise_m, params_.rider_side_noise_m});
-  controls.rider_side_m = std::clamp(
-      std::clamp(action[1], action_space_.low[1], action_space_.high[1]) + noise, -0.5, 0.5);
+  const auto [side_min, side_max] = control_range("rider_side_m");
+  controls.rider_side_m =
+      std::clamp(std::clamp(action[1], action_space_.low[1], action_space_.high[1]) + noise,
+                 side_min, side_max);
   last_ = env_->step(controls);
   const double dt = params_.action_repeat / double(scenario_.step_hz);
   const double roll_rate = wrap_angle(last_.body.roll_rad - last_roll_rad_) / dt;

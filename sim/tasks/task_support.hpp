@@ -31,14 +31,20 @@ inline void add_to_box(Box& box, const std::string& name, double low, double hig
   box.high.push_back(high);
 }
 
+// The range a scenario's inputs allow the control of this name (control_specs).
+inline std::pair<double, double> control_range(const std::string& name) {
+  const auto& specs = control_specs();
+  const auto c = std::find_if(specs.begin(), specs.end(),
+                              [&](const ControlSpec& spec) { return name == spec.name; });
+  return {c->min, c->max};
+}
+
 // Adds the control of this name to an action Box, with its range (control_specs), or, where
 // the task narrows it, `low` and `high` within that range.
 inline void add_control(Box& box, const std::string& name,
                         std::pair<double, double> narrowed = {-kUnbounded, kUnbounded}) {
-  const auto& specs = control_specs();
-  const auto c = std::find_if(specs.begin(), specs.end(),
-                              [&](const ControlSpec& spec) { return name == spec.name; });
-  add_to_box(box, name, std::max(c->min, narrowed.first), std::min(c->max, narrowed.second));
+  const auto [min, max] = control_range(name);
+  add_to_box(box, name, std::max(min, narrowed.first), std::min(max, narrowed.second));
 }
 
 // A [low, high] pair from a task file's table (low <= high, both within `limits`).
