@@ -67,12 +67,9 @@ std::vector<double> joystick_axes(int joystick) {
 
 bool read_joystick(std::vector<double>& axes) {
   for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
-    int n = 0;
     if (!glfwJoystickPresent(j)) continue;
-    const float* a = glfwGetJoystickAxes(j, &n);
-    if (!a) continue;
-    axes.assign(a, a + n);
-    return true;
+    axes = joystick_axes(j);
+    if (!axes.empty()) return true;
   }
   return false;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "singletrack/angles.hpp"
+#include "singletrack/content_tables.hpp"
 #include "singletrack/text_format.hpp"
 
 namespace singletrack::test {
@@ -31,13 +32,17 @@ Newcomer::Newcomer(const std::string& track, const std::string& vehicle, Device 
   view_line_ =
       std::make_unique<CenterlineProgress>(t.centerline, t.centerline_closed, kSearchWindowM);
   s_start_m_ = s_last_m_ = line_->locate(sim_->body().state().position).s_m;
+  bends_ = std::make_unique<RidingLine>(
+      t, load_autopilot_params(toml::table{{"speed_mps", p_.cruise_mps}}, "newcomer"),
+      sim_->environment().gravity_mps2);
 }
 
 Newcomer::~Newcomer() = default;
 
 double Newcomer::wished_lean_deg(const Seen& s) {
-  // He aims at the line a second or two ahead (pure pursuit: the arc through his place and that
-  // point, curvature 2 y / d^2 in his frame) and leans for it: phi = atan(v^2 kappa / g).
+  // He aims at the line a second or two ahead (pure pursuit, Coulter 1992: the arc through his
+  // place and that point, curvature 2 y / d^2 in his frame) and leans for it: phi = atan(v^2 kappa
+  // / g), the lean law of seed 001 sec. 2.3.
   const auto place = view_line_->locate(s.body.position);
   const double ahead = std::max(p_.min_lookahead_m, s.speed_mps * p_.lookahead_s);
   const Vec3d aim = view_line_->point_at(place.s_m + ahead);
@@ -60,19 +65,25 @@ double Newcomer::wished_speed_mps(const Seen& s) {
   const double g = sim_->environment().gravity_mps2;
   const double comfort = std::min(std::tan(p_.comfort_lean_deg * kRadPerDeg),
                                   s.body.mu > 0 ? p_.grip_share * s.body.mu : 1.0);
+  // The bends ahead, as the autopilot's riding line measures them (its curvature over a
+  // chord's span; an open line's end is straight).
+  const auto& points = bends_->points();
+  const auto first =
+      std::lower_bound(points.begin(), points.end(), place.s_m,
+                       [](const RidingLine::Point& pt, double s_m) { return pt.s_m < s_m; });
+  const std::size_t from =
+      first == points.end() ? points.size() - 1 : std::size_t(first - points.begin());
   double wish = p_.cruise_mps;
   const double ahead = std::max(p_.min_lookahead_m, s.speed_mps * 2 * p_.lookahead_s);
-  constexpr double kStepM = 2.0;
-  for (double d = kStepM; d <= ahead; d += kStepM) {
-    // (an open line ends: there is no bend past its end)
-    if (!view_line_->closed() && place.s_m + d + kStepM > view_line_->length_m()) break;
-    const Vec3d a = view_line_->point_at(place.s_m + d - kStepM);
-    const Vec3d b = view_line_->point_at(place.s_m + d);
-    const Vec3d c = view_line_->point_at(place.s_m + d + kStepM);
-    const double turn = std::remainder(
-        std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x), 2 * std::acos(-1.0));
-    const double kappa = std::abs(turn) / kStepM;
+  double along = 0;
+  for (std::size_t i = from; along < ahead;) {
+    const double kappa = std::abs(points[i].curvature);
+    // The lean law, seed 001 sec. 2.3: tan(phi) = v^2 kappa / g.
     if (kappa > 1e-6) wish = std::min(wish, std::sqrt(g * comfort / kappa));
+    const std::size_t next = bends_->next(i);
+    if (next == i) break;  // an open line's end
+    along += std::hypot(points[next].at.x - points[i].at.x, points[next].at.y - points[i].at.y);
+    i = next;
   }
   return wish;
 }

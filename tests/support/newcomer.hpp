@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "input/controls_mapping.hpp"
+#include "singletrack/autopilot.hpp"
 #include "singletrack/simulation.hpp"
 #include "tasks/centerline_progress.hpp"
 
@@ -81,6 +82,7 @@ class Newcomer {
   render::ControlsMapper mapper_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<CenterlineProgress> line_, view_line_;
+  std::unique_ptr<RidingLine> bends_;  // the centerline's curvature (the autopilot's line)
   std::deque<Seen> seen_;
   render::KeyState keys_;
   double key_since_[4] = {-1, -1, -1, -1};  // when each riding key last changed
