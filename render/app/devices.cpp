@@ -56,6 +56,7 @@ KeyState read_keys(GLFWwindow* w, const InputSettings& settings) {
   k.lean_right = held("lean_right");
   k.rider_forward = held("rider_forward");
   k.rider_back = held("rider_back");
+  k.crouch = held("crouch");
   return k;
 }
 
@@ -80,6 +81,7 @@ bool read_gamepad(GamepadState& pad) {
     if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &st)) {
       pad.lean_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_X];
       pad.rider_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_Y];
+      pad.crouch_axis = st.axes[GLFW_GAMEPAD_AXIS_RIGHT_Y];
       pad.throttle_axis = st.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER];
       pad.brake_axis = st.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER];
       return true;

@@ -59,13 +59,13 @@ std::vector<std::string> button_list(const io::TableReader& t, const std::string
   return buttons;
 }
 
-// A user's copy written before `table` existed takes the shipped file's bindings for it; the
-// shipped file itself must have it.
+// A user's copy written before `key` (a table or a binding) existed takes the shipped file's
+// settings for it; the shipped file itself must have it.
 InputSettings shipped_for_old_copy(const std::filesystem::path& file, const io::TableReader& in,
-                                   const std::string& table) {
+                                   const std::string& key) {
   const auto shipped = find_content("input.toml");
   std::error_code ec;
-  if (!shipped || std::filesystem::equivalent(*shipped, file, ec)) in.fail(table, "missing table");
+  if (!shipped || std::filesystem::equivalent(*shipped, file, ec)) in.fail(key, "missing");
   return InputSettings::load(*shipped);
 }
 
@@ -100,6 +100,15 @@ InputSettings InputSettings::load(const std::filesystem::path& file) {
   for (const char* action : {"throttle", "brake", "front_brake", "rear_brake", "lean_left",
                              "lean_right", "rider_forward", "rider_back"})
     s.keys[action] = key_list(k, action);
+  // The crouch came later than the other keys: a user's older copy rides with the shipped one.
+  if (k.raw().contains("crouch") || k.raw().contains("crouch_rate_per_s")) {
+    s.crouch_rate_s = k.number("crouch_rate_per_s", io::between(0.1, 100));
+    s.keys["crouch"] = key_list(k, "crouch");
+  } else {
+    const InputSettings shipped = shipped_for_old_copy(file, k, "crouch");
+    s.crouch_rate_s = shipped.crouch_rate_s;
+    s.keys["crouch"] = shipped.keys.at("crouch");
+  }
   k.finish();
   if (const auto h = root.table("hotkeys")) {
     for (const std::string& action : hotkey_actions()) s.hotkeys[action] = key_list(*h, action);
@@ -202,12 +211,14 @@ Controls ControlsMapper::from_keys(const KeyState& k, double dt) {
       approach(brake_rear_, (k.brake || k.rear_brake) ? 1.0 : 0.0, s_.key_brake_rate_s, dt);
   const double rider_target = (k.rider_forward ? 1.0 : 0.0) - (k.rider_back ? 1.0 : 0.0);
   rider_lean_ = approach(rider_lean_, rider_target, s_.rider_lean_rate_s, dt);
+  crouch_ = approach(crouch_, k.crouch ? 1.0 : 0.0, s_.crouch_rate_s, dt);
   Controls c;
   c.lean_deg = lean_deg_;
   c.throttle = throttle_;
   c.brake_front = brake_front_;
   c.brake_rear = brake_rear_;
   c.rider_lean = rider_lean_;
+  c.crouch = crouch_;
   return c;
 }
 
@@ -278,6 +289,7 @@ Controls ControlsMapper::from_gamepad(const GamepadState& p) const {
   const double brake = std::clamp(0.5 * (p.brake_axis + 1.0), 0.0, 1.0);
   c.brake_front = c.brake_rear = brake;
   c.rider_lean = -deadzone(std::clamp(p.rider_axis, -1.0, 1.0), s_.gamepad_deadzone);
+  c.crouch = std::max(0.0, deadzone(std::clamp(p.crouch_axis, -1.0, 1.0), s_.gamepad_deadzone));
   return c;
 }
 

@@ -21,6 +21,7 @@ struct InputSettings {
   double key_throttle_rate_s = 2.0;   // throttle rises/falls this fraction per second
   double key_brake_rate_s = 4.0;      // brakes likewise
   double rider_lean_rate_s = 2.0;     // rider lean forward/back keys, per second
+  double crouch_rate_s = 2.0;         // the crouch key: down (held) and up again, per second
   double gamepad_deadzone = 0.12;     // stick travel ignored around the centre, fraction
   // Play's one-shot actions on the gamepad's buttons ([gamepad.buttons]) -> button names
   // (input/gamepad_buttons.hpp).
@@ -72,6 +73,7 @@ struct KeyState {
   bool throttle = false, brake = false, front_brake = false, rear_brake = false;
   bool lean_left = false, lean_right = false;
   bool rider_forward = false, rider_back = false;
+  bool crouch = false;
 };
 
 // A gamepad's axes at one instant (GLFW's standard mapping, -1..1; triggers -1 released).
@@ -80,6 +82,7 @@ struct GamepadState {
   double throttle_axis = -1;  // right trigger
   double brake_axis = -1;     // left trigger
   double rider_axis = 0;      // left stick y, + = back (GLFW's y points down)
+  double crouch_axis = 0;     // right stick y, + = pulled back: crouch (the released stick: 0)
 };
 
 // Keeps the smoothed state of the digital keys between frames.
@@ -105,7 +108,8 @@ class ControlsMapper {
 
  private:
   InputSettings s_;
-  double lean_deg_ = 0, throttle_ = 0, brake_front_ = 0, brake_rear_ = 0, rider_lean_ = 0;
+  double lean_deg_ = 0, throttle_ = 0, brake_front_ = 0, brake_rear_ = 0, rider_lean_ = 0,
+         crouch_ = 0;
 };
 
 }  // namespace singletrack::render

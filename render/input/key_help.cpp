@@ -20,6 +20,7 @@ const std::vector<std::pair<std::string, std::string>> kRiding = {
     {"lean_right", "lean right"},
     {"rider_back", "rider's weight back"},
     {"rider_forward", "rider's weight forward"},
+    {"crouch", "crouch low (less drag: the bicycle ~10 % faster for the same power)"},
 };
 const std::vector<std::pair<std::string, std::string>> kPlay = {
     {"gear_up", "gear up (1-5 pick one, 0 automatic)"},
@@ -113,6 +114,7 @@ std::vector<std::string> key_help_lines(const InputSettings& s) {
   out.push_back("Gamepad (your input.toml's [gamepad.buttons]):");
   out.push_back(line("left stick x", "lean left / right"));
   out.push_back(line("left stick y", "rider's weight forward / back"));
+  out.push_back(line("right stick back", "crouch low"));
   out.push_back(line("right trigger", "throttle"));
   out.push_back(line("left trigger", "both brakes"));
   for (const auto& [action, what] : kPlay)

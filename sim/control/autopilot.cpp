@@ -22,13 +22,19 @@ namespace {
 // Parameters built by hand rather than read by load_autopilot_params must still make sense: a
 // zero settling distance or grip share would put NaN into the controls.
 const AutopilotParams& checked(const AutopilotParams& p) {
-  const std::pair<const char*, double> positive[] = {
-      {"speed_mps", p.speed_mps},         {"settle_time_s", p.settle_time_s},
-      {"settle_min_m", p.settle_min_m},   {"damping", p.damping},
-      {"relocate_m", p.relocate_m},       {"max_lean_deg", p.max_lean_deg},
-      {"grip_use", p.grip_use},           {"lean_grip_use", p.lean_grip_use},
-      {"bank_probe_m", p.bank_probe_m},   {"min_speed_margin", p.min_speed_margin},
-      {"brake_decel_g", p.brake_decel_g}, {"air_pitch_band_deg", p.air_pitch_band_deg}};
+  const std::pair<const char*, double> positive[] = {{"speed_mps", p.speed_mps},
+                                                     {"settle_time_s", p.settle_time_s},
+                                                     {"settle_min_m", p.settle_min_m},
+                                                     {"damping", p.damping},
+                                                     {"relocate_m", p.relocate_m},
+                                                     {"max_lean_deg", p.max_lean_deg},
+                                                     {"grip_use", p.grip_use},
+                                                     {"lean_grip_use", p.lean_grip_use},
+                                                     {"bank_probe_m", p.bank_probe_m},
+                                                     {"min_speed_margin", p.min_speed_margin},
+                                                     {"brake_decel_g", p.brake_decel_g},
+                                                     {"air_pitch_band_deg", p.air_pitch_band_deg},
+                                                     {"crouch_band_mps", p.crouch_band_mps}};
   for (const auto& [name, v] : positive)
     if (!(v > 0) || !std::isfinite(v))
       throw std::invalid_argument(
@@ -172,6 +178,11 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   const double throttle_floor = effort.neutral_throttle * (1.0 - brake_room);
   c.throttle = std::max(std::min(throttle, state_.throttle_cap), throttle_floor);
   c.brake_front = c.brake_rear = std::clamp(p_.brake_gain * excess, 0.0, 1.0) * brake_room;
+  // Position: at speed he rides crouched low, where the drag (the power's main sink, seed 001
+  // sec. 2.5.4) is least; he sits up to brake, his body a brake of its own.
+  c.crouch = c.brake_front > 0
+                 ? 0.0
+                 : std::clamp((v - p_.crouch_speed_mps) / p_.crouch_band_mps + 1.0, 0.0, 1.0);
   c.gear = 0;  // automatic shifting
   return c;
 }

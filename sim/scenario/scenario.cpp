@@ -22,7 +22,8 @@ const std::vector<ControlSpec>& control_specs() {
       {"rider_lean", -1.0, 1.0},           // rider's weight back (-1) .. forward (+1)
       {"gear", 0.0, 30.0},                 // 1..n selects a gear, 0 = automatic (whole numbers)
       {"steer_torque_nm", -500.0, 500.0},  // the rider's torque on the bars, + = right
-      {"rider_side_m", -0.5, 0.5},  // his weight shifted sideways on the mount, m, + = right
+      {"rider_side_m", -0.5, 0.5},         // his weight shifted sideways on the mount, m, + = right
+      {"crouch", 0.0, 1.0},  // 0 the riding position .. 1 crouched low (the drag's Cd S)
   };
   return specs;
 }
@@ -47,6 +48,8 @@ void apply_input(const InputEntry& entry, Controls& c) {
       c.steer_torque_nm = v;
     else if (name == "rider_side_m")
       c.rider_side_m = v;
+    else if (name == "crouch")
+      c.crouch = v;
   }
 }
 

@@ -184,7 +184,8 @@ void Simulation::set_live_controls(const Controls& controls) {
                                                    {"rider_lean", controls.rider_lean},
                                                    {"gear", controls.gear},
                                                    {"steer_torque_nm", controls.steer_torque_nm},
-                                                   {"rider_side_m", controls.rider_side_m}};
+                                                   {"rider_side_m", controls.rider_side_m},
+                                                   {"crouch", controls.crouch}};
   for (const auto& [name, v] : values)
     for (const ControlSpec& spec : control_specs())
       if (std::string_view(spec.name) == name && !(v >= spec.min && v <= spec.max))

@@ -443,11 +443,12 @@ void SingleTrackBody::apply_thrust_line(const BodyFrame& body, double drive_torq
 
 void SingleTrackBody::apply_drag_and_gyroscopic(const WheelCarrier& front,
                                                 const WheelCarrier& rear) {
-  // Air drag (seed 001 sec. 2.5.4): 1/2 rho Cd S v^2 against the motion, at the centre of mass.
+  // Air drag (seed 001 sec. 2.5.4): 1/2 rho Cd S v^2 against the motion, at the centre of mass,
+  // Cd S that of the rider's position (his crouch, table 2.4's touring and racing rows).
   const btVector3 v = frame_->getLinearVelocity();
   const double speed = double(v.length());
   const double rho = environment_.air_density();
-  const double drag = 0.5 * rho * params_.aero.cd * params_.aero.frontal_area_m2 * speed * speed;
+  const double drag = 0.5 * rho * params_.aero.drag_area_m2(state_.controls.crouch) * speed * speed;
   if (speed > 0)
     frame_->applyForce(-v.normalized() * btScalar(drag),
                        com_world() - frame_->getCenterOfMassPosition());

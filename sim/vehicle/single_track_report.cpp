@@ -131,6 +131,7 @@ void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
                         "power_w",
                         "thrust_n",
                         "drag_n",
+                        "drag_area_m2",
                         "rolling_n",
                         "front_load_n",
                         "rear_load_n",
@@ -160,6 +161,7 @@ void SingleTrackBody::telemetry_columns(std::vector<std::string>& numeric,
                         "com_vy",
                         "com_vz",
                         "throttle",
+                        "crouch",
                         "max_available_power_w",
                         "available_power_w",
                         "fatigue",
@@ -197,6 +199,7 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
                      d.power_w,
                      d.thrust_n,
                      s.drag_n,
+                     params_.aero.drag_area_m2(s.controls.crouch),
                      s.front.rolling_n + s.rear.rolling_n,
                      s.front.load_n,
                      s.rear.load_n,
@@ -223,11 +226,12 @@ void SingleTrackBody::telemetry_values(std::vector<double>& v,
   const btVector3 c = com_world();
   v.insert(v.end(), {c.x(), c.y(), c.z(), cv.x(), cv.y(), cv.z()});
   const CrashState& crash = s.crash;
-  v.insert(v.end(), {s.controls.power_override ? 0.0 : s.controls.throttle, d.max_available_power_w,
-                     d.available_power_w, drivetrain_.fatigue(d), drivetrain_.cadence_rpm(d),
-                     double(drivetrain_.gear(d)), drivetrain_.crank_angle_rad(d) / kRadPerDeg,
-                     drivetrain_.engine_rpm(d), crash.lean_danger, crash.bank_rad / kRadPerDeg,
-                     crash.mu, crash.v_min_mps, crash.v_max_mps, crash.falling ? 1.0 : 0.0});
+  v.insert(v.end(), {s.controls.power_override ? 0.0 : s.controls.throttle, s.controls.crouch,
+                     d.max_available_power_w, d.available_power_w, drivetrain_.fatigue(d),
+                     drivetrain_.cadence_rpm(d), double(drivetrain_.gear(d)),
+                     drivetrain_.crank_angle_rad(d) / kRadPerDeg, drivetrain_.engine_rpm(d),
+                     crash.lean_danger, crash.bank_rad / kRadPerDeg, crash.mu, crash.v_min_mps,
+                     crash.v_max_mps, crash.falling ? 1.0 : 0.0});
   text.push_back(
       SurfaceTable::standard().by_id(s.rear.contact ? s.rear.surface : s.front.surface).name);
 }

@@ -412,6 +412,13 @@ std::vector<ParamSpec> make_table() {
       number(
           "aero.frontal_area_m2", between(0, 10), "m^2", "frontal area",
           [](VehicleParams& p) { return one(p.aero.frontal_area_m2); }, "frontal_area_m2"),
+      number(
+          "aero.crouched_cd", between(0, 5), "", "drag coefficient with the rider crouched low",
+          [](VehicleParams& p) { return one(p.aero.crouched_cd); }, "crouched_cd"),
+      number(
+          "aero.crouched_frontal_area_m2", between(0, 10), "m^2", "frontal area crouched",
+          [](VehicleParams& p) { return one(p.aero.crouched_frontal_area_m2); },
+          "crouched_frontal_area_m2"),
       // [crash]: seed 001 sec. 6.2.
       number(
           "crash.pitch_over_deg", above(0, 180), "deg",

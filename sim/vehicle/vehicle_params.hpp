@@ -128,9 +128,19 @@ struct DriveParams {
   double anti_squat = 0;
 };
 
+// Air drag, seed 001 sec. 2.5.4 and table 2.4: the file's riding position and the rider
+// crouched low (the racing position), between which Controls::crouch moves him.
 struct AeroParams {
   double cd = 0;  // seed 001 table 2.4
   double frontal_area_m2 = 0;
+  double crouched_cd = 0;
+  double crouched_frontal_area_m2 = 0;
+  // Cd S in m^2 at a crouch of 0 (riding position) .. 1 (crouched): both the coefficient and
+  // the area change as the torso comes down, so their product is blended.
+  double drag_area_m2(double crouch) const {
+    const double upright = cd * frontal_area_m2, low = crouched_cd * crouched_frontal_area_m2;
+    return upright + (low - upright) * crouch;
+  }
 };
 
 struct CrashParams {

@@ -265,6 +265,62 @@ TEST(Input, HotkeysAreBoundInTheSettingsAndRemappable) {
   std::filesystem::remove_all(dir);
 }
 
+// The crouch: a held key gets the rider down at crouch_rate_per_s and released brings him up;
+// on a gamepad the right stick pulled back crouches (pushed forward does nothing); a user's copy
+// written before the key existed rides with the shipped binding.
+TEST(Input, TheCrouchKeyRampsDownAndUpAndTheRightStickBackCrouches) {
+  const InputSettings s = InputSettings::standard();
+  ASSERT_EQ(s.keys.at("crouch"), std::vector<std::string>{"space"});
+  ControlsMapper m(s);
+  KeyState k;
+  k.crouch = true;
+  const double dt = 0.05;
+  EXPECT_NEAR(m.from_keys(k, dt).crouch, s.crouch_rate_s * dt, 1e-12);
+  Controls c;
+  for (int i = 0; i < 100; ++i) c = m.from_keys(k, dt);
+  EXPECT_EQ(c.crouch, 1.0);
+  k.crouch = false;
+  EXPECT_NEAR(m.from_keys(k, dt).crouch, 1.0 - s.crouch_rate_s * dt, 1e-12);
+
+  GamepadState pad;
+  pad.crouch_axis = 1.0;  // pulled fully back (GLFW's y points down)
+  EXPECT_EQ(m.from_gamepad(pad).crouch, 1.0);
+  pad.crouch_axis = 0.5 * s.gamepad_deadzone;
+  EXPECT_EQ(m.from_gamepad(pad).crouch, 0.0) << "inside the dead zone";
+  pad.crouch_axis = -1.0;
+  EXPECT_EQ(m.from_gamepad(pad).crouch, 0.0) << "pushed forward";
+
+  const auto dir = std::filesystem::temp_directory_path() / "singletrack-crouch-test";
+  std::filesystem::create_directories(dir);
+  std::string text;
+  {
+    std::ifstream in(find_content("input.toml").value());
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto erase_line = [](std::string& t, const std::string& start) {
+    const auto at = t.find(start);
+    ASSERT_NE(at, std::string::npos) << start;
+    t.erase(at, t.find('\n', at) + 1 - at);
+  };
+  std::string old = text;
+  erase_line(old, "crouch = ");
+  erase_line(old, "crouch_rate_per_s = ");
+  std::ofstream(dir / "input.toml") << old;
+  const InputSettings loaded = InputSettings::load(dir / "input.toml");
+  EXPECT_EQ(loaded.keys.at("crouch"), s.keys.at("crouch"));
+  EXPECT_EQ(loaded.crouch_rate_s, s.crouch_rate_s);
+  std::string bad = text;
+  bad.replace(bad.find("crouch = [\"space\"]"), 18, "crouch = [\"nope\"]");
+  std::ofstream(dir / "input.toml", std::ios::trunc) << bad;
+  try {
+    InputSettings::load(dir / "input.toml");
+    ADD_FAILURE() << "an unknown key name loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("crouch"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace singletrack::render
 

@@ -240,6 +240,14 @@ TEST(StateGuard, LiveControlsAreChecked) {
     EXPECT_EQ(e.key(), "steer_torque_nm");
   }
   c.steer_torque_nm = 0;
+  c.crouch = -0.5;
+  try {
+    sim.set_live_controls(c);
+    FAIL() << "a negative crouch accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "crouch");
+  }
+  c.crouch = 0;
   AutopilotParams bad;
   bad.speed_mps = 5;
   EXPECT_THROW(Autopilot(sim.track(), bad, 9.81), std::invalid_argument);

@@ -218,5 +218,31 @@ TEST(AutopilotTraction, InALeanAtTheLimitHeShutsTheThrottleNoFurtherThanNeutral)
   EXPECT_NEAR(throttle(at_limit, false), engine.neutral_throttle, 1e-9);
 }
 
+// --- The autopilot's position -----------------------------------------------------------------
+
+// He crouches from crouch_speed_mps up, getting down over crouch_band_mps below it, sits up
+// slower, and sits up whenever he brakes.
+TEST(AutopilotPosition, CrouchesAtSpeedAndSitsUpSlowerOrToBrake) {
+  const Track track = resolve_track("velodrome", ".", "test", "track");
+  toml::table overrides;
+  overrides.insert("speed_mps", 30.0);
+  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const auto crouch = [&](const AutopilotParams& params, double speed) {
+    Autopilot pilot(track, params, kG);
+    return pilot.control(on_the_velodrome_line(track, speed), {}, 1.0 / 240).crouch;
+  };
+  EXPECT_EQ(crouch(p, p.crouch_speed_mps + 0.5), 1.0);
+  EXPECT_NEAR(crouch(p, p.crouch_speed_mps - 0.25 * p.crouch_band_mps), 0.75, 1e-9);
+  EXPECT_EQ(crouch(p, p.crouch_speed_mps - 1.5 * p.crouch_band_mps), 0.0);
+  toml::table slow;
+  slow.insert("speed_mps", 2.0);  // far over the plan: he brakes
+  const AutopilotParams braking = load_autopilot_params(slow, "test");
+  Autopilot pilot(track, braking, kG);
+  const Controls c =
+      pilot.control(on_the_velodrome_line(track, braking.crouch_speed_mps + 5.0), {}, 1.0 / 240);
+  ASSERT_GT(c.brake_front, 0.0);
+  EXPECT_EQ(c.crouch, 0.0);
+}
+
 }  // namespace
 }  // namespace singletrack

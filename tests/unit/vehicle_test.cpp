@@ -232,6 +232,32 @@ TEST(TerminalSpeed, AtAltitudeTheThinnerAirMakesItFasterByTheDensityRatio) {
   EXPECT_NEAR(final_speed(high) / final_speed(low), predicted_ratio, 0.01 * predicted_ratio);
 }
 
+// The rider's crouch blends Cd S between the riding position and the crouched one (seed 001
+// table 2.4: the racing row on the bicycle): the same power settles where it balances that
+// drag, faster crouched; the telemetry's drag_area_m2 is the blend in force.
+TEST(TerminalSpeed, CrouchedTheSamePowerBalancesTheLowerDragArea) {
+  const double power = 300.0;
+  for (const double crouch : {1.0, 0.5}) {
+    const test::Run probe = test::run_text(scenario("bicycle", "flat", 0.1, 0.0));
+    const auto& p = probe.summary.params;
+    const double upright = p.at("cd") * p.at("frontal_area_m2");
+    const double low = p.at("crouched_cd") * p.at("crouched_frontal_area_m2");
+    ASSERT_LT(low, 0.9 * upright);
+    const double area = upright + crouch * (low - upright);
+    const double expected =
+        terminal_speed(power, p.at("drivetrain_efficiency"), p.at("mass_total_kg"), p.at("g"),
+                       p.at("crr"), p.at("air_density"), area, 1.0);
+    const test::Run run =
+        test::run_text(scenario("bicycle", kLongFlat, 150.0, 0.9 * expected,
+                                "[[input]]\nt = 0.0\npower_w = " + std::to_string(power) +
+                                    "\ncrouch = " + std::to_string(crouch) + "\n",
+                                0.0, kLongStartX));
+    EXPECT_NEAR(final_speed(run), expected, 0.02 * expected) << "crouch " << crouch;
+    EXPECT_NEAR(run.telemetry.column("drag_area_m2").back(), area, 1e-12) << "crouch " << crouch;
+    EXPECT_DOUBLE_EQ(run.telemetry.column("crouch").back(), crouch);
+  }
+}
+
 // --- Pitch-over ---------------------------------------------------------------------------------
 
 // Braking harder than the pitch-over limit a = g l_f / h (l_f the COM's distance to the front

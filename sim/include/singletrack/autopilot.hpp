@@ -45,6 +45,8 @@ struct AutopilotParams {
   double jump_max_speed_mps = 0;
   double fatigue_budget = 0;
   double fatigue_band = 0;
+  double crouch_speed_mps = 0;    // from this speed up he rides crouched (the racing position) ...
+  double crouch_band_mps = 0;     // ... getting down over this much speed below it
   double air_pitch_band_deg = 0;  // in the air: the pitch error his full weight shift answers
   double landing_look_s = 0;      // ... against the ground this far ahead
   double air_pitch_lead_s = 0;    // ... and the pitch it will have this much later at its rate

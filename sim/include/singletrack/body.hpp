@@ -32,10 +32,13 @@ struct Controls {
   // displacement d): his rest point in the frame moves this far, within the mount's lateral
   // travel.
   double rider_side_m = 0.0;
+  // 0..1: how low the rider crouches, 0 in the vehicle file's riding position ([aero] cd,
+  // frontal_area_m2), 1 down in the racing position (crouched_cd, crouched_frontal_area_m2).
+  double crouch = 0.0;
 
   auto fields() const {
     return std::tie(throttle, power_w, power_override, brake_front, brake_rear, lean_deg,
-                    rider_lean, gear, steer_torque_nm, rider_side_m);
+                    rider_lean, gear, steer_torque_nm, rider_side_m, crouch);
   }
 };
 
