@@ -124,13 +124,31 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   // the air nothing turns it, a lean still changing at the lip carries on through the flight
   // (its roll rate), and landing leant over for the line beyond slid both tyres out (the offroad
   // track's double and table).
-  const double roll = (here.jump_flight || here.jump_approach)
-                          ? ground_roll
-                          : -std::atan(v * v * kappa / g_);  // + = lean right
+  // On the approach he still steers for the line (off it, he took off from the lip's grassy
+  // side and landed beside the landing), leaning no more than jump_approach_lean_deg from
+  // square: a small lean's rate carried through the flight is a small one.
+  const double line_roll = -std::atan(v * v * kappa / g_);  // + = lean right
+  const double approach_band = p_.jump_approach_lean_deg * kRadPerDeg;
+  const double roll = here.jump_flight     ? ground_roll
+                      : here.jump_approach ? std::clamp(line_roll, ground_roll - approach_band,
+                                                        ground_roll + approach_band)
+                                           : line_roll;
   const double grip_roll = std::atan(p_.lean_grip_use * mu);
   const double max_lean = p_.max_lean_deg * kRadPerDeg;
-  const double lo = std::max(-max_lean, ground_roll - grip_roll);
-  const double hi = std::min(max_lean, ground_roll + grip_roll);
+  double lo = std::max(-max_lean, ground_roll - grip_roll);
+  double hi = std::min(max_lean, ground_roll + grip_roll);
+  // A lean takes time to change (the lean filter's rate, seed 001 sec. 3.4): he leans no more
+  // than the ground of the next lean_lookahead_s will hold -- a berm's end, a patch of grass --
+  // where that leaves him any room at all.
+  double lo_ahead = lo, hi_ahead = hi;
+  const std::size_t lean_end = line_.ahead(at, v * p_.lean_lookahead_s);
+  for (std::size_t i = at; i != lean_end;) {
+    i = line_.next(i);
+    const double room = std::atan(p_.lean_grip_use * pts[i].mu);
+    lo_ahead = std::max(lo_ahead, pts[i].ground_roll_rad - room);
+    hi_ahead = std::min(hi_ahead, pts[i].ground_roll_rad + room);
+  }
+  if (lo_ahead <= hi_ahead) lo = lo_ahead, hi = hi_ahead;
   c.lean_deg = std::clamp(roll, std::min(lo, hi), std::max(lo, hi)) / kRadPerDeg;
   // In the air nothing but the rider turns the bike in pitch: he shifts his weight on the
   // mount (rider_lean), back to lift a nose that is low for the ground he will land on, forward
@@ -178,6 +196,21 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   const double throttle_floor = effort.neutral_throttle * (1.0 - brake_room);
   c.throttle = std::max(std::min(throttle, state_.throttle_cap), throttle_floor);
   c.brake_front = c.brake_rear = std::clamp(p_.brake_gain * excess, 0.0, 1.0) * brake_room;
+  // The front's grip is what the bars balance the bike with: past the same share of its peak
+  // (its braking and cornering on one ellipse) he eases the front brake as he eases the
+  // throttle for the rear, and squeezes it again once it grips.
+  const double front_rate = s.front_grip_used > p_.traction_peak_share
+                                ? -1.0 / p_.traction_release_s
+                                : 1.0 / p_.traction_recover_s;
+  state_.front_brake_cap = std::clamp(state_.front_brake_cap + front_rate * dt_s, 0.0, 1.0);
+  c.brake_front = std::min(c.brake_front, state_.front_brake_cap);
+  // In the air the brakes and a closed throttle would only stop the wheels (nothing else slows
+  // the bike there): he lets the brakes go and holds the throttle where the engine neither
+  // drives nor brakes, so that the wheels meet the ground turning at its speed.
+  if (!s.ground_contact) {
+    c.brake_front = c.brake_rear = 0.0;
+    c.throttle = std::max(c.throttle, effort.neutral_throttle);
+  }
   // Position: at speed he rides crouched low, where the drag (the power's main sink, seed 001
   // sec. 2.5.4) is least; he sits up to brake, his body a brake of its own.
   c.crouch = c.brake_front > 0

@@ -38,8 +38,10 @@ AutopilotParams read_autopilot_params(const toml::table& doc, const std::string&
   p.jump_speed_margin = r.number("jump_speed_margin", io::between(1.0, 3.0));
   p.jump_approach_m = r.number("jump_approach_m", io::between(0.0, 1000.0));
   p.jump_max_speed_mps = r.number("jump_max_speed_mps", io::between(0.0, 200.0));
+  p.jump_approach_lean_deg = r.number("jump_approach_lean_deg", io::between(0.0, 60.0));
   p.fatigue_budget = r.number("fatigue_budget", io::between(0.0, 1.0));
   p.fatigue_band = r.number("fatigue_band", {0.0, 1.0, true});
+  p.lean_lookahead_s = r.number("lean_lookahead_s", io::between(0.0, 5.0));
   p.crouch_speed_mps = r.number("crouch_speed_mps", io::between(0.0, 200.0));
   p.crouch_band_mps = r.number("crouch_band_mps", {0.0, 50.0, true});
   p.air_pitch_band_deg = r.number("air_pitch_band_deg", {0.0, 90.0, true});

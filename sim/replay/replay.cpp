@@ -75,10 +75,7 @@ void header_line(std::ostream& out, const char* key, const std::string& value) {
 }
 
 bool same(const Controls& a, const Controls& b) {
-  return a.throttle == b.throttle && a.power_w == b.power_w &&
-         a.power_override == b.power_override && a.brake_front == b.brake_front &&
-         a.brake_rear == b.brake_rear && a.lean_deg == b.lean_deg && a.rider_lean == b.rider_lean &&
-         a.gear == b.gear;
+  return a.fields() == b.fields();
 }
 
 }  // namespace
@@ -193,7 +190,9 @@ void write_replay(const Replay& r, std::ostream& out) {
       out << "c " << cs << ' ' << round_trip_text(c.throttle) << ' ' << round_trip_text(c.power_w)
           << ' ' << (c.power_override ? 1 : 0) << ' ' << round_trip_text(c.brake_front) << ' '
           << round_trip_text(c.brake_rear) << ' ' << round_trip_text(c.lean_deg) << ' '
-          << round_trip_text(c.rider_lean) << ' ' << round_trip_text(c.gear) << '\n';
+          << round_trip_text(c.rider_lean) << ' ' << round_trip_text(c.gear) << ' '
+          << round_trip_text(c.steer_torque_nm) << ' ' << round_trip_text(c.rider_side_m) << ' '
+          << round_trip_text(c.crouch) << '\n';
     } else {
       out << "h " << hs << ' ' << hex(r.state_hashes[hi++].second) << '\n';
     }
@@ -274,8 +273,11 @@ class ReplayParser {
       if (kind == "c") {
         ReplayControls rc{step, {}};
         Controls& c = rc.controls;
-        std::string f[8];
-        for (auto& x : f) in >> x;
+        // Format 4 added the rider's steer torque, his sideways shift and his crouch (before
+        // it they were not recorded: a replay of a run that used them diverged).
+        std::string f[11];
+        const int fields = h.format >= 4 ? 11 : 8;
+        for (int i = 0; i < fields; ++i) in >> f[i];
         c.throttle = real(f[0], 0, 1, "throttle");
         c.power_w = real(f[1], 0, 1e6, "power_w");
         const double override_flag = real(f[2], 0, 1, "power_override");
@@ -287,6 +289,11 @@ class ReplayParser {
         c.rider_lean = real(f[6], -1, 1, "rider_lean");
         c.gear = real(f[7], 0, 30, "gear");
         if (c.gear != std::floor(c.gear)) fail("gear must be a whole number");
+        if (h.format >= 4) {
+          c.steer_torque_nm = real(f[8], -500, 500, "steer_torque_nm");
+          c.rider_side_m = real(f[9], -0.5, 0.5, "rider_side_m");
+          c.crouch = real(f[10], 0, 1, "crouch");
+        }
         r.controls.push_back(rc);
       } else if (kind == "r") {
         r.resets.push_back(step);

@@ -73,7 +73,9 @@ double Engine::neutral_throttle(const EngineState& state) const {
   if (!state.engaged || state.rpm >= p_.rev_limit_rpm) return 0.0;
   const double drag = p_.engine_brake_nm_per_krpm * state.rpm / 1000.0;
   const double full = p_.full_torque_nm(state.rpm);
-  return drag + full > 0 ? drag / (drag + full) : 0.0;
+  // Past the torque curve's end (full < 0) even a wide-open throttle cannot balance the drag:
+  // the most it can give is all of it.
+  return drag + full > 0 ? std::min(drag / (drag + full), 1.0) : 0.0;
 }
 
 }  // namespace singletrack

@@ -53,8 +53,15 @@ BodyState SingleTrackBody::state() const {
   const double peak_slip = tyre_peak_combined_slip_ *
                            SurfaceTable::standard().by_id(state_.rear.surface).mu /
                            params_.tyre.longitudinal_stiffness;
+  // What a rider feels is the tyre's slip that makes its force (the carcass's, lagged), not the
+  // wheel's kinematic one: at walking pace the slip speed over the floored speed reads near the
+  // peak while the force has barely built; spinning, the carcass's follows the wheel's at once.
   s.drive_grip_used =
-      state_.rear.contact && peak_slip > 0 ? state_.rear.slip_ratio / peak_slip : 0.0;
+      state_.rear.contact && peak_slip > 0 ? state_.rear.carcass_slip_ratio / peak_slip : 0.0;
+  s.front_grip_used = state_.front.contact && std::isfinite(tyre_peak_combined_slip_) &&
+                              tyre_peak_combined_slip_ > 0
+                          ? state_.front.combined_slip / tyre_peak_combined_slip_
+                          : 0.0;
   return s;
 }
 

@@ -22,6 +22,16 @@ double lag_kept(double length_m, double v_ref, double dt) {
   return length_m > 0 ? std::exp(-v_ref * dt / length_m) : 0.0;
 }
 
+// The slope of the ellipse's share against the combined slip, dm/dr (1 at r = 0, 0 at the
+// peak, negative past it): with x = r / C and g(x) = x - E (x - atan x), m = sin(C atan g), so
+// dm/dr = cos(C atan g) g'(x) / (1 + g^2), g'(x) = 1 - E + E / (1 + x^2).
+double share_slope(const TyreParams& p, double r) {
+  const double c = p.shape_factor, e = p.curvature_factor;
+  const double x = std::fabs(r) / c;
+  const double g = x - e * (x - std::atan(x));
+  return std::cos(c * std::atan(g)) * (1.0 - e + e / (1.0 + x * x)) / (1.0 + g * g);
+}
+
 double spin_sign_of(const TyreInput& in) {
   if (in.spin_rad_s > 0) return 1.0;
   if (in.spin_rad_s < 0) return -1.0;
@@ -72,14 +82,38 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
   const double dt = in.dt;
   out.slip_angle_rad = std::atan2(in.v_lat_mps, v_ref);
 
+  // The relaxation lengths shrink as the tyre's stiffness against slip does (Pacejka sec. 7.2:
+  // sigma = the force's slope over the carcass's stiffness): in the linear range they are the
+  // file's, at the peak and past it nothing -- the carcass is deflected as far as the road's
+  // friction loads it, and the lagged slip follows the kinematic one at once, so a steady slide
+  // gives the Magic Formula's force and a slide's end unwinds only the deflection there was.
+  // The slope is read at the larger of two combined slips, the lagged slips' the step starts
+  // from and the wheel's kinematic ones: a slide starting or ending is met without a lag.
+  const double k_alpha = p.cornering_stiffness_per_rad * n * f;
+  const double k_kappa = p.longitudinal_stiffness * n * f;
+  const double rolling = std::min(std::fabs(in.v_long_mps) / p.slip_min_speed_mps, 1.0);
+  const double f_camber = -p.camber_stiffness_per_rad * n * f * in.camber_rad * rolling;
+  const double d_long = in.mu * n * f;
+  const double d_lat = d_long * p.lateral_friction_ratio;
+  double stiffness_share = 1.0;
+  if (d_long > 0 && (p.relaxation_length_m > 0 || p.longitudinal_relaxation_length_m > 0)) {
+    const auto combined_of = [&](double slip_ratio, double slip_angle) {
+      const double a = k_kappa * slip_ratio / d_long,
+                   b = (-k_alpha * slip_angle + f_camber) / d_lat;
+      return std::sqrt(a * a + b * b);
+    };
+    const double r_in = combined_of(in.carcass_slip_ratio, in.carcass_slip_rad);
+    const double r_kinematic =
+        combined_of((in.spin_rad_s * in.radius_m - in.v_long_mps) / v_ref, out.slip_angle_rad);
+    stiffness_share = std::clamp(share_slope(p, std::max(r_in, r_kinematic)), 0.0, 1.0);
+  }
+
   // --- Side force, linear: the lagged slip angle (solved exactly over the step for the step's
   // slip angle) and the camber, faded in with the rolling.
-  const double k_alpha = p.cornering_stiffness_per_rad * n * f;
-  double carcass = out.slip_angle_rad + (in.carcass_slip_rad - out.slip_angle_rad) *
-                                            lag_kept(p.relaxation_length_m, v_ref, dt);
-  const double rolling = std::min(std::fabs(in.v_long_mps) / p.slip_min_speed_mps, 1.0);
+  const double carcass =
+      out.slip_angle_rad + (in.carcass_slip_rad - out.slip_angle_rad) *
+                               lag_kept(p.relaxation_length_m * stiffness_share, v_ref, dt);
   const double f_slip = -k_alpha * carcass;
-  const double f_camber = -p.camber_stiffness_per_rad * n * f * in.camber_rad * rolling;
 
   // --- Drive and brake force, linear, implicit in the slip velocity s = w R - v on both sides
   // of the contact: the wheel, I (w' - w) / dt = -F R + T_d - T_b sign(w), and the body the
@@ -93,8 +127,7 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
   const double r = in.radius_m;
   const double inertia = in.spin_inertia;
   const double inv_mass = std::max(in.contact_inverse_mass, 0.0);
-  const double k_kappa = p.longitudinal_stiffness * n * f;
-  const double kept_x = lag_kept(p.longitudinal_relaxation_length_m, v_ref, dt);
+  const double kept_x = lag_kept(p.longitudinal_relaxation_length_m * stiffness_share, v_ref, dt);
   const double k_now = k_kappa / v_ref * (1.0 - kept_x);
   const double f_kept = k_kappa * in.carcass_slip_ratio * kept_x;
   const double spin_sign = spin_sign_of(in);
@@ -115,12 +148,11 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
   if (locked) f_long = f_locked;
 
   // --- The friction ellipse and the Magic Formula's share of it.
-  const double d_long = in.mu * n * f;
-  const double d_lat = d_long * p.lateral_friction_ratio;
   const double f_lat_linear = f_slip + f_camber;
   const auto share = [&](double f_long_linear) {
     if (!(d_long > 0)) return std::pair{0.0, 0.0};
-    const double combined = std::hypot(f_long_linear / d_long, f_lat_linear / d_lat);
+    const double along = f_long_linear / d_long, across = f_lat_linear / d_lat;
+    const double combined = std::sqrt(along * along + across * across);
     return std::pair{
         combined, combined > kTinyCombinedSlip ? tyre_ellipse_share(p, combined) / combined : 1.0};
   };
@@ -133,27 +165,43 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
     std::tie(combined, scale) = share(f_long);
   }
   out.combined_slip = combined;
+  const double f_long_linear = f_long;
   f_long *= scale;
   out.f_long_n = f_long;
   out.f_lat_n = f_lat_linear * scale;
-  // The carcass holds the deflection the force loads it with: sliding, no more than the road's
-  // friction gives.
-  carcass *= scale;
+  // The state is the lagged slips themselves (Pacejka's single contact point model, sec. 7.2:
+  // the transient slip alpha' = v1 / sigma follows the kinematic slip, and the force is the
+  // Magic Formula's of alpha'): in a steady slide alpha' reaches alpha and the force the
+  // formula's at every step length. (Storing the shared-out force instead settled at
+  // s (1 - e) / (1 - s e) of it, s the ellipse's share and e the lag's keep per step: a third
+  // of it, sliding at walking pace.)
   out.carcass_slip_rad = carcass;
-  out.carcass_slip_ratio = k_kappa > 0 ? f_long / k_kappa : 0.0;
+  out.carcass_slip_ratio = k_kappa > 0 ? f_long_linear / k_kappa : 0.0;
   // The wheel turns as the force the road gave and the torques let it.
   const double w = locked ? 0.0 : spun(f_long);
   out.spin_rad_s = w;
-  out.slip_ratio = (w * r - in.v_long_mps) / v_ref;
+  // The slip at the step's end on both sides of the contact (the body's contact point moved by
+  // the force too, against its effective mass: measured against its speed at the step's start,
+  // a light frame's one-step give read as slip, three times the carcass's at a steady pull).
+  const double v_end = in.v_long_mps + dt * f_long * inv_mass;
+  out.slip_ratio = (w * r - v_end) / v_ref;
   const double trail = p.pneumatic_trail_m / std::sqrt(1.0 + out.combined_slip * out.combined_slip);
   out.aligning_nm = -trail * f_slip * scale;
   return out;
 }
 
 double tyre_carcass_energy_j(const TyreParams& p, double load_n, double nominal_load_n,
-                             double carcass_slip_rad, double carcass_slip_ratio) {
-  // 1/2 k y^2 with k = K / sigma and the deflection y = sigma slip, in each direction.
+                             double carcass_slip_rad, double carcass_slip_ratio,
+                             double combined_slip) {
+  // 1/2 k y^2 with k = K / sigma and the deflection y = sigma slip, in each direction; the
+  // carcass is deflected as far as the force it carries (sliding: the ellipse's share of the
+  // lagged slips' linear force), so the slips are scaled by that share.
   const double n = std::max(load_n, 0.0) * tyre_load_factor(p, load_n, nominal_load_n);
+  const double share = combined_slip > kTinyCombinedSlip
+                           ? tyre_ellipse_share(p, combined_slip) / combined_slip
+                           : 1.0;
+  carcass_slip_rad *= share;
+  carcass_slip_ratio *= share;
   return 0.5 * n *
          (p.cornering_stiffness_per_rad * p.relaxation_length_m * carcass_slip_rad *
               carcass_slip_rad +

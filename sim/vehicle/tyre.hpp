@@ -87,6 +87,7 @@ double tyre_load_factor(const TyreParams& params, double load_n, double nominal_
 // Energy held by the carcass's deflections at this load and carcass slips, J: the carcass is a
 // spring of stiffness K / sigma in each direction, holding (K sigma / 2) slip^2.
 double tyre_carcass_energy_j(const TyreParams& params, double load_n, double nominal_load_n,
-                             double carcass_slip_rad, double carcass_slip_ratio);
+                             double carcass_slip_rad, double carcass_slip_ratio,
+                             double combined_slip);
 
 }  // namespace singletrack

@@ -245,7 +245,7 @@ double Wheel::stored_energy_j(const WheelState& st) const {
   e += hub ? suspension_spring_energy_j(tyre_vertical_spring(params_), st.tyre_deflection_m)
            : suspension_spring_energy_j(params_, st.compression_m);
   e += tyre_carcass_energy_j(tyre_, st.load_n, nominal_load_n_, st.carcass_slip_rad,
-                             st.carcass_slip_ratio);
+                             st.carcass_slip_ratio, st.combined_slip);
   return e;
 }
 

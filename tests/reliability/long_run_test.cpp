@@ -84,10 +84,11 @@ TEST(LongRun, AnHourOfVelodromeLapsStaysSteadyFiniteAndFlat) {
       "memory %ld -> %ld kB, %ld rows\n",
       laps.size(), *lo, *hi, mean, 100 * (*hi - *lo) / mean, rss_at_10_min, rss_at_60_min,
       sink.rows);
-  // Every steady lap within 1 % of the laps' mean (the slowest and fastest differ by up to
-  // about 1.3 %: measured, and the figure docs/RELIABILITY.md gives).
-  EXPECT_LT((*hi - mean) / mean, 0.01);
-  EXPECT_LT((mean - *lo) / mean, 0.01);
+  // Every steady lap within 1.5 % of the laps' mean: crouched at race pace (11.3 m/s) the line
+  // is held less evenly than sitting up at 10.6 (the fastest and slowest 1.8 % apart against
+  // 0.5 %: measured, and the figures docs/RELIABILITY.md gives); a drift would leave it.
+  EXPECT_LT((*hi - mean) / mean, 0.015);
+  EXPECT_LT((mean - *lo) / mean, 0.015);
   EXPECT_EQ(sink.bad, 0);
   EXPECT_EQ(sink.rows, 3600);
   EXPECT_TRUE(sim.invalid_state_steps().empty());

@@ -127,8 +127,8 @@ TEST(PlayApi, TunablesChangeTheRideLiveWithinTheirRanges) {
   EXPECT_NEAR(before, after, 0.02);  // the rest point is preloaded by the weight: same seat height
 }
 
-// The share of the rear's grip in use (what the autopilot's traction feel reads) is the slip
-// ratio over the tyre's peak slip on the surface, for the vehicle's tyre and for another shape.
+// The share of the rear's grip in use (what the autopilot's traction feel reads) is the tyre's
+// slip ratio over its peak slip on the surface, for the vehicle's tyre and for another shape.
 TEST(PlayApi, TheGripInUseIsTheSlipOverTheTyresPeakSlip) {
   for (const double shape : {0.0, 1.8}) {
     const std::string params =
@@ -144,8 +144,11 @@ TEST(PlayApi, TheGripInUseIsTheSlipOverTheTyresPeakSlip) {
     VehicleParams p = test::vehicle_params("bicycle");
     if (shape > 0) p.tyre.shape_factor = shape;
     const double mu = SurfaceTable::standard().find("asphalt_dry")->mu;
-    EXPECT_NEAR(sim.body().state().drive_grip_used, slip / tyre_peak_slip_ratio(p.tyre, mu), 1e-12)
-        << shape;
+    // The carcass's slip (what makes the force) trails the wheel's as the pull grows, by the
+    // longitudinal relaxation length: a second into it, within 6 %.
+    const double wheel = slip / tyre_peak_slip_ratio(p.tyre, mu);
+    EXPECT_NEAR(sim.body().state().drive_grip_used, wheel, 0.06 * wheel) << shape;
+    EXPECT_LE(sim.body().state().drive_grip_used, wheel) << shape;
   }
 }
 

@@ -44,7 +44,13 @@ TEST(Replay, ReproducesTheRecordedRunBitForBit) {
       "track = \"wall:distance_m=15,height_m=1.0,angle_deg=90\"\nvehicle = \"motocross\"\n"
       "duration_s = 9.0\noutput_hz = 50\n[start]\nspeed_mps = 6.0\n[[input]]\nt = 0.0\n"
       "throttle = 0.3\n[[input]]\nt = 1.0\nlean_deg = 5.0\nrider_lean = 0.5\n[[input]]\nt = 1.5\n"
-      "lean_deg = 0.0\nbrake_front = 0.2\n"};
+      "lean_deg = 0.0\nbrake_front = 0.2\n",
+      // Every control reaches the replay: the rider's steer torque, his sideways shift and his
+      // crouch too (format 4; before it they were dropped and such a run diverged).
+      "track = \"flat\"\nvehicle = \"bicycle\"\nduration_s = 6.0\noutput_hz = 20\n[start]\n"
+      "speed_mps = 7.0\n[[input]]\nt = 0.0\npower_w = 150.0\ncrouch = 1.0\n[[input]]\nt = 1.0\n"
+      "steer_torque_nm = 3.0\nrider_side_m = 0.02\n[[input]]\nt = 1.2\nsteer_torque_nm = 0.0\n"
+      "crouch = 0.5\n"};
   for (const std::string& text : scenarios) {
     const Recorded rec = record(parse_scenario_text(text, "s.toml"));
     ASSERT_GT(rec.replay.state_hashes.size(), 5u);
@@ -214,17 +220,19 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
   };
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"empty", ""},
-      {"magic", replaced("singletrack-replay 3", "singletrack-replay-x 3")},
-      {"format", replaced("singletrack-replay 3", "singletrack-replay 7")},
+      {"magic", replaced("singletrack-replay 4", "singletrack-replay-x 4")},
+      {"format", replaced("singletrack-replay 4", "singletrack-replay 7")},
       {"step_hz", replaced("step_hz 240", "step_hz -1")},
       {"bytes", replaced("scenario_bytes ", "scenario_bytes 99999")},
       {"truncated", good.substr(0, good.size() / 2)},
       {"no end", good.substr(0, good.rfind("end "))},
-      {"nan", replaced("c 0 0 0 0 0 0 0 0 0", "c 0 nan 0 0 0 0 0 0 0")},
-      {"range", replaced("c 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 95 0 0")},
-      {"gear", replaced("c 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 0 0 1.5")},
-      {"short", replaced("c 0 0 0 0 0 0 0 0 0", "c 0 0 0")},
-      {"extra", replaced("c 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 0 0 0 7")},
+      {"nan", replaced("c 0 0 0 0 0 0 0 0 0 0 0 0", "c 0 nan 0 0 0 0 0 0 0 0 0 0")},
+      {"range", replaced("c 0 0 0 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 95 0 0 0 0 0")},
+      {"gear", replaced("c 0 0 0 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 0 0 1.5 0 0 0")},
+      {"short", replaced("c 0 0 0 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 0 0 0")},
+      {"crouch range", replaced("c 0 0 0 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 0 0 0 0 0 2")},
+      {"steer torque range", replaced("c 0 0 0 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 0 0 0 900 0 0")},
+      {"extra", replaced("c 0 0 0 0 0 0 0 0 0 0 0 0", "c 0 0 0 0 0 0 0 0 0 0 0 0 7")},
       {"kind", replaced("h 240 ", "x 240 ")},
       {"hash", replaced("h 240 ", "h 240 zz")},
       {"back", replaced("h 480 ", "h 2 ")},
@@ -234,7 +242,7 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
       {"tuning short", replaced("h 240 ", "t 240 steering.cs\nh 240 ")},
       {"escape", replaced("\nvehicle sphere", "\nvehicle sph\\qere")},
       {"cut escape", replaced("\nvehicle sphere", "\nvehicle sphere\\")},
-      {"tuning in format 1", replaced("singletrack-replay 3", "singletrack-replay 1")
+      {"tuning in format 1", replaced("singletrack-replay 4", "singletrack-replay 1")
                                  .replace(good.find("h 240 "), 6, "t 240 steering.cs 5\nh 240 ")},
   };
   for (const auto& [name, text] : cases) {
@@ -246,6 +254,25 @@ TEST(Replay, MalformedFilesAreRefusedWithTheLine) {
       EXPECT_EQ(e.key().rfind("line ", 0), 0u) << name << ": " << e.key();
     }
   }
+}
+
+// A format 3 file (before the steer torque, the sideways shift and the crouch were recorded)
+// still reads: its controls have eight numbers and those three are 0.
+TEST(Replay, AFormatThreeFileStillReads) {
+  const Recorded rec = record(
+      parse_scenario_text("track = \"flat\"\nvehicle = \"sphere\"\nduration_s = 2.0\n", "s.toml"));
+  std::ostringstream out;
+  write_replay(rec.replay, out);
+  std::string text = out.str();
+  text.replace(text.find("singletrack-replay 4"), 20, "singletrack-replay 3");
+  const std::string four = "c 0 0 0 0 0 0 0 0 0 0 0 0\n";
+  ASSERT_NE(text.find(four), std::string::npos);
+  text.replace(text.find(four), four.size(), "c 0 0 0 0 0 0 0 0 0\n");
+  const Replay back = parse_replay(text, "old.replay");
+  EXPECT_EQ(back.header.format, 3);
+  ASSERT_FALSE(back.controls.empty());
+  EXPECT_EQ(back.controls.front().controls.crouch, 0.0);
+  EXPECT_EQ(replay_csv(back), rec.csv);
 }
 
 // The header's values read back whatever they hold: a scenario named with quotes, a backslash,

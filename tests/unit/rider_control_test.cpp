@@ -244,5 +244,144 @@ TEST(AutopilotPosition, CrouchesAtSpeedAndSitsUpSlowerOrToBrake) {
   EXPECT_EQ(c.crouch, 0.0);
 }
 
+// --- The autopilot and the ground ahead --------------------------------------------------------
+
+// Placed on the line at point i, riding along it at `speed` on the ground the line has there.
+BodyState on_the_line(const RidingLine& line, std::size_t i, double speed) {
+  const RidingLine::Point& pt = line.points()[i];
+  BodyState s;
+  s.position = pt.at;
+  s.velocity = {speed * std::cos(pt.heading_rad), speed * std::sin(pt.heading_rad), 0.0};
+  s.heading_rad = pt.heading_rad;
+  s.ground_contact = true;
+  s.mu = pt.mu;
+  s.ground_roll_rad = pt.ground_roll_rad;
+  return s;
+}
+
+// A lean takes time to change: at a berm's end he already leans no more than the flat ground
+// just past it holds (lean_lookahead_s), where with no look ahead he leant for the berm.
+TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
+  const Track track = resolve_track("offroad", ".", "test", "track");
+  toml::table overrides;
+  overrides.insert("speed_mps", 7.0);
+  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const double speed = 7.0;
+  const RidingLine line(track, p, kG);
+  // Where the berm ends: steep ground here, flat within the look ahead; the sharpest such point
+  // (where the turn asks for the most lean).
+  std::size_t end = line.points().size();
+  for (std::size_t i = 0; i < line.points().size(); ++i) {
+    const std::size_t ahead = line.ahead(i, speed * p.lean_lookahead_s);
+    if (std::fabs(line.points()[i].ground_roll_rad) > 15 * kRadPerDeg &&
+        std::fabs(line.points()[ahead].ground_roll_rad) < 5 * kRadPerDeg &&
+        (end == line.points().size() ||
+         std::fabs(line.points()[i].curvature) > std::fabs(line.points()[end].curvature)))
+      end = i;
+  }
+  ASSERT_LT(end, line.points().size()) << "the offroad track has a berm";
+  // Heading across the line towards the berm's outside, so that he is asked for a hard lean
+  // into it (the line's turn back, 2 zeta psi / D).
+  BodyState s = on_the_line(line, end, speed);
+  const double course =
+      line.points()[end].heading_rad + std::copysign(0.5, line.points()[end].ground_roll_rad);
+  s.velocity = {speed * std::cos(course), speed * std::sin(course), 0.0};
+  const auto lean = [&](double lookahead_s) {
+    AutopilotParams q = p;
+    q.lean_lookahead_s = lookahead_s;
+    Autopilot pilot(track, q, kG);
+    return pilot.control(s, {}, 1.0 / 240).lean_deg * kRadPerDeg;
+  };
+  // What the ground from here to the look ahead's end holds: every point's cross slope
+  // +- atan(lean_grip_use mu).
+  double lo = -p.max_lean_deg * kRadPerDeg, hi = p.max_lean_deg * kRadPerDeg;
+  for (std::size_t i = end;;) {
+    const double room = std::atan(p.lean_grip_use * line.points()[i].mu);
+    lo = std::max(lo, line.points()[i].ground_roll_rad - room);
+    hi = std::min(hi, line.points()[i].ground_roll_rad + room);
+    if (i == line.ahead(end, speed * p.lean_lookahead_s)) break;
+    i = line.next(i);
+  }
+  ASSERT_LE(lo, hi);
+  const double berm = lean(0.0), looking = lean(p.lean_lookahead_s);
+  EXPECT_TRUE(berm < lo - 2 * kRadPerDeg || berm > hi + 2 * kRadPerDeg)
+      << "no look ahead: the berm's lean, " << berm / kRadPerDeg << " deg";
+  EXPECT_GE(looking, lo - 1e-9);
+  EXPECT_LE(looking, hi + 1e-9);
+}
+
+// On a jump's approach he steers back towards the line, leaning at most jump_approach_lean_deg
+// from square to the ground (a lean's rate at the lip carries through the flight); in the
+// flight he holds the bike square.
+TEST(AutopilotGroundAhead, OnAJumpsApproachHeSteersForTheLineWithinTheBand) {
+  const Track track = resolve_track("offroad", ".", "test", "track");
+  toml::table overrides;
+  overrides.insert("speed_mps", 7.0);
+  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const RidingLine line(track, p, kG);
+  std::size_t approach = line.points().size();
+  for (std::size_t i = 0; i < line.points().size(); ++i)
+    if (line.points()[i].jump_approach && !line.points()[i].jump_flight) {
+      approach = i;
+      break;
+    }
+  ASSERT_LT(approach, line.points().size());
+  const RidingLine::Point& pt = line.points()[approach];
+  const double band = p.jump_approach_lean_deg * kRadPerDeg;
+  for (const double side : {-3.0, 3.0}) {  // m off the line, + = left of it
+    Autopilot pilot(track, p, kG);
+    BodyState s = on_the_line(line, approach, 10.0);
+    s.position.x += -std::sin(pt.heading_rad) * side;
+    s.position.y += std::cos(pt.heading_rad) * side;
+    const double lean = pilot.control(s, {}, 1.0 / 240).lean_deg * kRadPerDeg;
+    EXPECT_LE(std::fabs(lean - pt.ground_roll_rad), band + 1e-9) << side;
+    // Left of the line he leans right (+) to come back, and the other way.
+    EXPECT_GT((lean - pt.ground_roll_rad) * side, 0.0) << side;
+  }
+}
+
+// In the air the brakes and a closed throttle would only stop the wheels: he lets the brakes go
+// and holds at least the throttle at which the engine neither drives nor brakes.
+TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
+  toml::table overrides;
+  overrides.insert("speed_mps", 5.0);
+  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const Track track = resolve_track("velodrome", ".", "test", "track");
+  RiderEffort engine;
+  engine.neutral_throttle = 0.12;
+  Autopilot on_ground(track, p, kG), flying(track, p, kG);
+  BodyState s = on_the_velodrome_line(track, 12.0);  // far over the plan
+  const Controls braking = on_ground.control(s, engine, 1.0 / 240);
+  ASSERT_GT(braking.brake_front, 0.5);
+  s.ground_contact = false;
+  const Controls air = flying.control(s, engine, 1.0 / 240);
+  EXPECT_EQ(air.brake_front, 0.0);
+  EXPECT_EQ(air.brake_rear, 0.0);
+  EXPECT_DOUBLE_EQ(air.throttle, engine.neutral_throttle);
+}
+
+// The front's grip is what the bars balance the bike with: past traction_peak_share of its
+// peak the cap on the front brake falls at 1 / traction_release_s, and rises again at
+// 1 / traction_recover_s once it grips; the rear brake is left as it was.
+TEST(AutopilotTraction, EasesTheFrontBrakeWhileTheFrontTyreSlides) {
+  toml::table overrides;
+  overrides.insert("speed_mps", 5.0);
+  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const Track track = resolve_track("velodrome", ".", "test", "track");
+  Autopilot pilot(track, p, kG);
+  BodyState s = on_the_velodrome_line(track, 15.0);
+  const double dt = 1.0 / 240;
+  ASSERT_DOUBLE_EQ(pilot.control(s, {}, dt).brake_front, 1.0) << "far over the plan: full";
+  s.front_grip_used = p.traction_peak_share + 0.1;
+  const int sliding = 12;
+  Controls c;
+  for (int i = 0; i < sliding; ++i) c = pilot.control(s, {}, dt);
+  EXPECT_NEAR(c.brake_front, 1.0 - sliding * dt / p.traction_release_s, 1e-9);
+  EXPECT_DOUBLE_EQ(c.brake_rear, 1.0);
+  s.front_grip_used = p.traction_peak_share - 0.1;
+  EXPECT_NEAR(pilot.control(s, {}, dt).brake_front, c.brake_front + dt / p.traction_recover_s,
+              1e-9);
+}
+
 }  // namespace
 }  // namespace singletrack

@@ -436,25 +436,52 @@ TEST(Tyre, ARelaxedCarcassGivesTheSteadyLaw) {
   EXPECT_NEAR(tyre_forces(lagging_tyre(0.0), in).f_lat_n, instant, 1e-9);
 }
 
-// The carcass holds the deflection its side force loads it with, F_y = -K_alpha N alpha' (so a
-// sliding tread holds only what the road's friction gives), and the stored energy is the
-// carcass spring's: F^2 / 2k, k = K_alpha N / sigma.
-TEST(Tyre, TheCarcassHoldsOnlyWhatTheRoadGives) {
+// The state is the lagged slip itself (Pacejka's single contact point): sliding far past the
+// peak it holds the slip angle, the force is the ellipse's share of its linear force (never
+// past the friction), and the carcass's stored energy is that force's: F^2 / 2k, k = K_alpha N
+// / sigma (a sliding tread deflects it only as far as the road's friction loads it).
+TEST(Tyre, TheCarcassHoldsTheLaggedSlipAndTheEnergyOfTheForceItCarries) {
   const TyreParams t = lagging_tyre(0.1);
   TyreInput in = rolling(8, 3.0);  // 20 deg of slip: far past the peak
   in.carcass_slip_rad = std::atan2(3.0, 8);
   const TyreOutput out = tyre_forces(t, in);
   EXPECT_LE(std::fabs(out.f_lat_n), kTyreMu * kTyreLoad);
-  EXPECT_NEAR(-12.0 * kTyreLoad * out.carcass_slip_rad, out.f_lat_n, 1e-9);
+  EXPECT_NEAR(out.carcass_slip_rad, std::atan2(3.0, 8), 1e-12) << "relaxed: the slip angle";
   const double k = 12.0 * kTyreLoad / 0.1;
-  EXPECT_NEAR(tyre_carcass_energy_j(t, kTyreLoad, kTyreLoad, out.carcass_slip_rad, 0.0),
-              out.f_lat_n * out.f_lat_n / (2 * k), 1e-12);
-  EXPECT_EQ(tyre_carcass_energy_j(lagging_tyre(0.0), kTyreLoad, kTyreLoad, 0.3, 0.0), 0.0);
-  // The longitudinal carcass likewise: F_x^2 / 2k_x, k_x = K_kappa N / sigma_x.
+  EXPECT_NEAR(
+      tyre_carcass_energy_j(t, kTyreLoad, kTyreLoad, out.carcass_slip_rad, 0.0, out.combined_slip),
+      out.f_lat_n * out.f_lat_n / (2 * k), 1e-12);
+  EXPECT_EQ(tyre_carcass_energy_j(lagging_tyre(0.0), kTyreLoad, kTyreLoad, 0.3, 0.0, 0.0), 0.0);
+  // The longitudinal carcass likewise: F_x^2 / 2k_x, k_x = K_kappa N / sigma_x (in the linear
+  // range, where the share is 1).
   TyreParams tx = tyre();
   tx.longitudinal_relaxation_length_m = 0.05;
-  EXPECT_NEAR(tyre_carcass_energy_j(tx, kTyreLoad, kTyreLoad, 0.0, 0.01),
+  EXPECT_NEAR(tyre_carcass_energy_j(tx, kTyreLoad, kTyreLoad, 0.0, 0.01, 1e-12),
               std::pow(20.0 * kTyreLoad * 0.01, 2) / (2 * 20.0 * kTyreLoad / 0.05), 1e-12);
+}
+
+// A steady slide gives the Magic Formula's force whatever the step's length against the
+// relaxation length: held at 20 deg of slip angle, from walking pace to speed, the lagged tyre
+// settles on the instant tyre's force. (When
+// the lag kept the shared-out force it settled at s (1 - e) / (1 - s e) of it: a third at
+// walking pace.)
+TEST(Tyre, ASteadySlideSettlesOnTheMagicFormulasForceAtAnyStep) {
+  for (const double v : {1.0, 1.5, 4.0, 12.0}) {
+    TyreParams t = lagging_tyre(0.15);
+    t.longitudinal_relaxation_length_m = 0.05;
+    TyreInput in = rolling(v, std::tan(20.0 * std::numbers::pi / 180) * v);
+    TyreOutput out;
+    for (int i = 0; i < 4000; ++i) {
+      out = tyre_forces(t, in);
+      in.carcass_slip_rad = out.carcass_slip_rad;
+      in.carcass_slip_ratio = out.carcass_slip_ratio;
+      in.spin_rad_s = out.spin_rad_s;
+    }
+    TyreInput relaxed = in;
+    const TyreOutput instant = tyre_forces(tyre(), relaxed);
+    EXPECT_NEAR(out.f_lat_n, instant.f_lat_n, 1e-6 * kTyreLoad) << v << " m/s";
+    EXPECT_GT(std::fabs(out.f_lat_n), 0.7 * kTyreMu * kTyreLoad) << v << " m/s: sliding grip";
+  }
 }
 
 // What the lag is for: a contact whose sideways motion carries a light mass (3 kg here, about
@@ -476,7 +503,8 @@ TEST(Tyre, TheLagKeepsALightContactFromRinging) {
       in.carcass_slip_rad = out.carcass_slip_rad;
       in.spin_rad_s = out.spin_rad_s;
       const double now = 0.5 * mass * in.v_lat_mps * in.v_lat_mps +
-                         tyre_carcass_energy_j(t, in.load_n, kTyreLoad, out.carcass_slip_rad, 0.0);
+                         tyre_carcass_energy_j(t, in.load_n, kTyreLoad, out.carcass_slip_rad, 0.0,
+                                               out.combined_slip);
       *most = std::max(*most, now);
       largest = std::max(largest, std::fabs(in.v_lat_mps));
     }

@@ -43,8 +43,10 @@ struct AutopilotParams {
   double jump_speed_margin = 0;
   double jump_approach_m = 0;
   double jump_max_speed_mps = 0;
+  double jump_approach_lean_deg = 0;  // on the approach his lean stays this close to square
   double fatigue_budget = 0;
   double fatigue_band = 0;
+  double lean_lookahead_s = 0;    // the lean is held to what the ground this far ahead holds
   double crouch_speed_mps = 0;    // from this speed up he rides crouched (the racing position) ...
   double crouch_band_mps = 0;     // ... getting down over this much speed below it
   double air_pitch_band_deg = 0;  // in the air: the pitch error his full weight shift answers
@@ -96,7 +98,8 @@ struct AutopilotState {
   bool located = false;   // false: search the whole line anew
   double target_speed_mps = 0;
   double line_offset_m = 0;
-  double throttle_cap = 1;  // what the rear's grip leaves of the throttle (the traction feel)
+  double throttle_cap = 1;     // what the rear's grip leaves of the throttle (the traction feel)
+  double front_brake_cap = 1;  // what the front's grip leaves of its brake (the brake feel)
 };
 
 class Autopilot {

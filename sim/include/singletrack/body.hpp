@@ -68,8 +68,12 @@ struct BodyState {
   double ground_roll_rad = 0.0;
   double mu = 0.0;
   // And the driven wheel's slip ratio over the one where its tyre grips most on this surface
-  // (vehicle/tyre.hpp): past 1 it spins up and slides; 0 off the ground or where none.
+  // (vehicle/tyre.hpp; the carcass's slip, which makes the force): past 1 it spins up and
+  // slides; 0 off the ground or where none.
   double drive_grip_used = 0.0;
+  // The front tyre's combined slip over the one where its ellipse's share peaks (braking and
+  // cornering together): past 1 it slides and the bars lose their grip; 0 off the ground.
+  double front_grip_used = 0.0;
 };
 
 // Where a rigid part of a body is, for drawing: position and unit quaternion (world frame).
