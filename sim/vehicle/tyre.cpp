@@ -97,15 +97,17 @@ TyreOutput tyre_forces(const TyreParams& p, const TyreInput& in) {
   const double d_lat = d_long * p.lateral_friction_ratio;
   double stiffness_share = 1.0;
   if (d_long > 0 && (p.relaxation_length_m > 0 || p.longitudinal_relaxation_length_m > 0)) {
-    const auto combined_of = [&](double slip_ratio, double slip_angle) {
+    // The combined slips squared (one root, of the larger).
+    const auto combined_squared = [&](double slip_ratio, double slip_angle) {
       const double a = k_kappa * slip_ratio / d_long,
                    b = (-k_alpha * slip_angle + f_camber) / d_lat;
-      return std::sqrt(a * a + b * b);
+      return a * a + b * b;
     };
-    const double r_in = combined_of(in.carcass_slip_ratio, in.carcass_slip_rad);
-    const double r_kinematic =
-        combined_of((in.spin_rad_s * in.radius_m - in.v_long_mps) / v_ref, out.slip_angle_rad);
-    stiffness_share = std::clamp(share_slope(p, std::max(r_in, r_kinematic)), 0.0, 1.0);
+    const double r_in_squared = combined_squared(in.carcass_slip_ratio, in.carcass_slip_rad);
+    const double r_kinematic_squared =
+        combined_squared((in.spin_rad_s * in.radius_m - in.v_long_mps) / v_ref, out.slip_angle_rad);
+    stiffness_share = std::clamp(
+        share_slope(p, std::sqrt(std::max(r_in_squared, r_kinematic_squared))), 0.0, 1.0);
   }
 
   // --- Side force, linear: the lagged slip angle (solved exactly over the step for the step's
