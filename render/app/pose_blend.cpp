@@ -35,6 +35,7 @@ BodyPose blend(const BodyPose& a, const BodyPose& b, double t) {
   }
   p.steer_rad = a.steer_rad + (b.steer_rad - a.steer_rad) * t;
   p.crank_angle_rad = angle_lerp(a.crank_angle_rad, b.crank_angle_rad, t);
+  p.crouch = a.crouch + (b.crouch - a.crouch) * t;
   return p;
 }
 

@@ -27,6 +27,10 @@ glm::mat4 rotate_between(glm::vec3 a, glm::vec3 b) {
 // figure shows the weight shift his body makes in the physics (vehicle file rider.lean_shift_m).
 constexpr float kTorsoLean = 0.75f;
 constexpr float kTorsoLeanPerRiderLean = 0.2f;
+// Crouched (crouch 1: the drag's racing position, seed 001 table 2.4) the torso comes down this
+// much further, to some 20 deg above the horizontal on the drops (rad); the arms bend to the
+// grips by themselves.
+constexpr float kTorsoLeanCrouched = 0.45f;
 // The torso's sway with pedalling: it rocks about the bike's long axis towards the pedal going
 // down, once each crank turn, this far either side (rad; about 2 deg).
 constexpr float kPedalSway = 0.035f;
@@ -70,8 +74,9 @@ std::vector<glm::mat4> rider_bones(const RiderSkeleton& m, const BikeRig::RiderT
   const glm::vec3 seat = pose.falling ? glm::vec3(rider * glm::vec4(0, 0, -kFallenHipDrop, 1))
                                       : bike.seat + glm::vec3(frame * glm::vec4(shift, 0));
   const float sway = pose.falling ? 0.0f : kPedalSway * std::sin(float(pose.crank_angle_rad));
-  const float lean =
-      kTorsoLean + (pose.falling ? 0.0f : kTorsoLeanPerRiderLean * float(pose.rider_lean));
+  const float lean = kTorsoLean + (pose.falling ? 0.0f
+                                                : kTorsoLeanPerRiderLean * float(pose.rider_lean) +
+                                                      kTorsoLeanCrouched * float(pose.crouch));
   const glm::mat4 torso = glm::translate(glm::mat4(1), seat) * glm::mat4(glm::mat3(rider)) *
                           glm::rotate(glm::mat4(1), sway, glm::vec3(1, 0, 0)) *
                           glm::rotate(glm::mat4(1), lean, glm::vec3(0, 1, 0)) *

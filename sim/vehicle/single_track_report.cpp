@@ -106,6 +106,7 @@ BodyPose SingleTrackBody::pose() const {
   p.falling = state_.crash.falling;
   p.lean_target_rad = state_.lean_target_rad;
   p.rider_lean = state_.controls.rider_lean;
+  p.crouch = state_.controls.crouch;
   if (rider_mount_ && !state_.crash.falling) {
     const btVector3 shift = rider_mount_->shift(state_.rider_mount);
     p.rider_shift = {shift.x(), shift.y(), shift.z()};

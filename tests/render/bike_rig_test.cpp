@@ -338,6 +338,41 @@ TEST(RiderIk, HisHipsAndTorsoShowHisWeightShift) {
   }
 }
 
+// Crouched (the drag's racing position) his head comes down towards the bars and forward; his
+// hips stay on the seat and his hands on the grips.
+TEST(RiderIk, CrouchedHisHeadComesDownAndForward) {
+  const auto file = find_content("models/rider.glb");
+  ASSERT_TRUE(file);
+  const RiderSkeleton skeleton(*file);
+  const BikeRig r = rig("bicycle");
+  const auto ridden = [&](double crouch) {
+    Simulation sim(parse_scenario_text(
+        "track = \"flat:size_m=100\"\nvehicle = \"bicycle\"\nduration_s = 3.0\n[start]\n"
+        "speed_mps = 6.0\n[[input]]\nt = 0.0\npower_w = 100.0\ncrouch = " +
+            std::to_string(crouch) + "\n",
+        "test"));
+    for (int i = 0; i < 240; ++i) sim.step();
+    return sim.body().pose();
+  };
+  const BodyPose up = ridden(0.0), down = ridden(1.0);
+  EXPECT_DOUBLE_EQ(down.crouch, 1.0);
+  const auto in_frame = [&](const BodyPose& pose, const char* bone) {
+    const auto bones = rider_bones(skeleton, r.rider_targets(r.pose(pose)), pose);
+    return glm::vec3(glm::inverse(pose_matrix(pose.frame)) *
+                     glm::vec4(origin(bones[std::size_t(skeleton.bone(bone))]), 1));
+  };
+  const glm::vec3 head_up = in_frame(up, "head") - in_frame(up, "pelvis");
+  const glm::vec3 head_down = in_frame(down, "head") - in_frame(down, "pelvis");
+  EXPECT_LT(head_down.z, head_up.z - 0.1f) << "lower";
+  EXPECT_GT(head_down.x, head_up.x + 0.05f) << "further forward";
+  const auto hand_to_grip = [&](const BodyPose& pose) {
+    const auto targets = r.rider_targets(r.pose(pose));
+    const auto bones = rider_bones(skeleton, targets, pose);
+    return glm::distance(origin(bones[std::size_t(skeleton.bone("hand_l"))]), targets.grip_l);
+  };
+  EXPECT_LT(hand_to_grip(down), 0.01f) << "hands still on the bars";
+}
+
 // The free front's bars on screen are the joint's: the fork model turns by the angle the
 // simulation's steering joint has (telemetry steer_deg), not by the rider's wanted angle, while
 // the bars swing by themselves after a kick.

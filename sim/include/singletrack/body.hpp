@@ -116,6 +116,7 @@ struct BodyPose {
   // where he sits at rest, in the frame's body axes (x forward, y left, z up), m.
   double rider_lean = 0;
   Vec3d rider_shift;
+  double crouch = 0;  // how low he crouches, 0..1 (the drag's position, Controls::crouch)
   // The torques that turn and hold the bike, N m: the rider's on the bars about the head axis
   // (+ = bars to the right) and the stabiliser assist's about roll and pitch (0 with it off).
   double steer_torque_nm = 0;
