@@ -42,6 +42,14 @@ const AutopilotParams& checked(const AutopilotParams& p) {
           " must be > 0 (load_autopilot_params reads content/autopilot.toml)");
   return p;
 }
+// A tyre's feel: the cap he keeps on a control falls over traction_release_s while the tyre is
+// past traction_peak_share of its grip's peak, and rises over traction_recover_s once it grips
+// (content/autopilot.toml).
+double felt_cap(double cap, double grip_used, const AutopilotParams& p, double dt_s) {
+  const double rate =
+      grip_used > p.traction_peak_share ? -1.0 / p.traction_release_s : 1.0 / p.traction_recover_s;
+  return std::clamp(cap + rate * dt_s, 0.0, 1.0);
+}
 }  // namespace
 
 Autopilot::Autopilot(const Track& track, AutopilotParams params, double g)
@@ -183,10 +191,8 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
     throttle = std::min(throttle, 1.0 - over * (1.0 - effort.sustainable_throttle));
   }
   // Traction: the throttle cap falls while the rear spins past the share of its grip's peak he
-  // drives at and recovers while it grips (content/autopilot.toml).
-  const double cap_rate = s.drive_grip_used > p_.traction_peak_share ? -1.0 / p_.traction_release_s
-                                                                     : 1.0 / p_.traction_recover_s;
-  state_.throttle_cap = std::clamp(state_.throttle_cap + cap_rate * dt_s, 0.0, 1.0);
+  // drives at and recovers while it grips.
+  state_.throttle_cap = felt_cap(state_.throttle_cap, s.drive_grip_used, p_, dt_s);
   const double excess = -error - p_.brake_margin_mps;
   const double lean_danger = mu > 0 ? std::fabs(std::tan(s.roll_rad - ground_roll)) / mu : 0.0;
   const double brake_room = std::sqrt(std::max(0.0, 1.0 - lean_danger * lean_danger));
@@ -199,10 +205,7 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   // The front's grip is what the bars balance the bike with: past the same share of its peak
   // (its braking and cornering on one ellipse) he eases the front brake as he eases the
   // throttle for the rear, and squeezes it again once it grips.
-  const double front_rate = s.front_grip_used > p_.traction_peak_share
-                                ? -1.0 / p_.traction_release_s
-                                : 1.0 / p_.traction_recover_s;
-  state_.front_brake_cap = std::clamp(state_.front_brake_cap + front_rate * dt_s, 0.0, 1.0);
+  state_.front_brake_cap = felt_cap(state_.front_brake_cap, s.front_grip_used, p_, dt_s);
   c.brake_front = std::min(c.brake_front, state_.front_brake_cap);
   // In the air the brakes and a closed throttle would only stop the wheels (nothing else slows
   // the bike there): he lets the brakes go and holds the throttle where the engine neither

@@ -22,13 +22,18 @@ double lag_kept(double length_m, double v_ref, double dt) {
   return length_m > 0 ? std::exp(-v_ref * dt / length_m) : 0.0;
 }
 
+// The Magic Formula's inner argument with B = 1 / C, g(x) = x - E (x - atan x) at x = r / C
+// (Pacejka sec. 4.3): the share is m = sin(C atan g).
+double magic_formula_inner(double x, double e) {
+  return x - e * (x - std::atan(x));
+}
+
 // The slope of the ellipse's share against the combined slip, dm/dr (1 at r = 0, 0 at the
-// peak, negative past it): with x = r / C and g(x) = x - E (x - atan x), m = sin(C atan g), so
-// dm/dr = cos(C atan g) g'(x) / (1 + g^2), g'(x) = 1 - E + E / (1 + x^2).
+// peak, negative past it): dm/dr = cos(C atan g) g'(x) / (1 + g^2), g'(x) = 1 - E + E / (1 + x^2).
 double share_slope(const TyreParams& p, double r) {
   const double c = p.shape_factor, e = p.curvature_factor;
   const double x = std::fabs(r) / c;
-  const double g = x - e * (x - std::atan(x));
+  const double g = magic_formula_inner(x, e);
   return std::cos(c * std::atan(g)) * (1.0 - e + e / (1.0 + x * x)) / (1.0 + g * g);
 }
 
@@ -50,7 +55,7 @@ double tyre_ellipse_share(const TyreParams& p, double r) {
   // Pacejka's Magic Formula with B C D = 1 and D = 1: in the small m = r.
   const double c = p.shape_factor, e = p.curvature_factor;
   const double x = std::fabs(r) / c;
-  return std::sin(c * std::atan(x - e * (x - std::atan(x))));
+  return std::sin(c * std::atan(magic_formula_inner(x, e)));
 }
 
 double tyre_peak_combined_slip(const TyreParams& p) {
@@ -59,7 +64,7 @@ double tyre_peak_combined_slip(const TyreParams& p) {
   const double c = p.shape_factor, e = p.curvature_factor;
   if (!(c > 1.0)) return std::numeric_limits<double>::infinity();
   const double wanted = std::tan(std::numbers::pi / (2.0 * c));
-  const auto g = [e](double x) { return x - e * (x - std::atan(x)); };
+  const auto g = [e](double x) { return magic_formula_inner(x, e); };
   double lo = 0.0, hi = 1.0;
   while (g(hi) < wanted) hi *= 2.0;
   for (int i = 0; i < kPeakBisections; ++i) {
