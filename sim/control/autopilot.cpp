@@ -216,7 +216,7 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   }
   // Position: at speed he rides crouched low, where the drag (the power's main sink, seed 001
   // sec. 2.5.4) is least; he sits up to brake, his body a brake of its own.
-  c.crouch = c.brake_front > 0
+  c.crouch = c.brake_front > 0 || c.brake_rear > 0
                  ? 0.0
                  : std::clamp((v - p_.crouch_speed_mps) / p_.crouch_band_mps + 1.0, 0.0, 1.0);
   c.gear = 0;  // automatic shifting

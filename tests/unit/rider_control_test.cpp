@@ -242,6 +242,14 @@ TEST(AutopilotPosition, CrouchesAtSpeedAndSitsUpSlowerOrToBrake) {
       pilot.control(on_the_velodrome_line(track, braking.crouch_speed_mps + 5.0), {}, 1.0 / 240);
   ASSERT_GT(c.brake_front, 0.0);
   EXPECT_EQ(c.crouch, 0.0);
+  // Braking on the rear alone (the front brake eased off while its tyre slides) he sits up too.
+  BodyState sliding = on_the_velodrome_line(track, braking.crouch_speed_mps + 5.0);
+  sliding.front_grip_used = braking.traction_peak_share + 0.1;
+  Controls rear_only;
+  for (int i = 0; i < 480; ++i) rear_only = pilot.control(sliding, {}, 1.0 / 240);
+  ASSERT_EQ(rear_only.brake_front, 0.0);
+  ASSERT_GT(rear_only.brake_rear, 0.0);
+  EXPECT_EQ(rear_only.crouch, 0.0);
 }
 
 // --- The autopilot and the ground ahead --------------------------------------------------------
