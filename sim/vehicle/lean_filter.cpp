@@ -8,8 +8,6 @@
 
 namespace singletrack {
 
-namespace {}
-
 LeanFilter::LeanFilter(const LeanFilterParams& p)
     : max_accel_(p.max_accel_dps2 * kRadPerDeg),
       max_rate_(p.max_rate_dps * kRadPerDeg),
@@ -23,14 +21,18 @@ double LeanFilter::update(LeanFilterState& state, double input, double dt) const
     state.rate_rad_s = 0.0;
     return state.value_rad;
   }
+  // Stop on the window: alpha = omega^2 / (2 dphi) brings the rate to zero at the input. The
+  // seed brakes from the window's edge; a lean that enters it slowly (a small change of input,
+  // or an input that moves on, a key held or a stick swung) would need less than the lean's own
+  // acceleration to stop, and braking it then would only creep on at max_accel dt per step -- a
+  // lag of up to the window that depends on the step rate. So it brakes once the stop needs at
+  // least max_accel, and until then keeps accelerating: the seed's stop for a lean that arrives
+  // fast, and no overshoot either way.
+  const double rate_squared = state.rate_rad_s * state.rate_rad_s;
   const bool closing = state.rate_rad_s * gap > 0;
-  if (closing && std::fabs(gap) <= window_) {
-    // Stop on the window: alpha = omega^2 / (2 dphi) brings the rate to zero at the input.
-    const double alpha = state.rate_rad_s * state.rate_rad_s / (2.0 * std::fabs(gap));
-    state.rate_rad_s -= dir * alpha * dt;
+  if (closing && std::fabs(gap) <= window_ && rate_squared >= 2.0 * max_accel_ * std::fabs(gap)) {
+    state.rate_rad_s -= dir * rate_squared / (2.0 * std::fabs(gap)) * dt;
     if (state.rate_rad_s * dir < 0) state.rate_rad_s = 0.0;
-    // A lean that has stopped short of the input creeps on at the allowed acceleration.
-    if (state.rate_rad_s == 0.0) state.rate_rad_s = dir * std::min(max_accel_ * dt, max_rate_);
   } else {
     state.rate_rad_s = std::clamp(state.rate_rad_s + dir * max_accel_ * dt, -max_rate_, max_rate_);
   }

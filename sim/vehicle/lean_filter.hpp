@@ -1,7 +1,8 @@
 // Gradual leaning (seed 001 sec. 3.4): the target roll follows the rider's input with a lean
 // acceleration of at most max_accel, a lean rate of at most max_rate, and stops on a window of
 // stop_window before the input with the deceleration alpha = omega^2 / (2 dphi), so it never
-// overshoots.
+// overshoots. A lean slow enough to stop at less than max_accel keeps accelerating inside the
+// window until the stop needs max_accel: a small or moving input is followed without a lag.
 #pragma once
 
 #include "vehicle/vehicle_params.hpp"

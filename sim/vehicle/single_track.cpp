@@ -301,6 +301,7 @@ void SingleTrackBody::pre_step(double dt) {
   in.roll_rad = pose.roll_rad;
   in.pitch_rad = pose.pitch_rad;
   in.lean_target_rad = state_.lean_target_rad;
+  in.lean_target_rate_rad_s = state_.lean_filter.rate_rad_s;
   in.speed_mps = speed;
   in.velocity = v;
   in.forward = fwd;

@@ -48,6 +48,12 @@ btVector3 Stabiliser::torque(StabiliserState& s, const StabiliserInput& in) cons
   s.has_last_angles = true;
   const double roll_error = roll_washout(params_.roll_washout_m, s.roll_washout_rad,
                                          in.lean_target_rad - in.roll_rad, in.speed_mps, dt);
+  // The roll damper works on the error's rate -- the roll's against the target's, which the
+  // gradual-leaning filter moves at up to 50 deg/s -- not on the roll's rate alone: damping
+  // every roll it resisted the lean the rider asked for too (650 N m at 25 deg/s against the
+  // motocross's 1500 N m s/rad), so his steering needed a longer countersteer for each lean,
+  // and a newcomer who saw the bike a quarter second late wove off the offroad track within
+  // 50 m (tests/render/newcomer_test.cpp). A bike at rest in its target is damped as before.
   // The assist's level scales the roll torque; a foot down below foot_down_speed_mps holds
   // the bike at full strength at a standstill, fading out as the speed reaches it.
   const double foot = params_.foot_down_speed_mps > 0
@@ -55,9 +61,10 @@ btVector3 Stabiliser::torque(StabiliserState& s, const StabiliserInput& in) cons
                           : 0.0;
   const double roll_level = std::max(params_.roll.assist, foot);
   const double roll_torque =
-      roll_level == 0.0
-          ? 0.0
-          : roll_level * roll_stabiliser_torque(params_.roll, roll_error, roll_rate, in.pitch_rad);
+      roll_level == 0.0 ? 0.0
+                        : roll_level * roll_stabiliser_torque(params_.roll, roll_error,
+                                                              roll_rate - in.lean_target_rate_rad_s,
+                                                              in.pitch_rad);
 
   const btVector3& rear = in.rear_ground;
   const btVector3& front = in.front_ground;

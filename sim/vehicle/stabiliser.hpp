@@ -40,6 +40,7 @@ double roll_washout(double length_m, double& memory_rad, double error_rad, doubl
 struct StabiliserInput {
   double roll_rad = 0, pitch_rad = 0;  // the frame's (BodyState's)
   double lean_target_rad = 0;          // the filtered target roll
+  double lean_target_rate_rad_s = 0;   // and the rate it moves at
   double speed_mps = 0;                // the frame's speed, for the washout
   btVector3 velocity{0, 0, 0};         // the frame's, for the flight path
   btVector3 forward{1, 0, 0}, left{0, 1, 0};

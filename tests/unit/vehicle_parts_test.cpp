@@ -64,6 +64,52 @@ TEST(LeanFilter, StopsOnTheWindowWithOmegaSquaredOverTwoDeltaPhi) {
   EXPECT_NEAR((i - entered) * dt, 0.2, 0.03);
 }
 
+// The time a filter takes to come within 0.05 deg of a fixed input `to_deg` from rest at 0.
+double time_to_reach_s(double to_deg, double dt) {
+  const LeanFilter f(seed_filter());
+  LeanFilterState s;
+  int i = 0;
+  while (std::fabs(s.value_rad - to_deg * kRadPerDeg) > 0.05 * kRadPerDeg && i < 100000) {
+    const double v = f.update(s, to_deg * kRadPerDeg, dt);
+    EXPECT_LE(v, to_deg * kRadPerDeg + 1e-12);  // no overshoot
+    ++i;
+  }
+  return i * dt;
+}
+
+TEST(LeanFilter, ASmallChangeInsideTheWindowTakesTheTimeItsAccelerationAllows) {
+  // 3 deg, all inside the 5 deg window: at 150 deg/s^2 up and the quicker stop, about
+  // 2 sqrt(3 / 150) = 0.28 s at most -- and the same at any step rate. (Braking from the
+  // window's edge whatever the rate, it crept on at max_accel dt per step: 5 s at 240 Hz.)
+  for (const double to : {1.0, 3.0, 4.9}) {
+    const double fast = time_to_reach_s(to, 1.0 / 1000), slow = time_to_reach_s(to, 1.0 / 120);
+    EXPECT_LT(fast, 2 * std::sqrt(to / 150.0)) << to << " deg";
+    EXPECT_NEAR(fast, slow, 0.03) << to << " deg";
+  }
+}
+
+TEST(LeanFilter, FollowsAMovingInputWithoutLaggingByTheWindow) {
+  // A lean key held ramps the input at 30 deg/s in frames of 1/60 s; a swung stick moves it
+  // as a sine. The target keeps within a few degrees, far inside the 5 deg window it once
+  // lagged by, and never passes the input.
+  const LeanFilter f(seed_filter());
+  const double dt = 1.0 / 240;
+  LeanFilterState ramp, swing;
+  double ramp_lag = 0, swing_lag = 0;
+  for (int i = 0; i < 240 * 4; ++i) {
+    const double t = i * dt;
+    const double frame_t = std::floor(t * 60) / 60;
+    const double ramp_in = std::min(10.0 * frame_t, 30.0) * kRadPerDeg;  // 10 deg/s, to 30 deg
+    const double swing_in = 8 * std::sin(2 * std::numbers::pi * 0.5 * t) * kRadPerDeg;
+    const double r = f.update(ramp, ramp_in, dt), w = f.update(swing, swing_in, dt);
+    EXPECT_LE(r, ramp_in + 1e-12);
+    if (t > 0.5) ramp_lag = std::max(ramp_lag, ramp_in - r);
+    if (t > 1.0) swing_lag = std::max(swing_lag, std::fabs(swing_in - w));
+  }
+  EXPECT_LT(ramp_lag, 1.0 * kRadPerDeg);
+  EXPECT_LT(swing_lag, 2.5 * kRadPerDeg);
+}
+
 SteeringParams steering() {
   SteeringParams p;
   p.cs = 40;

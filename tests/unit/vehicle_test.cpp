@@ -583,7 +583,10 @@ TEST_P(StabiliserOff, WithoutRollItFallsOntoItsSide) {
   const test::Run on = test::run_text(scenario(GetParam(), "flat", 20.0, 0.0, nudge));
   const test::Run off = test::run_text(scenario(
       GetParam(), "flat", 20.0, 0.0, nudge + "[params]\n\"stabiliser.roll.enabled\" = false\n"));
-  EXPECT_LT(max_abs(on.telemetry.column("roll_deg")), 2.0);
+  // With it the bike follows the nudge (the lean filter takes the 3 deg it asks for, plus the
+  // rider's foot's give) and comes back upright; without it it lies on its side.
+  EXPECT_LT(max_abs(on.telemetry.column("roll_deg")), 6.0);
+  EXPECT_LT(std::fabs(on.telemetry.column("roll_deg").back()), 1.0);
   EXPECT_GT(max_abs(off.telemetry.column("roll_deg")), 60.0);
 }
 
