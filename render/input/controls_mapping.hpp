@@ -105,6 +105,9 @@ class ControlsMapper {
   // The lean target the keys have ramped to so far, deg (what a rider feels from how long he
   // has held them).
   double key_lean_deg() const { return lean_deg_; }
+  // Likewise the throttle and the (front) brake the keys have ramped to, 0..1.
+  double key_throttle() const { return throttle_; }
+  double key_brake() const { return brake_front_; }
 
  private:
   InputSettings s_;

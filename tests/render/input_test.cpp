@@ -101,6 +101,9 @@ TEST(Input, ThrottleAndSeparateBrakesRamp) {
   EXPECT_NEAR(c.throttle, 0.1 * s.key_throttle_rate_s, 1e-12);
   EXPECT_NEAR(c.brake_front, std::min(1.0, 0.1 * s.key_brake_rate_s), 1e-12);
   EXPECT_EQ(c.brake_rear, 0.0);
+  // What a rider feels he has asked for, from how long he has held them.
+  EXPECT_EQ(m.key_throttle(), c.throttle);
+  EXPECT_EQ(m.key_brake(), c.brake_front);
   k = KeyState{};
   k.brake = true;  // both
   for (int i = 0; i < 20; ++i) c = m.from_keys(k, 0.1);

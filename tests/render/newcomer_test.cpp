@@ -1,8 +1,9 @@
 // Simulated newcomers (tests/support/newcomer.hpp) ride through the player's real input path:
 // the keyboard's digital keys and ramps, or a gamepad's stick, seeing the bike a reaction time
 // late and looking 2 s ahead, at 22 km/h where the road is straight. With the shipped input
-// defaults and the bicycle's default assist (0) they ride a velodrome lap and the whole mountain
-// road without a fall. (An offroad lap on the motocross is not yet ridable this way: docs/PLAY.md.)
+// defaults and each vehicle's default assist (the bicycle's 0, the motocross's 1) they ride a
+// velodrome lap and the whole mountain road on the bicycle, and an offroad lap -- its table, its
+// double, its whoops and berm -- on the motocross, without a fall.
 #include "newcomer.hpp"
 
 #include <gtest/gtest.h>
@@ -49,7 +50,9 @@ INSTANTIATE_TEST_SUITE_P(Shipped, NewcomerRides,
                          ::testing::Values(Case{"velodrome", "bicycle", Device::keyboard},
                                            Case{"velodrome", "bicycle", Device::gamepad},
                                            Case{"mountain_road", "bicycle", Device::keyboard},
-                                           Case{"mountain_road", "bicycle", Device::gamepad}),
+                                           Case{"mountain_road", "bicycle", Device::gamepad},
+                                           Case{"offroad", "motocross", Device::keyboard},
+                                           Case{"offroad", "motocross", Device::gamepad}),
                          name_of);
 
 }  // namespace
