@@ -199,9 +199,16 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   // A closed throttle brakes the rear through its tyre as the brakes do (engine braking): in a
   // lean he shuts it no further than the same friction circle leaves room for, holding at
   // least (1 - room) of the throttle at which the engine neither drives nor brakes.
-  const double throttle_floor = effort.neutral_throttle * (1.0 - brake_room);
+  // And the rear's feel the other way: past the same share of its peak braking slip (the
+  // engine's braking or the rear brake locking it) he lets the rear brake off and opens the
+  // throttle towards the engine's neutral -- a rider's clutch or blip -- and closes them again
+  // once it grips.
+  state_.rear_brake_cap = felt_cap(state_.rear_brake_cap, -s.drive_grip_used, p_, dt_s);
+  const double throttle_floor =
+      effort.neutral_throttle * std::max(1.0 - brake_room, 1.0 - state_.rear_brake_cap);
   c.throttle = std::max(std::min(throttle, state_.throttle_cap), throttle_floor);
   c.brake_front = c.brake_rear = std::clamp(p_.brake_gain * excess, 0.0, 1.0) * brake_room;
+  c.brake_rear = std::min(c.brake_rear, state_.rear_brake_cap);
   // The front's grip is what the bars balance the bike with: past the same share of its peak
   // (its braking and cornering on one ellipse) he eases the front brake as he eases the
   // throttle for the rear, and squeezes it again once it grips.

@@ -391,5 +391,37 @@ TEST(AutopilotTraction, EasesTheFrontBrakeWhileTheFrontTyreSlides) {
               1e-9);
 }
 
+// The rear's feel the other way: past the share of its peak braking slip (engine braking or the
+// rear brake locking it) he lets the rear brake off and opens the throttle towards the engine's
+// neutral at 1 / traction_release_s, and closes them again at 1 / traction_recover_s.
+TEST(AutopilotTraction, EasesTheEngineBrakingAndTheRearBrakeWhileTheRearLocks) {
+  toml::table overrides;
+  overrides.insert("speed_mps", 5.0);
+  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const Track track = resolve_track("velodrome", ".", "test", "track");
+  Autopilot pilot(track, p, kG);
+  BodyState s = on_the_velodrome_line(track, 15.0);
+  RiderEffort effort;
+  effort.neutral_throttle = 0.2;
+  const double dt = 1.0 / 240;
+  Controls c = pilot.control(s, effort, dt);
+  ASSERT_DOUBLE_EQ(c.brake_rear, 1.0) << "far over the plan: full";
+  ASSERT_DOUBLE_EQ(c.throttle, 0.0) << "upright, the throttle shut";
+  s.drive_grip_used = -(p.traction_peak_share + 0.1);
+  const int locking = 12;
+  for (int i = 0; i < locking; ++i) c = pilot.control(s, effort, dt);
+  const double eased = locking * dt / p.traction_release_s;
+  EXPECT_NEAR(c.brake_rear, 1.0 - eased, 1e-9);
+  EXPECT_NEAR(c.throttle, effort.neutral_throttle * eased, 1e-9);
+  EXPECT_DOUBLE_EQ(c.brake_front, 1.0) << "the front's own feel decides the front";
+  s.drive_grip_used = -(p.traction_peak_share - 0.1);
+  c = pilot.control(s, effort, dt);
+  EXPECT_NEAR(c.brake_rear, 1.0 - eased + dt / p.traction_recover_s, 1e-9);
+  s.drive_grip_used = p.traction_peak_share + 0.1;  // spinning under drive: not this feel
+  Autopilot fresh(track, p, kG);
+  for (int i = 0; i < locking; ++i) c = fresh.control(s, effort, dt);
+  EXPECT_DOUBLE_EQ(c.brake_rear, 1.0);
+}
+
 }  // namespace
 }  // namespace singletrack

@@ -100,6 +100,7 @@ struct AutopilotState {
   double line_offset_m = 0;
   double throttle_cap = 1;     // what the rear's grip leaves of the throttle (the traction feel)
   double front_brake_cap = 1;  // what the front's grip leaves of its brake (the brake feel)
+  double rear_brake_cap = 1;   // what the rear's grip leaves of its braking, engine's and brake's
 };
 
 class Autopilot {
