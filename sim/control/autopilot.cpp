@@ -215,11 +215,16 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   state_.front_brake_cap = felt_cap(state_.front_brake_cap, s.front_grip_used, p_, dt_s);
   c.brake_front = std::min(c.brake_front, state_.front_brake_cap);
   // In the air the brakes and a closed throttle would only stop the wheels (nothing else slows
-  // the bike there): he lets the brakes go and holds the throttle where the engine neither
-  // drives nor brakes, so that the wheels meet the ground turning at its speed.
+  // the bike there): he lets the brakes go and holds the rear turning at the ground's speed,
+  // so that the wheels meet the ground turning at its speed -- with an engine, its neutral
+  // throttle less air_spin_gain per unit of the rim's overspin (the speed plan's throttle
+  // spun the unloaded rear up); pedals he keeps turning.
   if (!s.ground_contact) {
     c.brake_front = c.brake_rear = 0.0;
-    c.throttle = std::max(c.throttle, effort.neutral_throttle);
+    if (effort.neutral_throttle > 0) {
+      const double overspin = v > kCourseMinSpeedMps ? (s.rear_rim_speed_mps - v) / v : 0.0;
+      c.throttle = std::clamp(effort.neutral_throttle - p_.air_spin_gain * overspin, 0.0, 1.0);
+    }
   }
   // Position: at speed he rides crouched low, where the drag (the power's main sink, seed 001
   // sec. 2.5.4) is least; he sits up to brake, his body a brake of its own.

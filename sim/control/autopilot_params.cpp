@@ -47,6 +47,7 @@ AutopilotParams read_autopilot_params(const toml::table& doc, const std::string&
   p.air_pitch_band_deg = r.number("air_pitch_band_deg", {0.0, 90.0, true});
   p.landing_look_s = r.number("landing_look_s", io::between(0.0, 5.0));
   p.air_pitch_lead_s = r.number("air_pitch_lead_s", io::between(0.0, 5.0));
+  p.air_spin_gain = r.number("air_spin_gain", {0.0, 100.0, true});
   r.finish();
   return p;
 }

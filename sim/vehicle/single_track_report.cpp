@@ -58,6 +58,7 @@ BodyState SingleTrackBody::state() const {
   // peak while the force has barely built; spinning, the carcass's follows the wheel's at once.
   s.drive_grip_used =
       state_.rear.contact && peak_slip > 0 ? state_.rear.carcass_slip_ratio / peak_slip : 0.0;
+  s.rear_rim_speed_mps = state_.rear.spin_rad_s * params_.rear.radius_m;
   s.front_grip_used = state_.front.contact && std::isfinite(tyre_peak_combined_slip_) &&
                               tyre_peak_combined_slip_ > 0
                           ? state_.front.combined_slip / tyre_peak_combined_slip_

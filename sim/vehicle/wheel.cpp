@@ -61,6 +61,20 @@ void Wheel::update(WheelState& st, World& world, const WheelCarrier& carrier,
         (p.spin_inertia_kg_m2 + driveline);
   st.driveline_inertia_kg_m2 = driveline;
   const double spin_inertia = p.spin_inertia_kg_m2 + driveline;
+  // The drive and the brake turn the wheel against the body that carries it (the engine and
+  // the caliper sit on it), so that body takes their torque back about the axle. It already
+  // has the tyre's force at the contact, R F_x of that torque; the rest is the wheel's own
+  // spin-up, I dOmega/dt, applied once the step's spin is known: the wheel's and the bike's
+  // angular momentum are one total, so a throttle blipped in the air lifts the nose and the
+  // rear brake drops it, and a wheel spun up by its tyre alone (no drive, no brake) puts no
+  // torque on its carrier (the bearing has no friction). (The engine's own turning parts inside
+  // the frame, geared down by the overall ratio, add a tenth or less of the inertia they
+  // reflect to the wheel: left out.)
+  const double spin_before = st.spin_rad_s;
+  const auto take_spin_back = [&] {
+    carrier.body.applyTorque(carrier.axle *
+                             btScalar(-p.spin_inertia_kg_m2 * (st.spin_rad_s - spin_before) / dt));
+  };
   UnsprungHub* const hub = carrier.hub;
   // The body the contact pushes: the wheel's own mass where it has one, else its carrier.
   btRigidBody& frame = hub ? hub->body() : carrier.body;
@@ -146,6 +160,7 @@ void Wheel::update(WheelState& st, World& world, const WheelCarrier& carrier,
     const double spun = st.spin_rad_s + (drive_torque - sign * brake_torque) * dt / spin_inertia;
     st.spin_rad_s = (brake_torque > 0 && spun * sign < 0) ? 0.0 : spun;
     st.spin_angle_rad = std::fmod(st.spin_angle_rad + st.spin_rad_s * dt, 2 * std::numbers::pi);
+    take_spin_back();
     return;
   }
 
@@ -218,6 +233,7 @@ void Wheel::update(WheelState& st, World& world, const WheelCarrier& carrier,
   st.load_n = load;
   st.spin_rad_s = out.spin_rad_s;
   st.spin_angle_rad = std::fmod(st.spin_angle_rad + st.spin_rad_s * dt, 2 * std::numbers::pi);
+  take_spin_back();
   st.slip_angle_rad = out.slip_angle_rad;
   st.carcass_slip_rad = out.carcass_slip_rad;
   st.carcass_slip_ratio = out.carcass_slip_ratio;

@@ -207,6 +207,7 @@ TEST(AutopilotTraction, InALeanAtTheLimitHeShutsTheThrottleNoFurtherThanNeutral)
     BodyState s = on_the_velodrome_line(track, 15.0);
     s.roll_rad = roll;
     s.ground_contact = on_ground;
+    s.rear_rim_speed_mps = 15.0;  // the rear turning at the ground's speed
     return pilot.control(s, engine, 1.0 / 240).throttle;
   };
   EXPECT_DOUBLE_EQ(throttle(0.0, true), 0.0);
@@ -362,10 +363,26 @@ TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
   const Controls braking = on_ground.control(s, engine, 1.0 / 240);
   ASSERT_GT(braking.brake_front, 0.5);
   s.ground_contact = false;
+  s.rear_rim_speed_mps = 12.0;  // the rear turning at the ground's speed
   const Controls air = flying.control(s, engine, 1.0 / 240);
   EXPECT_EQ(air.brake_front, 0.0);
   EXPECT_EQ(air.brake_rear, 0.0);
   EXPECT_DOUBLE_EQ(air.throttle, engine.neutral_throttle);
+  // He holds the rear at the ground's speed: less throttle as it overspins, more as it lags.
+  s.rear_rim_speed_mps = 12.0 * 1.05;
+  EXPECT_NEAR(flying.control(s, engine, 1.0 / 240).throttle,
+              engine.neutral_throttle - 0.05 * p.air_spin_gain, 1e-9);
+  s.rear_rim_speed_mps = 12.0 * 0.95;
+  EXPECT_NEAR(flying.control(s, engine, 1.0 / 240).throttle,
+              engine.neutral_throttle + 0.05 * p.air_spin_gain, 1e-9);
+  s.rear_rim_speed_mps = 12.0 * 5;  // spun up far: the throttle shut, the engine braking it
+  EXPECT_DOUBLE_EQ(flying.control(s, engine, 1.0 / 240).throttle, 0.0);
+  // Pedals (nothing brakes the wheel): he keeps them turning as the plan asks.
+  RiderEffort pedals;
+  Autopilot cyclist(track, p, kG);
+  s.rear_rim_speed_mps = 0.0;
+  s.velocity = {4.0, 0.0, 0.0};  // under the plan: he pedals
+  EXPECT_GT(cyclist.control(s, pedals, 1.0 / 240).throttle, 0.0);
 }
 
 // The front's grip is what the bars balance the bike with: past traction_peak_share of its

@@ -110,6 +110,31 @@ TEST(Wheel, InTheAirItHangsAtFullExtensionAndTheBrakeSlowsItsSpin) {
   EXPECT_DOUBLE_EQ(s.spin_rad_s, 0.0);
 }
 
+// The drive and the brake turn the wheel against its carrier: in the air the carrier takes back
+// exactly the torque that changed the wheel's spin, about the axle (+y, the wheel's forward
+// spin): the wheel's and the carrier's angular momentum stay one total.
+TEST(Wheel, InTheAirTheCarrierTakesBackTheTorqueThatSpinsTheWheel) {
+  Rig rig(2.0);
+  WheelState s;
+  s.spin_rad_s = 20.0;
+  WheelTorques drive;
+  drive.drive_nm = 30.0;
+  rig.wheel.update(s, *rig.world, rig.carrier(), drive, 0.0, kDt);
+  EXPECT_NEAR(s.spin_rad_s, 20.0 + 30.0 * kDt / 0.1, 1e-9);
+  const btVector3 spun_up = rig.frame.body->getTotalTorque();
+  EXPECT_NEAR(double(spun_up.y()), -30.0, 1e-3) << "the nose lifts as the wheel spins up";
+  EXPECT_NEAR(double(spun_up.x()), 0.0, 1e-9);
+  EXPECT_NEAR(double(spun_up.z()), 0.0, 1e-9);
+  rig.frame.body->clearForces();
+  rig.wheel.update(s, *rig.world, rig.carrier(), braked(10.0), 0.0, kDt);
+  EXPECT_NEAR(double(rig.frame.body->getTotalTorque().y()), 10.0, 1e-3) << "and drops as it brakes";
+  // A brake on a stopped wheel holds it: no spin changes, no torque comes back.
+  s.spin_rad_s = 0.0;
+  rig.frame.body->clearForces();
+  rig.wheel.update(s, *rig.world, rig.carrier(), braked(50.0), 0.0, kDt);
+  EXPECT_DOUBLE_EQ(double(rig.frame.body->getTotalTorque().length()), 0.0);
+}
+
 TEST(Wheel, ExtraLoadIsPassedToTheGround) {
   Rig rig(0.02);
   WheelState plain, loaded;

@@ -74,6 +74,9 @@ struct BodyState {
   // The front tyre's combined slip over the one where its ellipse's share peaks (braking and
   // cornering together): past 1 it slides and the bars lose their grip; 0 off the ground.
   double front_grip_used = 0.0;
+  // The driven wheel's rim speed, its spin times its radius (what the revs tell a rider), m/s;
+  // 0 where a body has none.
+  double rear_rim_speed_mps = 0.0;
 };
 
 // Where a rigid part of a body is, for drawing: position and unit quaternion (world frame).
