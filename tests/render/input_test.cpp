@@ -375,7 +375,7 @@ TEST(RunRecording, WatchingReachesTheRecordedStateAtAnyTime) {
   const Replay r = record_laps(6.0, &recorded);
   const std::uint64_t end_hash = recorded->state_hash();
   ReplayPlayer player(r, "watch.replay");
-  EXPECT_TRUE(player.mismatches().empty());
+  for (const std::string& m : player.mismatches()) ADD_FAILURE() << m;
   EXPECT_DOUBLE_EQ(player.duration_s(), 6.0);
   player.rate = 0.5;
   for (int i = 0; i < 60; ++i) player.advance(1.0 / 60);  // 1 s of slow motion: 0.5 s
