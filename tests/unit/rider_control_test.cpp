@@ -18,6 +18,13 @@
 namespace singletrack {
 namespace {
 
+// content/autopilot.toml's parameters, riding at speed_mps.
+AutopilotParams autopilot_params_at(double speed_mps) {
+  toml::table overrides;
+  overrides.insert("speed_mps", speed_mps);
+  return load_autopilot_params(overrides, "test");
+}
+
 constexpr double kG = 9.81;
 
 // A run at assist 0 with every step in the telemetry; `tables` gives [start], [[input]] ...
@@ -135,9 +142,7 @@ TEST(LeanTarget, StartsFromTheStartsLean) {
 // Flying: a nose above the ground ahead (or rising) moves him forward, one below it (or
 // falling) back, in proportion to the error over the band, at most all the way.
 TEST(AutopilotInTheAir, MovesHisWeightToMeetTheLanding) {
-  toml::table overrides;
-  overrides.insert("speed_mps", 10.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(10.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
   const double band = p.air_pitch_band_deg * kRadPerDeg;
   const auto lean = [&](double pitch, double rate, bool on_ground) {
@@ -174,9 +179,7 @@ BodyState on_the_velodrome_line(const Track& track, double speed) {
 // Past the share of the rear's peak grip he drives at, the throttle cap falls at 1 /
 // traction_release_s; once it grips again it rises at 1 / traction_recover_s.
 TEST(AutopilotTraction, RollsTheThrottleOffWhileTheRearSpinsAndBackOnOnceItGrips) {
-  toml::table overrides;
-  overrides.insert("speed_mps", 20.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(20.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
   Autopilot pilot(track, p, kG);
   BodyState s = on_the_velodrome_line(track, 5.0);
@@ -196,9 +199,7 @@ TEST(AutopilotTraction, RollsTheThrottleOffWhileTheRearSpinsAndBackOnOnceItGrips
 // than the engine's neutral throttle (its braking would go through the rear tyre the turn needs),
 // in between by the brakes' friction circle, upright all the way.
 TEST(AutopilotTraction, InALeanAtTheLimitHeShutsTheThrottleNoFurtherThanNeutral) {
-  toml::table overrides;
-  overrides.insert("speed_mps", 5.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(5.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
   RiderEffort engine;
   engine.neutral_throttle = 0.12;
@@ -225,9 +226,7 @@ TEST(AutopilotTraction, InALeanAtTheLimitHeShutsTheThrottleNoFurtherThanNeutral)
 // slower, and sits up whenever he brakes.
 TEST(AutopilotPosition, CrouchesAtSpeedAndSitsUpSlowerOrToBrake) {
   const Track track = resolve_track("velodrome", ".", "test", "track");
-  toml::table overrides;
-  overrides.insert("speed_mps", 30.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(30.0);
   const auto crouch = [&](const AutopilotParams& params, double speed) {
     Autopilot pilot(track, params, kG);
     return pilot.control(on_the_velodrome_line(track, speed), {}, 1.0 / 240).crouch;
@@ -272,9 +271,7 @@ BodyState on_the_line(const RidingLine& line, std::size_t i, double speed) {
 // just past it holds (lean_lookahead_s), where with no look ahead he leant for the berm.
 TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
   const Track track = resolve_track("offroad", ".", "test", "track");
-  toml::table overrides;
-  overrides.insert("speed_mps", 7.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(7.0);
   const double speed = 7.0;
   const RidingLine line(track, p, kG);
   // Where the berm ends: steep ground here, flat within the look ahead; the sharpest such point
@@ -324,9 +321,7 @@ TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
 // flight he holds the bike square.
 TEST(AutopilotGroundAhead, OnAJumpsApproachHeSteersForTheLineWithinTheBand) {
   const Track track = resolve_track("offroad", ".", "test", "track");
-  toml::table overrides;
-  overrides.insert("speed_mps", 7.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(7.0);
   const RidingLine line(track, p, kG);
   std::size_t approach = line.points().size();
   for (std::size_t i = 0; i < line.points().size(); ++i)
@@ -352,9 +347,7 @@ TEST(AutopilotGroundAhead, OnAJumpsApproachHeSteersForTheLineWithinTheBand) {
 // In the air the brakes and a closed throttle would only stop the wheels: he lets the brakes go
 // and holds at least the throttle at which the engine neither drives nor brakes.
 TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
-  toml::table overrides;
-  overrides.insert("speed_mps", 5.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(5.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
   RiderEffort engine;
   engine.neutral_throttle = 0.12;
@@ -389,9 +382,7 @@ TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
 // peak the cap on the front brake falls at 1 / traction_release_s, and rises again at
 // 1 / traction_recover_s once it grips; the rear brake is left as it was.
 TEST(AutopilotTraction, EasesTheFrontBrakeWhileTheFrontTyreSlides) {
-  toml::table overrides;
-  overrides.insert("speed_mps", 5.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(5.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
   Autopilot pilot(track, p, kG);
   BodyState s = on_the_velodrome_line(track, 15.0);
@@ -412,9 +403,7 @@ TEST(AutopilotTraction, EasesTheFrontBrakeWhileTheFrontTyreSlides) {
 // rear brake locking it) he lets the rear brake off and opens the throttle towards the engine's
 // neutral at 1 / traction_release_s, and closes them again at 1 / traction_recover_s.
 TEST(AutopilotTraction, EasesTheEngineBrakingAndTheRearBrakeWhileTheRearLocks) {
-  toml::table overrides;
-  overrides.insert("speed_mps", 5.0);
-  const AutopilotParams p = load_autopilot_params(overrides, "test");
+  const AutopilotParams p = autopilot_params_at(5.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
   Autopilot pilot(track, p, kG);
   BodyState s = on_the_velodrome_line(track, 15.0);
