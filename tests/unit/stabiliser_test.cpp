@@ -82,6 +82,27 @@ TEST(Stabiliser, RollsTowardsTheTargetAboutTheForwardAxisAndDampsTheRollRate) {
   EXPECT_NEAR(double(t.x()), s.roll_nm, 1e-3);
 }
 
+// The damper works on the error's rate: a bike leaning with its target, at the target's own
+// rate, meets no damping; one leaning while the target holds still is damped by its whole rate.
+TEST(Stabiliser, TheRollDamperActsOnTheErrorsRateNotTheLeanAskedFor) {
+  const StabiliserParams p = test_params();
+  const Heightmap flat(20, 20, 1.0, -10, -10);
+  const Stabiliser stabiliser(p, flat);
+  const double rate = 0.4;  // rad/s, the filter's lean rate (some 23 deg/s)
+  for (const double target_rate : {rate, 0.0}) {
+    StabiliserState s;
+    StabiliserInput in = level_input();
+    in.lean_target_rad = in.roll_rad = 0.1;
+    in.lean_target_rate_rad_s = target_rate;
+    stabiliser.torque(s, in);
+    in.roll_rad = 0.1 + rate * kDt;                // the bike moves on at `rate` ...
+    in.lean_target_rad = 0.1 + target_rate * kDt;  // ... the target at target_rate
+    stabiliser.torque(s, in);
+    const double error = in.lean_target_rad - in.roll_rad;
+    EXPECT_NEAR(s.roll_nm, 3000 * error - 300 * (rate - target_rate), 1e-6) << target_rate;
+  }
+}
+
 TEST(Stabiliser, TheAssistScalesTheTorqueAndAtZeroAppliesNothing) {
   const Heightmap flat(20, 20, 1.0, -10, -10);
   for (double level : {1.0, 0.5, 0.0}) {
@@ -92,7 +113,7 @@ TEST(Stabiliser, TheAssistScalesTheTorqueAndAtZeroAppliesNothing) {
     StabiliserInput in = level_input();
     in.lean_target_rad = 0.1;
     in.rear_contact = false;  // a stoppie: the pitch axis works too
-    in.pitch_rad = 0.05;  // the target: the level ground's pitch, 0
+    in.pitch_rad = 0.05;      // the target: the level ground's pitch, 0
     stabiliser.torque(s, in);
     EXPECT_NEAR(s.roll_nm, level * 3000 * 0.1 * std::cos(0.05), 1e-9) << level;
     EXPECT_NEAR(s.pitch_nm, level * 2000 * -0.05, 1e-9) << level;
