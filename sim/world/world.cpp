@@ -14,6 +14,16 @@ namespace singletrack {
 
 namespace {
 
+// The solver's early stop, (m/s)^2: see World::World.
+constexpr btScalar kSolverResidualThreshold = 1e-8f;
+
+// A static object's box stays where the broadphase put it when it was added: asleep, as Bullet
+// keeps its static rigid bodies, it is left out of the per-step box update (it still collides
+// with every active body; only two sleeping objects skip their pair).
+void hold_box(btCollisionObject& ground) {
+  ground.setActivationState(ISLAND_SLEEPING);
+}
+
 const GroundTag* ground_tag(const btCollisionObjectWrapper* w) {
   return static_cast<const GroundTag*>(w->getCollisionObject()->getUserPointer());
 }
@@ -114,6 +124,12 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
   // the sliding velocity, or an arbitrary tangent when there is none) a body starting at rest on
   // a slope is pushed sideways.
   dynamics_->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  // The solver stops iterating once its last sweep changed the constraints' velocities by
+  // less than this (the sum of their squares, (m/s)^2): a hinge or a rider's mount solved that
+  // far is done (1e-4 m/s moves a joint 0.4 um in a step at 240 Hz, and the joint's own error
+  // correction takes that back), and Bullet's default of 0 ran every iteration every step.
+  dynamics_->getSolverInfo().m_leastSquaresResidualThreshold = kSolverResidualThreshold;
+  if (settings.static_boxes_once) dynamics_->setForceUpdateAllAabbs(false);
 
   const Heightmap& hm = track_->heightmap;
   const float lo = hm.min_height();
@@ -140,6 +156,7 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
   obstacle_tags_.push_back(std::move(terrain_tag));
   dynamics_->addCollisionObject(terrain_.get(), btBroadphaseProxy::StaticFilter,
                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  if (settings.static_boxes_once) hold_box(*terrain_);
 
   for (const Obstacle& o : track_->obstacles) {
     // A triangle mesh in world coordinates, the same triangles the probe scene holds -- not a
@@ -165,6 +182,7 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
     obj->setUserPointer(tag.get());
     dynamics_->addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
                                   btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    if (settings.static_boxes_once) hold_box(*obj);
     obstacle_meshes_.push_back(std::move(mesh));
     obstacle_shapes_.push_back(std::move(shape));
     obstacle_objects_.push_back(std::move(obj));

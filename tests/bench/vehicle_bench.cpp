@@ -78,13 +78,15 @@ BENCHMARK(BM_BareBulletBoxResting)->Arg(1)->Arg(0);
 
 // What a raycast-wheeled body can approach: two ray casts and two spring forces per step, no
 // terrain contact for Bullet to solve -- in Bullet as it comes (its own narrow phase for the
-// box over the terrain, its rayTest for the rays: our skip of clear pairs and direct terrain
-// rays are the vehicle's, not the baseline's).
+// box over the terrain, its rayTest for the rays, every box updated every step: our skip of
+// clear pairs, direct terrain rays and static boxes held are the vehicle's, not the
+// baseline's). It has no constraints, so the solver's early stop does not touch it.
 void BM_BareBulletTwoRayHover(benchmark::State& state) {
   auto track = std::make_shared<const Track>(make_procedural_track(kTrack));
   WorldSettings bare;
   bare.skip_clear_terrain_pairs = false;
   bare.direct_terrain_rays = false;
+  bare.static_boxes_once = false;
   World world(track, bare);
   btBoxShape shape(btVector3(0.5f, 0.1f, 0.1f));
   btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.6f)));

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "singletrack/angles.hpp"
@@ -266,6 +267,25 @@ double mechanical_energy(Simulation& sim, const SingleTrackBody& bike) {
   return e + bike.stored_energy_j();
 }
 
+// Steps `sim` to its end, calling `each` after every step; the steering joint's largest drift
+// on the way (its pivot's separation, m, and its axis's error, rad).
+template <class Each>
+std::pair<double, double> ride_to_end(Simulation& sim, const SingleTrackBody& bike, Each each) {
+  double separation = 0, axis_error = 0;
+  while (!sim.done()) {
+    sim.step();
+    const auto drift = bike.steering_joint_drift();
+    if (!drift) {
+      ADD_FAILURE() << "no steering joint";
+      break;
+    }
+    separation = std::max(separation, drift->separation_m);
+    axis_error = std::max(axis_error, drift->axis_error_rad);
+    each();
+  }
+  return {separation, axis_error};
+}
+
 TEST(BenchmarkBicycle, TheSteeringJointHoldsTogetherAndTheSelfStableRideKeepsItsEnergy) {
   // Ten seconds of the self-stable bicycle at 5 m/s after a kick: the hinge's pivot and axis
   // as the two bodies carry them stay together, and with nothing driving or braking it the
@@ -280,15 +300,10 @@ TEST(BenchmarkBicycle, TheSteeringJointHoldsTogetherAndTheSelfStableRideKeepsIts
   const auto& bike = dynamic_cast<const SingleTrackBody&>(sim.body());
   sim.step();
   const double e0 = mechanical_energy(sim, bike);
-  double separation = 0, axis_error = 0, energy_change = 0;
-  while (!sim.done()) {
-    sim.step();
-    const auto drift = bike.steering_joint_drift();
-    ASSERT_TRUE(drift);
-    separation = std::max(separation, drift->separation_m);
-    axis_error = std::max(axis_error, drift->axis_error_rad);
+  double energy_change = 0;
+  const auto [separation, axis_error] = ride_to_end(sim, bike, [&] {
     energy_change = std::max(energy_change, std::fabs(mechanical_energy(sim, bike) - e0));
-  }
+  });
   std::printf("joint drift: %.3g m, %.3g rad; energy change %.3g J of %.4g J\n", separation,
               axis_error, energy_change, e0);
   EXPECT_LT(separation, 2e-4);
@@ -296,6 +311,28 @@ TEST(BenchmarkBicycle, TheSteeringJointHoldsTogetherAndTheSelfStableRideKeepsIts
   EXPECT_LT(energy_change, 1.0);
   // And the kick died away: self-stable at 5 m/s.
   EXPECT_LT(std::fabs(bike.state().roll_rad), 0.1 * kRadPerDeg);
+}
+
+// At the player's 240 steps/s the joint is held by the solver's iterations, which stop once a
+// sweep changes the joints' velocities by less than the world's residual (world.cpp): on the
+// bicycle preset leaning from +25 to -25 deg at 12 m/s (the rider's arms and the tyres working
+// the bars hard) the pivot and the axis as frame and fork carry them stay together.
+TEST(FreeSteeringJoint, HoldsTogetherAtThePlayersStepRate) {
+  Simulation sim(
+      parse_scenario_text("track = \"flat:size_m=400\"\nvehicle = \"bicycle\"\n"
+                          "duration_s = 6.0\noutput_hz = 10\n"
+                          "[start]\nx = -150.0\nspeed_mps = 12.0\n"
+                          "[[input]]\nt = 0.5\nlean_deg = 25.0\n"
+                          "[[input]]\nt = 3.0\nlean_deg = -25.0\n",
+                          "joint_240hz.toml"));
+  const auto& bike = dynamic_cast<const SingleTrackBody&>(sim.body());
+  double most_roll = 0;
+  const auto [separation, axis_error] = ride_to_end(
+      sim, bike, [&] { most_roll = std::max(most_roll, std::fabs(bike.state().roll_rad)); });
+  std::printf("joint drift at 240 Hz: %.3g m, %.3g rad\n", separation, axis_error);
+  EXPECT_GT(most_roll, 20.0 * kRadPerDeg);  // it did lean
+  EXPECT_LT(separation, 6e-5);  // 4.7e-5 m with every iteration run; 8.7e-5 stopped at 1e-4
+  EXPECT_LT(axis_error, 5e-5);  // 1.5e-5 rad; 1.5e-4 stopped at 1e-4
 }
 
 TEST(BenchmarkBicycle, TheRidersSteeringWorkIsTheOnlyEnergyPutIn) {

@@ -238,6 +238,21 @@ TEST(Heightmap, ABoxFallingOverTheTerrainStillLandsOnIt) {
   world.dynamics().removeRigidBody(&box);
 }
 
+// A body stepped `steps` times at 240 Hz with no controls: x, y, z, roll and pitch after
+// each step.
+std::vector<double> hands_off_trace(World& world, Body& body, int steps) {
+  std::vector<double> trace;
+  for (int i = 0; i < steps; ++i) {
+    body.before_step(Controls{}, 1.0 / 240);
+    world.step(1.0 / 240);
+    body.after_step(1.0 / 240);
+    const BodyState s = body.state();
+    for (double v : {s.position.x, s.position.y, s.position.z, s.roll_rad, s.pitch_rad})
+      trace.push_back(v);
+  }
+  return trace;
+}
+
 // Skipping the narrow phase of clear terrain pairs is only a saving: on bumpy ground a bicycle
 // that capsizes and tumbles (its boxes meeting the terrain, then leaving it) and one ridden at
 // 6 m/s give the same bodies bit for bit with and without it.
@@ -260,16 +275,7 @@ TEST(Heightmap, SkippingClearTerrainPairsChangesNoRun) {
     start.speed_mps = speed;
     start.roll_rate_rad_s = 0.2;
     std::unique_ptr<Body> body = make_body(bicycle, world, environment, start);
-    std::vector<double> trace;
-    for (int i = 0; i < 240 * 6; ++i) {
-      body->before_step(Controls{}, 1.0 / 240);
-      world.step(1.0 / 240);
-      body->after_step(1.0 / 240);
-      const BodyState s = body->state();
-      for (double v : {s.position.x, s.position.y, s.position.z, s.roll_rad, s.pitch_rad})
-        trace.push_back(v);
-    }
-    return trace;
+    return hands_off_trace(world, *body, 240 * 6);
   };
   for (const auto& [params, speed] :
        {std::pair<const toml::table*, double>{&uncontrolled, 3.0}, {nullptr, 6.0}}) {
@@ -284,6 +290,41 @@ TEST(Heightmap, SkippingClearTerrainPairsChangesNoRun) {
       EXPECT_LT(most_roll, 0.2) << "the ridden bicycle fell";
     for (std::size_t i = 0; i < with.size(); ++i)
       ASSERT_EQ(with[i], without[i]) << "moved at step " << i / 5;
+  }
+}
+
+// Holding the static ground's boxes where they were added (asleep, out of the per-step box
+// update) is only a saving: a bicycle ridden into a wall at 6 m/s -- its boxes meeting the wall's
+// mesh, falling onto the terrain and tumbling -- and one coasting past it give the same bodies
+// bit for bit with and without it.
+TEST(Heightmap, HoldingTheStaticBoxesChangesNoRun) {
+  auto track = std::make_shared<Track>(
+      make_procedural_track("wall:distance_m=5,height_m=1.5,angle_deg=90,size_m=40,length_m=20"));
+  ASSERT_FALSE(track->obstacles.empty());
+  const Environment environment = load_environment(nullptr, "test");
+  const auto run = [&](bool hold, double heading_rad) {
+    WorldSettings settings;
+    settings.static_boxes_once = hold;
+    World world(track, settings);
+    const VehicleDescription bicycle = load_vehicle("bicycle", ".", "test", "vehicle", nullptr);
+    StartState start;
+    start.speed_mps = 6.0;
+    start.heading_rad = heading_rad;
+    std::unique_ptr<Body> body = make_body(bicycle, world, environment, start);
+    return hands_off_trace(world, *body, 240 * 4);
+  };
+  // Towards the wall (+x) and away from it.
+  for (double heading : {0.0, 3.14159}) {
+    const std::vector<double> held = run(true, heading), updated = run(false, heading);
+    ASSERT_EQ(held.size(), updated.size());
+    double farthest = 0;
+    for (std::size_t i = 0; i < held.size(); i += 5) farthest = std::max(farthest, held[i]);
+    if (heading == 0.0)
+      EXPECT_LT(farthest, 5.0) << "the bicycle went through the wall";
+    else
+      EXPECT_LT(farthest, 0.1) << "the bicycle rode towards the wall";
+    for (std::size_t i = 0; i < held.size(); ++i)
+      ASSERT_EQ(held[i], updated[i]) << "moved at step " << i / 5;
   }
 }
 
