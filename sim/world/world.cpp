@@ -17,12 +17,17 @@ namespace {
 // The solver's early stop, (m/s)^2: see World::World.
 constexpr btScalar kSolverResidualThreshold = 1e-8f;
 
-// A static object's box stays where the broadphase put it when it was added: asleep, as Bullet
-// keeps its static rigid bodies, it is left out of the per-step box update (it still collides
-// with every active body; only two sleeping objects skip their pair).
-void hold_box(btCollisionObject& ground) {
-  ground.setActivationState(ISLAND_SLEEPING);
-}
+// Bullet's world, but for the boxes of the static ground (terrain, obstacles): they stay where
+// the broadphase put them when they were added, since they never move; Bullet recomputes every
+// object's box every step. Nothing else changes (activation, pairs, contacts).
+class HeldGroundWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+  void updateAabbs() override {
+    for (int i = 0; i < m_collisionObjects.size(); ++i)
+      if (!m_collisionObjects[i]->isStaticObject()) updateSingleAabb(m_collisionObjects[i]);
+  }
+};
 
 const GroundTag* ground_tag(const btCollisionObjectWrapper* w) {
   return static_cast<const GroundTag*>(w->getCollisionObject()->getUserPointer());
@@ -116,8 +121,11 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
   if (settings.skip_clear_terrain_pairs) dispatcher_->setNearCallback(&near_callback);
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  dynamics_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                        solver_.get(), config_.get());
+  dynamics_ = settings.static_boxes_once
+                  ? std::make_unique<HeldGroundWorld>(dispatcher_.get(), broadphase_.get(),
+                                                      solver_.get(), config_.get())
+                  : std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                              solver_.get(), config_.get());
   dynamics_->setGravity(btVector3(0, 0, btScalar(-settings.gravity_mps2)));
   dynamics_->setInternalTickCallback(&world_pre_tick, this, true);
   // Friction in both tangent directions: with Bullet's default single direction (taken from
@@ -129,7 +137,6 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
   // far is done (1e-4 m/s moves a joint 0.4 um in a step at 240 Hz, and the joint's own error
   // correction takes that back), and Bullet's default of 0 ran every iteration every step.
   dynamics_->getSolverInfo().m_leastSquaresResidualThreshold = kSolverResidualThreshold;
-  if (settings.static_boxes_once) dynamics_->setForceUpdateAllAabbs(false);
 
   const Heightmap& hm = track_->heightmap;
   const float lo = hm.min_height();
@@ -156,7 +163,6 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
   obstacle_tags_.push_back(std::move(terrain_tag));
   dynamics_->addCollisionObject(terrain_.get(), btBroadphaseProxy::StaticFilter,
                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-  if (settings.static_boxes_once) hold_box(*terrain_);
 
   for (const Obstacle& o : track_->obstacles) {
     // A triangle mesh in world coordinates, the same triangles the probe scene holds -- not a
@@ -182,7 +188,6 @@ World::World(std::shared_ptr<const Track> track, const WorldSettings& settings,
     obj->setUserPointer(tag.get());
     dynamics_->addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
                                   btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-    if (settings.static_boxes_once) hold_box(*obj);
     obstacle_meshes_.push_back(std::move(mesh));
     obstacle_shapes_.push_back(std::move(shape));
     obstacle_objects_.push_back(std::move(obj));

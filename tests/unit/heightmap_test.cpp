@@ -293,10 +293,13 @@ TEST(Heightmap, SkippingClearTerrainPairsChangesNoRun) {
   }
 }
 
-// Holding the static ground's boxes where they were added (asleep, out of the per-step box
-// update) is only a saving: a bicycle ridden into a wall at 6 m/s -- its boxes meeting the wall's
-// mesh, falling onto the terrain and tumbling -- and one coasting past it give the same bodies
-// bit for bit with and without it.
+// Holding the static ground's boxes where they were added (out of the per-step box update) is a
+// saving that changes no physics: a bicycle ridden into a wall at 6 m/s -- its boxes meeting the
+// wall's mesh, falling onto the terrain and tumbling -- and one coasting away from it ride the
+// same run with and without it -- here bit for bit, but not by construction: a box Bullet never
+// updates stays in its broadphase's set of fixed proxies, which can meet new pairs in another
+// order (with a variant of the rider's mount this crash's roll moved by 1.2e-5 rad; each
+// setting on its own gives the same run every time).
 TEST(Heightmap, HoldingTheStaticBoxesChangesNoRun) {
   auto track = std::make_shared<Track>(
       make_procedural_track("wall:distance_m=5,height_m=1.5,angle_deg=90,size_m=40,length_m=20"));
@@ -324,7 +327,7 @@ TEST(Heightmap, HoldingTheStaticBoxesChangesNoRun) {
     else
       EXPECT_LT(farthest, 0.1) << "the bicycle rode towards the wall";
     for (std::size_t i = 0; i < held.size(); ++i)
-      ASSERT_EQ(held[i], updated[i]) << "moved at step " << i / 5;
+      ASSERT_NEAR(held[i], updated[i], 1e-4) << "moved at step " << i / 5;
   }
 }
 

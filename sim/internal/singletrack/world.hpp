@@ -46,9 +46,10 @@ struct WorldSettings {
   // Casts a ray straight at the heightfield where the terrain is the only static ground (no
   // obstacles): the same hit as Bullet's rayTest, bit for bit, without its broadphase walk.
   bool direct_terrain_rays = true;
-  // The static ground's boxes (terrain, obstacles) are given to the broadphase once: they never
-  // move, and Bullet otherwise recomputes every object's box at every step (70 obstacle meshes
-  // on the offroad track). Off: Bullet's default, every box every step (the bare baselines).
+  // The static ground's boxes (terrain, obstacles) are given to the broadphase once, when they
+  // are added: they never move, and Bullet otherwise recomputes every object's box at every
+  // step (70 obstacle meshes on the offroad track). Off: Bullet's own world, every box every
+  // step (the bare baselines).
   bool static_boxes_once = true;
 };
 
