@@ -158,13 +158,20 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   }
   if (lo_ahead <= hi_ahead) lo = lo_ahead, hi = hi_ahead;
   c.lean_deg = std::clamp(roll, std::min(lo, hi), std::max(lo, hi)) / kRadPerDeg;
-  // In the air nothing but the rider turns the bike in pitch: he shifts his weight on the
-  // mount (rider_lean), back to lift a nose that is low for the ground he will land on, forward
-  // to drop a high one, so that both wheels meet it together.
+  // In the air he shifts his weight on the mount (rider_lean) so that both wheels meet the
+  // ground he will land on together. With the pitch assist on, the assist turns the bike
+  // towards the pitch his lean asks: back lifts a nose that is low, forward drops a high one.
+  // With it off nothing turns the bike but his weight's own motion, the other way: the bike's
+  // and his angular momentum are one, and his weight moving forward above their common centre
+  // of mass turns the bike nose up for as long as it stays there (a few degrees for the
+  // motocross's 0.25 m of lean shift). Taken the assist's way there, each shift turned the nose
+  // further from the landing: the free-steering motocross of docs/PHYSICS.md at assist 0 met
+  // the table's downslope 7 deg nose first (at -20.5 deg); the physical way, 2 deg (-8.7).
   if (!s.ground_contact) {
     const double landing = line_slope(line_.ahead(at, v * p_.landing_look_s));
     const double error = s.pitch_rad + p_.air_pitch_lead_s * s.pitch_rate_rad_s - landing;
-    c.rider_lean = std::clamp(error / (p_.air_pitch_band_deg * kRadPerDeg), -1.0, 1.0);
+    const double shift = std::clamp(error / (p_.air_pitch_band_deg * kRadPerDeg), -1.0, 1.0);
+    c.rider_lean = s.pitch_assist > 0 ? shift : -shift;
   }
 
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature

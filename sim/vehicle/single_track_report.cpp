@@ -59,6 +59,7 @@ BodyState SingleTrackBody::state() const {
   s.drive_grip_used =
       state_.rear.contact && peak_slip > 0 ? state_.rear.carcass_slip_ratio / peak_slip : 0.0;
   s.rear_rim_speed_mps = state_.rear.spin_rad_s * params_.rear.radius_m;
+  s.pitch_assist = params_.stabiliser.pitch.enabled ? params_.stabiliser.pitch.assist : 0.0;
   s.front_grip_used = state_.front.contact && std::isfinite(tyre_peak_combined_slip_) &&
                               tyre_peak_combined_slip_ > 0
                           ? state_.front.combined_slip / tyre_peak_combined_slip_

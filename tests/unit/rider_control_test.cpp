@@ -141,28 +141,35 @@ TEST(LeanTarget, StartsFromTheStartsLean) {
 
 // Flying: a nose above the ground ahead (or rising) moves him forward, one below it (or
 // falling) back, in proportion to the error over the band, at most all the way.
+// With the pitch assist on he leans the assist's way (forward for a high nose: the assist turns
+// the bike towards the pitch his lean asks); with it off, the way his weight's own motion turns
+// the bike (forward for a low nose: RiderMount.InTheAirTheRidersLeanShiftKeepsTheAngularMomentum).
 TEST(AutopilotInTheAir, MovesHisWeightToMeetTheLanding) {
   const AutopilotParams p = autopilot_params_at(10.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
   const double band = p.air_pitch_band_deg * kRadPerDeg;
-  const auto lean = [&](double pitch, double rate, bool on_ground) {
-    Autopilot pilot(track, p, kG);
-    BodyState s;
-    s.position = track.centerline.front();
-    s.velocity = {10.0, 0.0, 0.0};
-    s.ground_contact = on_ground;
-    s.pitch_rad = pitch;
-    s.pitch_rate_rad_s = rate;
-    return pilot.control(s, {}, 1.0 / 240).rider_lean;
-  };
-  const double level = lean(0.0, 0.0, false);  // against the line's own slope there
-  EXPECT_NEAR(lean(0.3 * band, 0.0, false) - level, 0.3, 1e-9);
-  EXPECT_NEAR(lean(-0.2 * band, 0.0, false) - level, -0.2, 1e-9);
-  EXPECT_NEAR(lean(0.0, -0.25 * band / p.air_pitch_lead_s, false) - level, -0.25, 1e-9)
-      << "a falling nose is met early";
-  EXPECT_DOUBLE_EQ(lean(5.0 * band, 0.0, false), 1.0);
-  EXPECT_DOUBLE_EQ(lean(-5.0 * band, 0.0, false), -1.0);
-  EXPECT_DOUBLE_EQ(lean(0.3 * band, 0.0, true), 0.0) << "on the ground he sits where he sits";
+  for (const double assist : {1.0, 0.5, 0.0}) {
+    const double way = assist > 0 ? 1.0 : -1.0;
+    const auto lean = [&](double pitch, double rate, bool on_ground) {
+      Autopilot pilot(track, p, kG);
+      BodyState s;
+      s.position = track.centerline.front();
+      s.velocity = {10.0, 0.0, 0.0};
+      s.ground_contact = on_ground;
+      s.pitch_rad = pitch;
+      s.pitch_rate_rad_s = rate;
+      s.pitch_assist = assist;
+      return pilot.control(s, {}, 1.0 / 240).rider_lean;
+    };
+    const double level = lean(0.0, 0.0, false);  // against the line's own slope there
+    EXPECT_NEAR(lean(0.3 * band, 0.0, false) - level, way * 0.3, 1e-9) << assist;
+    EXPECT_NEAR(lean(-0.2 * band, 0.0, false) - level, way * -0.2, 1e-9) << assist;
+    EXPECT_NEAR(lean(0.0, -0.25 * band / p.air_pitch_lead_s, false) - level, way * -0.25, 1e-9)
+        << "a falling nose is met early";
+    EXPECT_DOUBLE_EQ(lean(5.0 * band, 0.0, false), way);
+    EXPECT_DOUBLE_EQ(lean(-5.0 * band, 0.0, false), -way);
+    EXPECT_DOUBLE_EQ(lean(0.3 * band, 0.0, true), 0.0) << "on the ground he sits where he sits";
+  }
 }
 
 // --- The autopilot's throttle and the rear tyre -----------------------------------------------

@@ -77,6 +77,11 @@ struct BodyState {
   // The driven wheel's rim speed, its spin times its radius (what the revs tell a rider), m/s;
   // 0 where a body has none.
   double rear_rim_speed_mps = 0.0;
+  // The level of the vehicle's pitch assist, 0..1 (0: off, or none): what the rider's weight
+  // does in the air. With it on the assist turns the bike towards the pitch his lean asks
+  // (forward: nose down); with it off only his weight's own motion on the mount turns the bike,
+  // and the other way (forward: nose up, docs/PHYSICS.md).
+  double pitch_assist = 0.0;
 };
 
 // Where a rigid part of a body is, for drawing: position and unit quaternion (world frame).
