@@ -2,11 +2,16 @@
 // from 1/2 k stretch^2 per frame axis about the equilibrium (the rest point moved forward by the
 // rider's lean, sideways by his shift and up by his weight's sag), they hold the energy that
 // potential says, and a stiffness one step cannot sample is capped at reduced_mass / (16 dt^2);
-// its travel stops hold.
+// its travel stops hold; in the air his weight forward turns the bike nose up.
 #include "vehicle/rider_mount.hpp"
 
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "singletrack/angles.hpp"
+#include "singletrack/scenario.hpp"
+#include "singletrack/simulation.hpp"
 #include "vehicle_fixture.hpp"
 
 namespace singletrack {
@@ -132,6 +137,35 @@ TEST(RiderMount, TheTravelStopsHoldTheRiderAtEachEndOfHisTravel) {
       EXPECT_LT(furthest, travel + 0.02);  // past it by at most what one step's approach covers
       EXPECT_NEAR(last, travel, 0.01);     // and at rest on it
     }
+}
+
+// What the autopilot's weight shift in the air at pitch assist 0 rests on (AutopilotInTheAir):
+// nothing external turns a flying bike, so his weight moving forward above the common centre of
+// mass turns it nose up, the opposite of the assist's rule. Off a 20 deg ramp with the assists
+// off, the motocross's pitch 0.75 s after he leans forward half way up the flight stands above
+// the one of the flight where he stays put. (Leaning back should turn it nose down, and does
+// not yet: the mount's dampers, acting at two points apart while he is shifted, take angular
+// momentum from the flight whichever way he moves -- docs/PHYSICS.md, "The rider's weight in
+// the air at assist 0".)
+TEST(RiderMount, InTheAirHisWeightForwardTurnsTheBikeNoseUp) {
+  const auto pitch_after = [](double lean) {
+    Simulation sim(parse_scenario_text(
+        "track = \"ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=400\"\n"
+        "vehicle = \"motocross\"\nduration_s = 3.3\noutput_hz = 20\n"
+        "[start]\nspeed_mps = 15.0\n[assist]\nroll = 0.0\npitch = 0.0\n"
+        "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 2.55\nrider_lean = " +
+            std::to_string(lean) + "\n",
+        "lean_shift_in_the_air.toml"));
+    while (!sim.done()) {
+      sim.step();
+      // Off the lip at 2.4 s; still flying at the end.
+      if (sim.time_s() >= 2.5) {
+        EXPECT_FALSE(sim.body().state().ground_contact) << sim.time_s();
+      }
+    }
+    return sim.body().state().pitch_rad;
+  };
+  EXPECT_GT(pitch_after(1.0) - pitch_after(0.0), 2.0 * kRadPerDeg);
 }
 
 }  // namespace

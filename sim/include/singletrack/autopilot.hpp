@@ -51,8 +51,8 @@ struct AutopilotParams {
   double crouch_band_mps = 0;     // ... getting down over this much speed below it
   double air_pitch_band_deg = 0;  // in the air: the pitch error his full weight shift answers
   double landing_look_s = 0;      // ... against the ground this far ahead
-  double air_spin_gain = 0;     // in the air: throttle off neutral per unit of the rear's overspin
-  double air_pitch_lead_s = 0;  // ... and the pitch it will have this much later at its rate
+  double air_pitch_lead_s = 0;    // ... and the pitch it will have this much later at its rate
+  double air_spin_gain = 0;  // in the air: throttle off neutral per unit of the rear's overspin
 };
 // content/autopilot.toml with a scenario's [autopilot] table over it: load_autopilot_params
 // (singletrack/content_tables.hpp, inside the library).
