@@ -36,8 +36,8 @@ double Drivetrain::drive_force_n(DrivetrainState& state, const Controls& control
   const bool was_coupled = state.driveline_inertia_kg_m2 > 0;
   const std::int64_t was_gear = state.engine.gear;
   const double was_rad_s = state.engine.rpm / kRadPerSToRpm;
-  const Engine::Step step =
-      engine_->update(state.engine, rear_spin, controls.throttle, gear_request, dt);
+  const Engine::Step step = engine_->update(state.engine, rear_spin, speed / params_.rear.radius_m,
+                                            controls.throttle, gear_request, dt);
   state.max_available_power_w = params_.engine->peak_power_w();
   state.available_power_w = step.available_power_w;
   // The engaged clutch carries the engine's inertia, ratio^2 times, on the wheel; where it takes
@@ -64,7 +64,8 @@ double Drivetrain::drive_force_n(DrivetrainState& state, const Controls& control
 void Drivetrain::show_instant(DrivetrainState& state, const Controls& controls,
                               double rear_spin) const {
   DrivetrainState preview = state;
-  drive_force_n(preview, controls, rear_spin, 0.0, 0.0);
+  // At a start the wheel rolls at the bike's speed.
+  drive_force_n(preview, controls, rear_spin, std::fabs(rear_spin) * params_.rear.radius_m, 0.0);
   state.power_w = preview.power_w;
   state.max_available_power_w = preview.max_available_power_w;
   state.available_power_w = preview.available_power_w;

@@ -16,27 +16,31 @@ EngineState Engine::initial_state() const {
   return s;
 }
 
-Engine::Step Engine::update(EngineState& state, double rear_spin, double throttle,
+Engine::Step Engine::update(EngineState& state, double rear_spin, double road_spin, double throttle,
                             int requested_gear, double dt) const {
   int gear = int(state.gear);
   const int gears = int(p_.gear_ratios.size());
   throttle = std::clamp(throttle, 0.0, 1.0);
   state.since_shift_s += dt;
-  auto wheel_rpm_in = [&](int g) {
-    return std::fabs(rear_spin) * kRadPerSToRpm * p_.overall_ratio(g);
+  auto rpm_in = [&](double spin, int g) {
+    return std::fabs(spin) * kRadPerSToRpm * p_.overall_ratio(g);
   };
   if (requested_gear >= 1) {
     gear = std::min(requested_gear, gears);
   } else if (state.since_shift_s >= p_.min_shift_interval_s) {
-    // Automatic: up past shift_up_rpm, down under shift_down_rpm.
-    const double now = wheel_rpm_in(gear);
+    // Automatic: up past shift_up_rpm, down under shift_down_rpm -- of the engine turning with
+    // a wheel that rolls at the bike's speed. A rider shifts for the road, not for the revs of
+    // a rear wheel spinning free: read from its spin, a throttle held in the air (a whoop, a
+    // jump) took the unloaded wheel up through the gears, and it landed turning at 30 m/s in
+    // fifth under a bike at 4 m/s, its grip gone to the spin for half a second.
+    const double now = rpm_in(road_spin, gear);
     if (now > p_.shift_up_rpm && gear < gears)
       ++gear, state.since_shift_s = 0.0;
     else if (now < p_.shift_down_rpm && gear > 1)
       --gear, state.since_shift_s = 0.0;
   }
   state.gear = gear;
-  const double coupled_rpm = wheel_rpm_in(gear);
+  const double coupled_rpm = rpm_in(rear_spin, gear);
   // The clutch takes up at clutch_rpm and lets go under idle_rpm: engaged, the engine turns with
   // the wheel down to its idle (lugging, it still pulls). Engaging and letting go at the one
   // speed, a wheel that the engine's inertia slowed as it took up let go again at once.

@@ -23,9 +23,11 @@ class Engine {
     bool coupled;                // the clutch engaged: the engine turns with the wheel
   };
 
-  // rear_spin_rad_s: the rear wheel's spin; requested_gear 1..n, or 0 for automatic.
-  Step update(EngineState& state, double rear_spin_rad_s, double throttle, int requested_gear,
-              double dt) const;
+  // rear_spin_rad_s: the rear wheel's spin, which the engaged engine turns with;
+  // road_spin_rad_s: the spin the wheel would have rolling at the bike's speed (speed / R),
+  // where automatic shifting reads its shift points; requested_gear 1..n, or 0 for automatic.
+  Step update(EngineState& state, double rear_spin_rad_s, double road_spin_rad_s, double throttle,
+              int requested_gear, double dt) const;
   // The throttle at which the engaged engine's drive balances its drag at the state's rpm (0
   // with the clutch slipping, where nothing drags, or on the limiter).
   double neutral_throttle(const EngineState& state) const;

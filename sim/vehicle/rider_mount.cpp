@@ -35,7 +35,8 @@ RiderMount::RiderMount(const VehicleParams& params, World& world, btRigidBody& f
       gravity_mps2_(gravity_mps2),
       frame_axes_(frame_axes) {
   // The mount's frame on the frame body: at the rider's rest point, along the body axes (the
-  // frame's rigid body may sit turned to its principal axes).
+  // frame's rigid body may sit turned to its principal axes); before each step it moves to
+  // wherever his centre of mass is (follow_rider).
   const btTransform in_frame(frame_axes_.transpose(), frame_axes_.transpose() * rest_in_frame_);
   const btTransform in_rider = btTransform::getIdentity();
   constraint_ = std::make_unique<btGeneric6DofSpring2Constraint>(frame, rider, in_frame, in_rider);
@@ -101,6 +102,7 @@ btVector3 RiderMount::shift(const RiderMountState& state) const {
 }
 
 void RiderMount::apply_spring_forces(RiderMountState& state, const Controls& controls, double dt) {
+  follow_rider();
   // Bullet's spring rows are velocity targets inside the solver and did net work on frame and
   // rider (+60 W in a steady tight turn, 5 to 50 solver iterations alike: chaos episodes gained
   // energy coasting). A pair of equal and opposite forces along one line from the potential
@@ -125,6 +127,20 @@ void RiderMount::apply_spring_forces(RiderMountState& state, const Controls& con
   gate_stops(dt);
 }
 
+void RiderMount::follow_rider() {
+  // The mount's dampers are the constraint's rows, and a row acts on each body at its own
+  // frame's origin: with the rider away from his rest point (his lean shift, his sag) the two
+  // ends of a damper stood apart across its axis, its pair of forces was a couple, and the bike
+  // and rider lost angular momentum in the air to it (a forward lean shift stopped a flight's
+  // rotation). Its frame on the frame body follows the rider's centre of mass, so that every
+  // row's pair acts at one point; the stops' limits are set from his offset (gate_stops).
+  // Only the origin moves (its axes and the rider's end stay as built); the solver computes the
+  // frames' world transforms afresh for each step (getInfo1), so setFrames' own recomputation
+  // is not needed here.
+  constraint_->getFrameOffsetA().setOrigin(
+      frame_.getWorldTransform().invXform(rider_.getWorldTransform().getOrigin()));
+}
+
 void RiderMount::gate_stops(double dt) {
   // The travel stops' rows go into the solver only near a stop: a stop row the rider is far
   // from and not closing on fast never pushes (its impulse is clamped to zero at every
@@ -143,8 +159,9 @@ void RiderMount::gate_stops(double dt) {
     const double u = double(relative.dot(axes.getColumn(i)));
     const double gap = travel[i] - std::fabs(double(offset[i]));
     const bool near = gap <= kStopLookaheadSteps * std::fabs(u) * dt + kStopMarginM;
-    lower[i] = near ? btScalar(-travel[i]) : kFreeLower;
-    upper[i] = near ? btScalar(travel[i]) : kFreeUpper;
+    // The constraint's frames meet at the rider (follow_rider): the stops stand his offset away.
+    lower[i] = near ? btScalar(-travel[i] - double(offset[i])) : kFreeLower;
+    upper[i] = near ? btScalar(travel[i] - double(offset[i])) : kFreeUpper;
   }
   constraint_->setLinearLowerLimit(lower);
   constraint_->setLinearUpperLimit(upper);

@@ -3,8 +3,10 @@
 // Bullet's btGeneric6DofSpring2Constraint keeps the locked rotations, the dampers and, when the
 // rider is near one, the travel stops; the springs are forces of our own (docs/ARCHITECTURE.md,
 // "The rider's mount"): an equal and opposite pair from the potential 1/2 k stretch^2 per frame
-// axis. What changes is RiderMountState; the rider lets go (the constraint is off) while he
-// falls.
+// axis. The constraint's frames meet at the rider's centre of mass, moved there before every
+// step: each row's pair of impulses acts at one point, so that the mount is an internal force
+// and keeps the angular momentum of bike and rider. What changes is RiderMountState; the rider
+// lets go (the constraint is off) while he falls.
 #pragma once
 
 #include <memory>
@@ -50,6 +52,8 @@ class RiderMount {
 
  private:
   void configure_dampers();
+  // Puts the constraint's frame on the frame body at the rider's centre of mass.
+  void follow_rider();
   // Puts the travel stops' rows into the solver for the axes the rider is near a stop on.
   void gate_stops(double dt);
   // The rider's offset from his rest point, in body axes, m.

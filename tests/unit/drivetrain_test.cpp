@@ -226,8 +226,8 @@ TEST(Engine, EngineBrakingOpposesTheWheelsTurningEitherWay) {
   for (const double spin : {30.0, 60.0}) {
     const Engine engine(p);
     EngineState forwards = engine.initial_state(), backwards = engine.initial_state();
-    const Engine::Step ahead = engine.update(forwards, spin, 0.0, 2, 1.0 / 240);
-    const Engine::Step back = engine.update(backwards, -spin, 0.0, 2, 1.0 / 240);
+    const Engine::Step ahead = engine.update(forwards, spin, spin, 0.0, 2, 1.0 / 240);
+    const Engine::Step back = engine.update(backwards, -spin, -spin, 0.0, 2, 1.0 / 240);
     ASSERT_LT(ahead.torque_nm, 0.0) << "spin " << spin;
     EXPECT_DOUBLE_EQ(back.torque_nm, -ahead.torque_nm) << "spin " << spin;
     // Either way the drivetrain takes power from the wheel, the same amount.
@@ -264,11 +264,16 @@ TEST(Engine, TheClutchTakesUpAtItsSpeedAndHoldsDownToIdle) {
   const double per_rpm = 1.0 / (kRadPerSToRpm * p.overall_ratio(1));  // wheel rad/s per rpm
   EngineState s = engine.initial_state();
   const double between = 0.5 * (p.idle_rpm + p.clutch_rpm);
-  EXPECT_FALSE(engine.update(s, between * per_rpm, 0.0, 1, 1.0 / 240).coupled);
-  EXPECT_TRUE(engine.update(s, 1.01 * p.clutch_rpm * per_rpm, 0.0, 1, 1.0 / 240).coupled);
-  EXPECT_TRUE(engine.update(s, between * per_rpm, 0.0, 1, 1.0 / 240).coupled);
+  EXPECT_FALSE(engine.update(s, between * per_rpm, between * per_rpm, 0.0, 1, 1.0 / 240).coupled);
+  EXPECT_TRUE(engine
+                  .update(s, 1.01 * p.clutch_rpm * per_rpm, 1.01 * p.clutch_rpm * per_rpm, 0.0, 1,
+                          1.0 / 240)
+                  .coupled);
+  EXPECT_TRUE(engine.update(s, between * per_rpm, between * per_rpm, 0.0, 1, 1.0 / 240).coupled);
   EXPECT_NEAR(s.rpm, between, 1e-9);
-  EXPECT_FALSE(engine.update(s, 0.99 * p.idle_rpm * per_rpm, 0.0, 1, 1.0 / 240).coupled);
+  EXPECT_FALSE(
+      engine.update(s, 0.99 * p.idle_rpm * per_rpm, 0.99 * p.idle_rpm * per_rpm, 0.0, 1, 1.0 / 240)
+          .coupled);
 }
 
 // At the neutral throttle the engaged engine's drive balances its drag: no torque either way;
@@ -280,18 +285,82 @@ TEST(Engine, AtTheNeutralThrottleTheEngineNeitherDrivesNorBrakes) {
   for (const double rpm : {4000.0, 7000.0, 10000.0}) {
     EngineState s = engine.initial_state();
     s.engaged = true;
-    engine.update(s, rpm * per_rpm, 0.0, 2, 1.0 / 240);
+    engine.update(s, rpm * per_rpm, rpm * per_rpm, 0.0, 2, 1.0 / 240);
     const double neutral = engine.neutral_throttle(s);
     ASSERT_GT(neutral, 0.0);
     ASSERT_LT(neutral, 0.5);
     EngineState at = s, under = s, over = s;
-    EXPECT_NEAR(engine.update(at, rpm * per_rpm, neutral, 2, 1.0 / 240).torque_nm, 0.0, 1e-9);
-    EXPECT_LT(engine.update(under, rpm * per_rpm, 0.5 * neutral, 2, 1.0 / 240).torque_nm, 0.0);
-    EXPECT_GT(engine.update(over, rpm * per_rpm, 1.5 * neutral, 2, 1.0 / 240).torque_nm, 0.0);
+    EXPECT_NEAR(engine.update(at, rpm * per_rpm, rpm * per_rpm, neutral, 2, 1.0 / 240).torque_nm,
+                0.0, 1e-9);
+    EXPECT_LT(
+        engine.update(under, rpm * per_rpm, rpm * per_rpm, 0.5 * neutral, 2, 1.0 / 240).torque_nm,
+        0.0);
+    EXPECT_GT(
+        engine.update(over, rpm * per_rpm, rpm * per_rpm, 1.5 * neutral, 2, 1.0 / 240).torque_nm,
+        0.0);
   }
   EngineState slipping = engine.initial_state();
-  engine.update(slipping, 0.0, 0.0, 1, 1.0 / 240);
+  engine.update(slipping, 0.0, 0.0, 0.0, 1, 1.0 / 240);
   EXPECT_EQ(engine.neutral_throttle(slipping), 0.0);
+}
+
+// Automatic shifting reads the road: the engine turning with a wheel that rolls at the bike's
+// speed. A rear wheel spinning free at three times the road's speed (unloaded in the air, or
+// spinning up in a wheelspin) keeps its gear, a locked one under braking at speed does not
+// drop to first, and the road's own speed past the shift points shifts as before.
+TEST(Engine, AutomaticShiftingFollowsTheRoadsSpeedNotTheWheelsSpin) {
+  const EngineParams p = *test::vehicle_params("motocross").engine;
+  const Engine engine(p);
+  const double dt = 1.0 / 240;
+  const int steps = int(3 * p.min_shift_interval_s / dt);  // time for three shifts
+  const auto spin_at = [&](double rpm, int gear) {         // wheel rad/s at an engine rpm
+    return rpm / (kRadPerSToRpm * p.overall_ratio(gear));
+  };
+  const double road_in_second = spin_at(0.5 * (p.shift_down_rpm + p.shift_up_rpm), 2);
+  EngineState spinning = engine.initial_state(), locked = spinning, rolling = spinning;
+  spinning.gear = locked.gear = rolling.gear = 2;
+  for (int i = 0; i < steps; ++i) {
+    engine.update(spinning, 3 * road_in_second, road_in_second, 1.0, 0, dt);
+    engine.update(locked, 0.0, road_in_second, 0.0, 0, dt);
+    engine.update(rolling, road_in_second, road_in_second, 1.0, 0, dt);
+  }
+  EXPECT_EQ(spinning.gear, 2);
+  EXPECT_EQ(locked.gear, 2);
+  EXPECT_EQ(rolling.gear, 2);
+  // The road past the shift-up point shifts up, under the shift-down point down.
+  EngineState fast = rolling, slow = rolling;
+  const double past_up = spin_at(1.05 * p.shift_up_rpm, 2);
+  const double under_down = spin_at(0.95 * p.shift_down_rpm, 2);
+  engine.update(fast, past_up, past_up, 1.0, 0, dt);
+  engine.update(slow, under_down, under_down, 1.0, 0, dt);
+  EXPECT_EQ(fast.gear, 3);
+  EXPECT_EQ(slow.gear, 1);
+}
+
+// The whole bike: off a ramp in automatic with the throttle held open, the unloaded rear spins
+// up in the air; the gear it took off in is the gear it lands in.
+TEST(Engine, AThrottleHeldInTheAirKeepsTheGear) {
+  const test::Run run = test::run_text(
+      "track = \"ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=400\"\n"
+      "vehicle = \"motocross\"\nduration_s = 3.3\noutput_hz = 60\n"
+      "[start]\nspeed_mps = 15.0\n[[input]]\nt = 0.0\nthrottle = 0.3\n[[input]]\nt = 2.45\n"
+      "throttle = 1.0\n");
+  const auto t = run.telemetry.column("t");
+  const auto gear = run.telemetry.column("gear");
+  const auto spin = run.telemetry.column("rear_spin_rad_s");
+  const auto speed = run.telemetry.column("speed_mps");
+  const auto front = run.telemetry.column("front_contact");
+  const auto rear = run.telemetry.column("rear_contact");
+  const double rear_radius = test::vehicle_params("motocross").rear.radius_m;
+  double takeoff_gear = -1, most_overspin = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 2.5) continue;  // off the lip at 2.4 s, landing after 3.3 s
+    ASSERT_EQ(front[i] + rear[i], 0.0) << "t = " << t[i];
+    if (takeoff_gear < 0) takeoff_gear = gear[i];
+    EXPECT_EQ(gear[i], takeoff_gear) << "t = " << t[i];
+    most_overspin = std::max(most_overspin, spin[i] * rear_radius / speed[i]);
+  }
+  EXPECT_GT(most_overspin, 1.3) << "the rear wheel does not spin up: the case tests nothing";
 }
 
 TEST(Engine, PullsAwayFromAStandstillOnTheSlippingClutch) {
@@ -401,7 +470,7 @@ TEST(Drivetrain, TheEngineDrivesThroughTheGearboxOrTheOverride) {
   const double force = d.drive_force_n(s, c, spin, 10.0, 1.0 / 240);
   const Engine engine(*p.engine);
   EngineState fresh = engine.initial_state();
-  const Engine::Step step = engine.update(fresh, spin, 1.0, 2, 1.0 / 240);
+  const Engine::Step step = engine.update(fresh, spin, spin, 1.0, 2, 1.0 / 240);
   EXPECT_NEAR(
       force,
       step.torque_nm * step.wheel_torque_factor * p.drive.drivetrain_efficiency / p.rear.radius_m,

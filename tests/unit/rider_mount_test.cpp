@@ -2,11 +2,13 @@
 // from 1/2 k stretch^2 per frame axis about the equilibrium (the rest point moved forward by the
 // rider's lean, sideways by his shift and up by his weight's sag), they hold the energy that
 // potential says, and a stiffness one step cannot sample is capped at reduced_mass / (16 dt^2);
-// its travel stops hold; in the air his weight forward turns the bike nose up.
+// its travel stops hold; in the air his shift keeps the angular momentum, and his weight forward
+// turns the bike nose up, back nose down.
 #include "vehicle/rider_mount.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "singletrack/angles.hpp"
@@ -139,33 +141,85 @@ TEST(RiderMount, TheTravelStopsHoldTheRiderAtEachEndOfHisTravel) {
     }
 }
 
-// What the autopilot's weight shift in the air at pitch assist 0 rests on (AutopilotInTheAir):
-// nothing external turns a flying bike, so his weight moving forward above the common centre of
-// mass turns it nose up, the opposite of the assist's rule. Off a 20 deg ramp with the assists
-// off, the motocross's pitch 0.75 s after he leans forward half way up the flight stands above
-// the one of the flight where he stays put. (Leaning back should turn it nose down, and does
-// not yet: the mount's dampers, acting at two points apart while he is shifted, take angular
-// momentum from the flight whichever way he moves -- docs/PHYSICS.md, "The rider's weight in
-// the air at assist 0".)
-TEST(RiderMount, InTheAirHisWeightForwardTurnsTheBikeNoseUp) {
-  const auto pitch_after = [](double lean) {
-    Simulation sim(parse_scenario_text(
-        "track = \"ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=400\"\n"
-        "vehicle = \"motocross\"\nduration_s = 3.3\noutput_hz = 20\n"
-        "[start]\nspeed_mps = 15.0\n[assist]\nroll = 0.0\npitch = 0.0\n"
-        "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 2.55\nrider_lean = " +
-            std::to_string(lean) + "\n",
-        "lean_shift_in_the_air.toml"));
-    while (!sim.done()) {
-      sim.step();
-      // Off the lip at 2.4 s; still flying at the end.
-      if (sim.time_s() >= 2.5) {
-        EXPECT_FALSE(sim.body().state().ground_contact) << sim.time_s();
-      }
+// The angular momentum about their common centre of mass of every moving body in the world
+// (frame, rider, front assembly and hubs where there are any), N m s.
+btVector3 angular_momentum(Simulation& sim) {
+  const btDiscreteDynamicsWorld& w = sim.world().dynamics();
+  btVector3 moment(0, 0, 0), momentum(0, 0, 0);
+  btScalar mass = 0;
+  const auto each_body = [&w](auto fn) {
+    for (int i = 0; i < w.getNumCollisionObjects(); ++i) {
+      const btRigidBody* b = btRigidBody::upcast(w.getCollisionObjectArray()[i]);
+      if (b && b->getInvMass() > 0) fn(*b, 1 / b->getInvMass());
     }
-    return sim.body().state().pitch_rad;
   };
-  EXPECT_GT(pitch_after(1.0) - pitch_after(0.0), 2.0 * kRadPerDeg);
+  each_body([&](const btRigidBody& b, btScalar m) {
+    mass += m;
+    moment += b.getCenterOfMassPosition() * m;
+    momentum += b.getLinearVelocity() * m;
+  });
+  const btVector3 centre = moment / mass, velocity = momentum / mass;
+  btVector3 l(0, 0, 0);
+  each_body([&](const btRigidBody& b, btScalar m) {
+    l += b.getInvInertiaTensorWorld().inverse() * b.getAngularVelocity() +
+         (b.getCenterOfMassPosition() - centre).cross(b.getLinearVelocity() - velocity) * m;
+  });
+  return l;
+}
+
+struct Flight {
+  double pitch_rad = 0;         // at the end, still in the air
+  double angular_momentum = 0;  // at the first step flown, N m s
+  double largest_change = 0;    // of the angular momentum over the flight, N m s
+};
+
+// Off a 20 deg ramp at 15 m/s with the assists off, the motocross flies turning nose down; half
+// way up the flight (2.55 s) the rider moves his weight to rider_lean.
+Flight fly_off_the_ramp(double rider_lean) {
+  Simulation sim(
+      parse_scenario_text("track = \"ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=400\"\n"
+                          "vehicle = \"motocross\"\nduration_s = 3.3\noutput_hz = 20\n"
+                          "[start]\nspeed_mps = 15.0\n[assist]\nroll = 0.0\npitch = 0.0\n"
+                          "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 2.55\nrider_lean = " +
+                              std::to_string(rider_lean) + "\n",
+                          "lean_shift_in_the_air.toml"));
+  Flight flight;
+  btVector3 first(0, 0, 0);
+  bool flying = false;
+  while (!sim.done()) {
+    sim.step();
+    if (sim.time_s() < 2.5) continue;  // off the lip at 2.4 s; still flying at the end
+    EXPECT_FALSE(sim.body().state().ground_contact) << "t = " << sim.time_s();
+    const btVector3 l = angular_momentum(sim);
+    if (!flying) first = l, flying = true;
+    flight.largest_change = std::max(flight.largest_change, double((l - first).length()));
+  }
+  flight.angular_momentum = first.length();
+  flight.pitch_rad = sim.body().state().pitch_rad;
+  return flight;
+}
+
+// In the air nothing external turns a bike: his shift on the mount is an internal force, and the
+// angular momentum of bike and rider holds through it. (The mount's dampers acted on each body
+// at its own frame's origin, two points apart across their axes while he was shifted: a couple
+// that took 40 N m s of a flight's 40 down to 7 in 0.9 s.)
+TEST(RiderMount, InTheAirTheRidersShiftKeepsTheAngularMomentum) {
+  for (const double lean : {0.0, 1.0, -1.0}) {
+    const Flight flight = fly_off_the_ramp(lean);
+    ASSERT_GT(flight.angular_momentum, 20.0) << "the flight does not turn";
+    EXPECT_LT(flight.largest_change, 1e-3 * flight.angular_momentum) << "rider_lean " << lean;
+  }
+}
+
+// What the autopilot's weight shift in the air at pitch assist 0 rests on (AutopilotInTheAir):
+// his weight moving forward above the common centre of mass turns the bike nose up, back turns
+// it nose down -- the opposite of the pitch assist's rule. 0.75 s after his shift the pitch
+// stands away from the one of the flight where he stays put (measured: 9.0 deg higher forward,
+// 5.2 deg lower back).
+TEST(RiderMount, InTheAirHisWeightForwardTurnsTheBikeNoseUpAndBackNoseDown) {
+  const double still = fly_off_the_ramp(0.0).pitch_rad;
+  EXPECT_GT(fly_off_the_ramp(1.0).pitch_rad - still, 5.0 * kRadPerDeg);
+  EXPECT_LT(fly_off_the_ramp(-1.0).pitch_rad - still, -3.0 * kRadPerDeg);
 }
 
 }  // namespace
