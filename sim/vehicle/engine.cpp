@@ -31,8 +31,8 @@ Engine::Step Engine::update(EngineState& state, double rear_spin, double road_sp
     // Automatic: up past shift_up_rpm, down under shift_down_rpm -- of the engine turning with
     // a wheel that rolls at the bike's speed. A rider shifts for the road, not for the revs of
     // a rear wheel spinning free: read from its spin, a throttle held in the air (a whoop, a
-    // jump) took the unloaded wheel up through the gears, and it landed turning at 30 m/s in
-    // fifth under a bike at 4 m/s, its grip gone to the spin for half a second.
+    // jump) took the unloaded wheel up through the gears, and it landed turning at 32 m/s in
+    // fifth under a bike at 3.7 m/s, its grip gone to the spin for half a second.
     const double now = rpm_in(road_spin, gear);
     if (now > p_.shift_up_rpm && gear < gears)
       ++gear, state.since_shift_s = 0.0;

@@ -337,13 +337,14 @@ TEST(Engine, AutomaticShiftingFollowsTheRoadsSpeedNotTheWheelsSpin) {
   EXPECT_EQ(slow.gear, 1);
 }
 
-// The whole bike: off a ramp in automatic with the throttle held open, the unloaded rear spins
-// up in the air; the gear it took off in is the gear it lands in.
+// The whole bike: off a ramp in automatic with the throttle held open (the assists off), the
+// unloaded rear spins up in the air; the gear it took off in is the gear it lands in.
 TEST(Engine, AThrottleHeldInTheAirKeepsTheGear) {
   const test::Run run = test::run_text(
       "track = \"ramp:distance_m=30,angle_deg=20,height_m=1.5,size_m=400\"\n"
       "vehicle = \"motocross\"\nduration_s = 3.3\noutput_hz = 60\n"
-      "[start]\nspeed_mps = 15.0\n[[input]]\nt = 0.0\nthrottle = 0.3\n[[input]]\nt = 2.45\n"
+      "[start]\nspeed_mps = 15.0\n[assist]\nroll = 0.0\npitch = 0.0\n[[input]]\nt = 0.0\nthrottle "
+      "= 0.3\n[[input]]\nt = 2.45\n"
       "throttle = 1.0\n");
   const auto t = run.telemetry.column("t");
   const auto gear = run.telemetry.column("gear");

@@ -143,7 +143,8 @@ TEST(LeanTarget, StartsFromTheStartsLean) {
 // falling) back, in proportion to the error over the band, at most all the way.
 // With the pitch assist on he leans the assist's way (forward for a high nose: the assist turns
 // the bike towards the pitch his lean asks); with it off, the way his weight's own motion turns
-// the bike (forward for a low nose: RiderMount.InTheAirTheRidersLeanShiftKeepsTheAngularMomentum).
+// the bike (forward for a low nose:
+// RiderMount.InTheAirHisWeightForwardTurnsTheBikeNoseUpAndBackNoseDown).
 TEST(AutopilotInTheAir, MovesHisWeightToMeetTheLanding) {
   const AutopilotParams p = autopilot_params_at(10.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
