@@ -35,6 +35,7 @@ add_library(singletrack_sim STATIC
   vehicle/indicators.cpp
   vehicle/lean_filter.cpp
   vehicle/mass_properties.cpp
+  vehicle/part_shape.cpp
   vehicle/pedalling.cpp
   vehicle/rider_mount.cpp
   vehicle/single_track.cpp

@@ -42,9 +42,9 @@ FrontAssembly::FrontAssembly(const VehicleParams& p, World& world, btRigidBody& 
                     wheel_mass_properties(p.front, p.steering.wheelbase_m, p.front.radius_m))),
       axes_(principal_axes(mass_)),
       axis_(steering_axis(p)) {
-  shape_ = std::make_unique<btBoxShape>(to_bt(p.front_assembly->body.half_size_m));
+  shape_ = std::make_unique<PartShape>(p.front_assembly->body, mass_, axes_);
   // No motion state (nothing reads one): as the frame's (vehicle/single_track.cpp).
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass_.mass_kg), nullptr, shape_.get(),
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass_.mass_kg), nullptr, &shape_->shape(),
                                                 axes_.moments);
   info.m_friction = kFrontFriction;
   body_ = std::make_unique<btRigidBody>(info);

@@ -11,6 +11,7 @@
 #include "singletrack/world.hpp"
 #include "vehicle/body_frame.hpp"
 #include "vehicle/mass_properties.hpp"
+#include "vehicle/part_shape.hpp"
 #include "vehicle/vehicle_params.hpp"
 
 class btHingeConstraint;
@@ -72,7 +73,7 @@ class FrontAssembly {
   PrincipalAxes axes_;
   SteeringAxis axis_;
   btVector3 pivot_;  // the joint's pivot in body coordinates
-  std::unique_ptr<btBoxShape> shape_;
+  std::unique_ptr<PartShape> shape_;
   std::unique_ptr<btRigidBody> body_;
   std::unique_ptr<btHingeConstraint> joint_;
 };

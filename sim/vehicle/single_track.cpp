@@ -113,7 +113,7 @@ std::unique_ptr<UnsprungHub> make_hub(const VehicleParams& p, bool front, World&
 }
 
 std::unique_ptr<btRigidBody> make_rigid_body(const BodyPart& part, const MassProperties& mass,
-                                             const PrincipalAxes& axes, btBoxShape& shape) {
+                                             const PrincipalAxes& axes, btCollisionShape& shape) {
   // Mass and inertia from the parameters, not from the collision box (seed 000 sec. 3.2). No
   // motion state: nothing reads one (poses come from the bodies), and Bullet would interpolate
   // and write each one at every step.
@@ -146,8 +146,8 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
       crash_monitor_(params_, world, environment.gravity_mps2) {
   frame_com_ = btVector3(btScalar(frame_mass_.x), 0, btScalar(frame_mass_.z));
   // The bodies are made where they stand at rest; place() below puts them at the start.
-  frame_shape_ = std::make_unique<btBoxShape>(to_bt(params_.frame.half_size_m));
-  frame_ = make_rigid_body(params_.frame, frame_mass_, frame_axes_, *frame_shape_);
+  frame_shape_ = std::make_unique<PartShape>(params_.frame, frame_mass_, frame_axes_);
+  frame_ = make_rigid_body(params_.frame, frame_mass_, frame_axes_, frame_shape_->shape());
   world.dynamics().addRigidBody(frame_.get());
   if (params_.has_rider) {
     rider_shape_ = std::make_unique<btBoxShape>(to_bt(params_.rider.body.half_size_m));

@@ -24,6 +24,7 @@
 #include "vehicle/front_assembly.hpp"
 #include "vehicle/lean_filter.hpp"
 #include "vehicle/mass_properties.hpp"
+#include "vehicle/part_shape.hpp"
 #include "vehicle/rider_mount.hpp"
 #include "vehicle/stabiliser.hpp"
 #include "vehicle/vehicle_bodies.hpp"
@@ -111,7 +112,8 @@ class SingleTrackBody : public Body {
   btVector3 frame_com_, rider_com_;
   MassProperties frame_mass_;
   PrincipalAxes frame_axes_;
-  std::unique_ptr<btBoxShape> frame_shape_, rider_shape_;
+  std::unique_ptr<PartShape> frame_shape_;
+  std::unique_ptr<btBoxShape> rider_shape_;
   std::unique_ptr<btRigidBody> frame_, rider_;
   std::unique_ptr<FrontAssembly> front_assembly_;
   // The wheels' own masses on their suspensions, where they have them (vehicle/unsprung_hub).
