@@ -361,12 +361,16 @@ void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double
   const double grip_lock = grip_steer_limit(params_.steering, params_.tyre, front_mu,
                                             environment_.gravity_mps2, params_.caster_rad(), speed);
   // Balance by steering needs both wheels on the ground. With one in the air (a jump, a
-  // wheelie, a nose-first landing, a whoop) the rider holds the bars straight for when both are
-  // down again: eq. 3 answering the lean there set them across the direction of travel, and the
-  // landing on them turned the bike over. The last step's contacts: the wheels are cast after.
+  // wheelie, a nose-first landing, a whoop) the rider does not answer the lean: eq. 3 there set
+  // the bars across the direction of travel, and the landing on them turned the bike over. He
+  // points the front along the way the bike is going, Ay of eq. 3 (at most air_bar_max_deg), so
+  // that it lands rolling: held straight on a bike yawing at 3 deg/s in the air, the free
+  // motocross's front met the ground 2 deg off its path and its side force yawed the bike at
+  // 13 deg/s. The last step's contacts: the wheels are cast after.
   const bool both_down = state_.front.contact && state_.rear.contact;
+  const double air_bar = params_.has_rider ? params_.rider.air_bar_max_deg * kRadPerDeg : 0.0;
   state_.bar_target_rad = !both_down
-                              ? 0.0
+                              ? std::clamp(yaw_slip, -air_bar, air_bar)
                               : handlebar_angle(params_.steering, pose.roll_rad,
                                                 state_.lean_target_rad, yaw_slip, speed, grip_lock);
   if (!front_assembly_) {

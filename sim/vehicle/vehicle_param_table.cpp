@@ -136,6 +136,9 @@ std::vector<ParamSpec> make_table() {
                     "of the front's static load he keeps on it under drive (0: lets it lift)",
                     [](VehicleParams& p) { return one(p.rider.front_keep_share); },
                     "front_keep_share", true)),
+      in(rider, number("rider.air_bar_max_deg", between(0, 30), "deg",
+                       "with a wheel up he points the front along the travel, at most this far",
+                       [](VehicleParams& p) { return one(p.rider.air_bar_max_deg); })),
       // [front_wheel], [rear_wheel]: the raycast wheels and their suspension.
       number(
           "front_wheel.radius_m", between(0.05, 2), "m", "rolling radius",

@@ -117,6 +117,9 @@ struct RiderParams {
   // He keeps this share of the front wheel's static load under drive (vehicle/wheelie_guard.hpp;
   // 0: he lets the front lift).
   double front_keep_share = 0;
+  // With a wheel off the ground he points the front along the direction of travel, turning the
+  // bars no further than this from straight.
+  double air_bar_max_deg = 0;
 };
 
 struct DriveParams {

@@ -1,10 +1,12 @@
 // What the rider does that no assist does for him (issue 19, item 8): he keeps the front wheel
-// down under drive (the load-transfer cap), holds the bars straight while a wheel is in the air,
-// starts from the lean he is at, and in the air moves his weight to meet the landing.
+// down under drive (the load-transfer cap), points the front along the travel while a wheel is
+// in the air, starts from the lean he is at, and in the air moves his weight to meet the landing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "singletrack/angles.hpp"
@@ -99,29 +101,46 @@ TEST(WheelieCap, ASprintStartKeepsTheFrontDown) {
 // --- The bars with a wheel in the air -------------------------------------------------------
 
 // Off a 40 cm ledge at 8 m/s, leaning a little: while either wheel is off the ground the
-// rider's bar target is straight ahead (eq. 3 answers the lean only with both wheels down).
-TEST(BarsInTheAir, StraightWhileAWheelIsOffTheGround) {
-  const std::string tables =
-      "[start]\nspeed_mps = 8.0\n[[input]]\nt = 0.0\npower_w = 150.0\nlean_deg = 3.0\n";
-  const test::Run run =
-      test::run_text(scenario("bicycle", "ledge:distance_m=20,drop_m=0.4,size_m=200", 4.0, tables));
-  const auto front = run.telemetry.column("front_contact");
-  const auto rear = run.telemetry.column("rear_contact");
-  const auto target = run.telemetry.column("rider_steer_target_deg");
-  const auto t = run.telemetry.column("t");
-  std::size_t airborne = 0, down = 0;
-  for (std::size_t i = 1; i < t.size(); ++i) {
-    // The target of row i was set from the contacts of the step before it.
-    const bool both = front[i - 1] == 1.0 && rear[i - 1] == 1.0;
-    if (!both) {
-      ++airborne;
-      EXPECT_EQ(target[i], 0.0) << "bars not straight in the air at t = " << t[i];
-    } else if (target[i] != 0.0) {
-      ++down;
+// rider does not answer the lean (eq. 3 sets the bars only with both wheels down) but points
+// the front the way the bike is going -- the bar target is the frame's yaw to the path of the
+// centre of mass, Ay of eq. 3, as it stood when the step began -- at most air_bar_max_deg.
+TEST(BarsInTheAir, PointTheFrontAlongTheTravelWhileAWheelIsOffTheGround) {
+  for (const double max_deg : {6.0, 0.5}) {
+    const std::string tables = "[params]\n\"rider.air_bar_max_deg\" = " + std::to_string(max_deg) +
+                               "\n[start]\nspeed_mps = 8.0\n[[input]]\nt = 0.0\npower_w = "
+                               "150.0\nlean_deg = 3.0\n";
+    const test::Run run = test::run_text(
+        scenario("bicycle", "ledge:distance_m=20,drop_m=0.4,size_m=200", 4.0, tables));
+    const auto front = run.telemetry.column("front_contact");
+    const auto rear = run.telemetry.column("rear_contact");
+    const auto target = run.telemetry.column("rider_steer_target_deg");
+    const auto heading = run.telemetry.column("heading_deg");
+    const auto vx = run.telemetry.column("com_vx");
+    const auto vy = run.telemetry.column("com_vy");
+    const auto t = run.telemetry.column("t");
+    std::size_t airborne = 0, down = 0;
+    double turned = 0;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      // The target of row i was set from the contacts and the motion of the step before it.
+      const bool both = front[i - 1] == 1.0 && rear[i - 1] == 1.0;
+      if (!both) {
+        ++airborne;
+        const double yaw_to_path = std::remainder(
+            heading[i - 1] * kRadPerDeg - std::atan2(vy[i - 1], vx[i - 1]), 2 * std::numbers::pi);
+        const double expected = std::clamp(yaw_to_path / kRadPerDeg, -max_deg, max_deg);
+        EXPECT_NEAR(target[i], expected, 0.01) << "at t = " << t[i] << ", bars " << max_deg;
+        turned = std::max(turned, std::fabs(target[i]));
+      } else if (target[i] != 0.0) {
+        ++down;
+      }
     }
+    EXPECT_GT(airborne, 10u) << "the ledge threw no wheel into the air";
+    EXPECT_GT(down, 10u) << "eq. 3 never set the bars on the ground";
+    // The bike yaws to its path by up to some 3 deg in this flight: the bars follow it (held
+    // straight they stayed at 0), as far as the limit lets them.
+    EXPECT_GT(turned, std::min(max_deg, 1.0) - 1e-6);
+    EXPECT_LE(turned, max_deg + 1e-6);
   }
-  EXPECT_GT(airborne, 10u) << "the ramp threw no wheel into the air";
-  EXPECT_GT(down, 10u) << "eq. 3 never set the bars on the ground";
 }
 
 // --- The start -----------------------------------------------------------------------------
