@@ -146,6 +146,15 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
     const double h_out = std::atan2(pb.y - pi.y, pb.x - pi.x);
     const double arc = std::hypot(pi.x - pa.x, pi.y - pa.y) + std::hypot(pb.x - pi.x, pb.y - pi.y);
     pt.heading_rad = std::atan2(pb.y - pa.y, pb.x - pa.x);
+    // The profile over the same chords: its slope turns down at a crest (+), up in a dip.
+    const double run_in = std::hypot(pi.x - pa.x, pi.y - pa.y);
+    const double run_out = std::hypot(pb.x - pi.x, pb.y - pi.y);
+    if (a != i && b != i && run_in > 0 && run_out > 0) {
+      const double z_a = hm.height(pa.x, pa.y), z_i = hm.height(pi.x, pi.y),
+                   z_b = hm.height(pb.x, pb.y);
+      pt.crest_curvature =
+          -2.0 * (std::atan2(z_b - z_i, run_out) - std::atan2(z_i - z_a, run_in)) / arc;
+    }
     // The heading turns between the two chords' middles, half the arc apart (the very ends of
     // an open line have one chord: straight).
     pt.curvature = (a == i || b == i) ? 0.0
@@ -178,6 +187,22 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
       v = std::min(v, safe_speeds(bank_for_turn, r, p.grip_use * pt.mu, g).v_max_mps);
       const double v_min = safe_speeds(bank_for_turn, r, pt.mu, g).v_min_mps;
       if (std::isfinite(v_min)) v = std::max(v, std::min(p.speed_mps, p.min_speed_margin * v_min));
+    }
+    // Over a crest the wheels carry m (g - v^2 k_v): the lean and grip limits above scale with
+    // that load, v^2 = V^2 (g - v^2 k_v) / g for the level-ground limit V, and on a straight
+    // (V unbounded) the wheels leave the ground at v^2 = g / k_v.
+    if (pt.crest_curvature > 0) {
+      double level = std::numeric_limits<double>::infinity();
+      if (k > 1e-9) {
+        const double r = 1.0 / k;
+        const double bank_for_turn = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
+        level =
+            std::min(g * tan_max_lean * r,
+                     std::pow(safe_speeds(bank_for_turn, r, p.grip_use * pt.mu, g).v_max_mps, 2));
+      }
+      const double crest =
+          std::isinf(level) ? g / pt.crest_curvature : g * level / (g + level * pt.crest_curvature);
+      v = std::min(v, std::sqrt(crest));
     }
     pt.planned_speed_mps = v;
   }

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
+#include "singletrack/procedural.hpp"
 #include "singletrack/simulation.hpp"
 #include "test_support.hpp"
 
@@ -133,6 +135,38 @@ TEST(Autopilot, PlansTheSpeedThatClearsAGap) {
       parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 10.0\n"), "t"));
   const RidingLine laps(velodrome.track(), p, 9.81);
   for (const auto& pt : laps.points()) EXPECT_EQ(pt.jump_speed_mps, 0.0);
+}
+
+// Over a crest the ground falls away under the wheels and takes load off them,
+// N = m (g - v^2 k_v) for the profile's curvature k_v: on a straight the plan goes no faster
+// than keeps the wheels on it, v^2 = g / k_v, and a dip does not slow it.
+TEST(Autopilot, PlansACrestNoFasterThanKeepsTheWheelsOnIt) {
+  // One rounded bump 20 m long and 1 m high across a straight line, h (1 - cos(2 pi x / L)) / 2:
+  // its top's curvature h / 2 (2 pi / L)^2 = 0.049 1/m, left at sqrt(g / k) = 14.1 m/s.
+  Track track =
+      make_procedural_track("whoops:distance_m=0,count=1,spacing_m=20,height_m=1,size_m=200");
+  for (int x = -80; x <= 80; ++x)
+    track.centerline.push_back({double(x), 0.0, track.heightmap.height(double(x), 0.0)});
+  track.centerline_closed = false;
+  const AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 20.0}}, "t");
+  const RidingLine line(track, p, 9.81);
+  const double k_top = 0.5 * std::pow(2 * std::numbers::pi / 20.0, 2);
+  const auto at_x = [&](double x) {
+    for (const auto& pt : line.points())
+      if (std::fabs(pt.at.x - x) < 1e-6) return pt;
+    ADD_FAILURE() << "no line point at x = " << x;
+    return line.points().front();
+  };
+  // The 3 m chords read the top's curvature within 10 %, the plan there within 5 % of the law.
+  EXPECT_NEAR(at_x(10).crest_curvature, k_top, 0.1 * k_top);
+  EXPECT_NEAR(at_x(10).planned_speed_mps, std::sqrt(9.81 / k_top), 0.05 * std::sqrt(9.81 / k_top));
+  // The bump's concave feet are dips: no limit of their own (only the braking to the top).
+  EXPECT_LT(at_x(1).crest_curvature, 0.0);
+  EXPECT_LT(at_x(19).crest_curvature, 0.0);
+  // Far from it the straight is ridden at the cruising speed, and the level ground beyond the
+  // bump has no crest at all.
+  EXPECT_DOUBLE_EQ(at_x(-60).planned_speed_mps, 20.0);
+  EXPECT_DOUBLE_EQ(at_x(40).crest_curvature, 0.0);
 }
 
 // After a reset the bike is somewhere else: the autopilot finds the line there and goes on.

@@ -68,6 +68,7 @@ class RidingLine {
     double s_m = 0;              // distance along the line from its first point
     double heading_rad = 0;      // direction of travel, counter-clockwise from +x
     double curvature = 0;        // 1/m, + = turning left
+    double crest_curvature = 0;  // 1/m: the profile's, + = bending down (a crest), - = a dip
     double ground_roll_rad = 0;  // the ground's cross slope as a roll (+ = its normal leans right)
     double mu = 0;               // the least friction across the riding width
     double planned_speed_mps = 0;
