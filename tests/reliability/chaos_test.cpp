@@ -18,9 +18,10 @@
 namespace singletrack::chaos {
 namespace {
 
-TEST(Chaos, RandomInputsDropsAndWallsBreakNoRule) {
+// One vehicle's share of the campaign (two tests, so that ctest runs them side by side).
+void random_inputs_break_no_rule(const char* vehicle, int min_falls) {
   const auto specs = campaign({"velodrome", "mountain_road", "offroad", "flat:size_m=300"},
-                              {"bicycle", "motocross"}, 10, 12.0, 7);
+                              {vehicle}, 10, 12.0, 7);
   int falls = 0;
   double deepest = 0, gain = 0;
   for (const EpisodeSpec& s : specs) {
@@ -32,10 +33,18 @@ TEST(Chaos, RandomInputsDropsAndWallsBreakNoRule) {
     gain = std::max(gain, r.largest_coasting_gain_j);
   }
   std::printf(
-      "measured: %zu chaos episodes, %d falls, deepest %.1f cm under the terrain, "
+      "measured: %zu chaos episodes on the %s, %d falls, deepest %.1f cm under the terrain, "
       "largest coasting gain %.2f J\n",
-      specs.size(), falls, deepest * 100, gain);
-  EXPECT_GT(falls, 10);  // the inputs are wild enough to crash
+      specs.size(), vehicle, falls, deepest * 100, gain);
+  EXPECT_GT(falls, min_falls);  // the inputs are wild enough to crash
+}
+
+TEST(Chaos, RandomInputsDropsAndWallsBreakNoRuleOnTheBicycle) {
+  random_inputs_break_no_rule("bicycle", 10);
+}
+
+TEST(Chaos, RandomInputsDropsAndWallsBreakNoRuleOnTheMotocross) {
+  random_inputs_break_no_rule("motocross", 10);
 }
 
 // Coasting at walking pace with the lean held: the bars hold still and nothing gains energy
