@@ -144,11 +144,11 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
     const Vec3d &pa = line[a], &pi = line[i], &pb = line[b];
     const double h_in = std::atan2(pi.y - pa.y, pi.x - pa.x);
     const double h_out = std::atan2(pb.y - pi.y, pb.x - pi.x);
-    const double arc = std::hypot(pi.x - pa.x, pi.y - pa.y) + std::hypot(pb.x - pi.x, pb.y - pi.y);
-    pt.heading_rad = std::atan2(pb.y - pa.y, pb.x - pa.x);
-    // The profile over the same chords: its slope turns down at a crest (+), up in a dip.
     const double run_in = std::hypot(pi.x - pa.x, pi.y - pa.y);
     const double run_out = std::hypot(pb.x - pi.x, pb.y - pi.y);
+    const double arc = run_in + run_out;
+    pt.heading_rad = std::atan2(pb.y - pa.y, pb.x - pa.x);
+    // The profile over the same chords: its slope turns down at a crest (+), up in a dip.
     if (a != i && b != i && run_in > 0 && run_out > 0) {
       const double z_a = hm.height(pa.x, pa.y), z_i = hm.height(pi.x, pi.y),
                    z_b = hm.height(pb.x, pb.y);
@@ -180,28 +180,26 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
   for (Point& pt : points_) {
     double v = p.speed_mps;
     const double k = std::fabs(pt.curvature);
+    double level_v2 = std::numeric_limits<double>::infinity();  // the turn's limits, V^2
     if (k > 1e-9) {
       const double r = 1.0 / k;
       const double bank_for_turn = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
-      v = std::min(v, std::sqrt(g * tan_max_lean * r));
-      v = std::min(v, safe_speeds(bank_for_turn, r, p.grip_use * pt.mu, g).v_max_mps);
+      const double lean_v2 = g * tan_max_lean * r;
+      const double grip_v = safe_speeds(bank_for_turn, r, p.grip_use * pt.mu, g).v_max_mps;
+      level_v2 = std::min(lean_v2, grip_v * grip_v);
+      v = std::min(v, std::sqrt(lean_v2));
+      v = std::min(v, grip_v);
       const double v_min = safe_speeds(bank_for_turn, r, pt.mu, g).v_min_mps;
       if (std::isfinite(v_min)) v = std::max(v, std::min(p.speed_mps, p.min_speed_margin * v_min));
     }
-    // Over a crest the wheels carry m (g - v^2 k_v): the lean and grip limits above scale with
-    // that load, v^2 = V^2 (g - v^2 k_v) / g for the level-ground limit V, and on a straight
-    // (V unbounded) the wheels leave the ground at v^2 = g / k_v.
+    // Over a crest the wheels carry m (g - v^2 k_v): the lean limit and seed 001 sec. 2.4.1's
+    // v_max above, both proportional to g, take that lower g, v^2 = V^2 (g - v^2 k_v) / g for
+    // the level-ground limit V; on a straight (V unbounded) the wheels leave the ground at
+    // v^2 = g / k_v.
     if (pt.crest_curvature > 0) {
-      double level = std::numeric_limits<double>::infinity();
-      if (k > 1e-9) {
-        const double r = 1.0 / k;
-        const double bank_for_turn = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
-        level =
-            std::min(g * tan_max_lean * r,
-                     std::pow(safe_speeds(bank_for_turn, r, p.grip_use * pt.mu, g).v_max_mps, 2));
-      }
-      const double crest =
-          std::isinf(level) ? g / pt.crest_curvature : g * level / (g + level * pt.crest_curvature);
+      const double crest = std::isinf(level_v2)
+                               ? g / pt.crest_curvature
+                               : g * level_v2 / (g + level_v2 * pt.crest_curvature);
       v = std::min(v, std::sqrt(crest));
     }
     pt.planned_speed_mps = v;

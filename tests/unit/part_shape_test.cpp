@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "vehicle_fixture.hpp"
 
 namespace singletrack {
@@ -24,14 +26,24 @@ double box_bottom(const PartShape& s, const MassProperties& body, const Principa
   return double(box_centre(s, body, axes).z()) - reach;
 }
 
+// A vehicle file's frame on its frame body.
+struct FrameShape {
+  VehicleParams p;
+  MassProperties body;
+  PrincipalAxes axes;
+  PartShape shape;
+  explicit FrameShape(const std::string& vehicle)
+      : p(test::vehicle_params(vehicle)),
+        body(frame_body_mass_properties(p)),
+        axes(principal_axes(body)),
+        shape(p.frame, body, axes) {}
+};
+
 TEST(PartShape, APartThatIsTheWholeBodyIsItsPlainBox) {
   // The prescribed motocross's frame without hubs: the body is the file's frame.
-  const VehicleParams p = test::vehicle_params("motocross");
-  const MassProperties body = frame_body_mass_properties(p);
-  const PrincipalAxes axes = principal_axes(body);
-  const PartShape s(p.frame, body, axes);
-  EXPECT_EQ(s.shape().getShapeType(), BOX_SHAPE_PROXYTYPE);
-  EXPECT_TRUE(s.box_in_body().getOrigin().isZero());
+  const FrameShape f("motocross");
+  EXPECT_EQ(f.shape.shape().getShapeType(), BOX_SHAPE_PROXYTYPE);
+  EXPECT_TRUE(f.shape.box_in_body().getOrigin().isZero());
 }
 
 TEST(PartShape, TheForksBoxStaysOnTheForkNotOnItsWheel) {
@@ -61,14 +73,11 @@ TEST(PartShape, TheForksBoxStaysOnTheForkNotOnItsWheel) {
 
 TEST(PartShape, AFreeFramesBoxStaysOnTheFrameNotOnTheRearWheel) {
   // The bicycle's frame carries the rear wheel's mass at its hub: the box stays at the frame's.
-  const VehicleParams p = test::vehicle_params("bicycle");
-  const MassProperties body = frame_body_mass_properties(p);
-  const PrincipalAxes axes = principal_axes(body);
-  const PartShape s(p.frame, body, axes);
-  EXPECT_EQ(s.shape().getShapeType(), COMPOUND_SHAPE_PROXYTYPE);
-  const btVector3 c = box_centre(s, body, axes);
-  EXPECT_NEAR(double(c.x()), p.frame.com.x, 1e-6);
-  EXPECT_NEAR(double(c.z()), p.frame.com.z, 1e-6);
+  const FrameShape f("bicycle");
+  EXPECT_EQ(f.shape.shape().getShapeType(), COMPOUND_SHAPE_PROXYTYPE);
+  const btVector3 c = box_centre(f.shape, f.body, f.axes);
+  EXPECT_NEAR(double(c.x()), f.p.frame.com.x, 1e-6);
+  EXPECT_NEAR(double(c.z()), f.p.frame.com.z, 1e-6);
 }
 
 }  // namespace
