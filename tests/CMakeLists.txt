@@ -73,7 +73,8 @@ singletrack_test(unit_tests
   unit/unsprung_mass_test.cpp
   unit/vehicle_test.cpp
   unit/wheel_test.cpp
-  unit/part_shape_test.cpp)
+  unit/part_shape_test.cpp
+  unit/free_hub_test.cpp)
 
 # The physics held against published results (the Meijaard benchmark bicycle).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -38,8 +38,7 @@ FrontAssembly::FrontAssembly(const VehicleParams& p, World& world, btRigidBody& 
                              const BodyFrame& frame_body)
     : world_(world),
       frame_(frame),
-      mass_(combine(mass_properties(p.front_assembly->body),
-                    wheel_mass_properties(p.front, p.steering.wheelbase_m, p.front.radius_m))),
+      mass_(front_assembly_mass_properties(p)),
       axes_(principal_axes(mass_)),
       axis_(steering_axis(p)) {
   shape_ = std::make_unique<PartShape>(p.front_assembly->body, mass_, axes_);

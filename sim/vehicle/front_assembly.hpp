@@ -1,9 +1,10 @@
-// The front assembly of a free-steering vehicle: fork, bars, hub and the front wheel's mass as
-// one rigid body on a steering joint along the head axis (a btHingeConstraint to the frame;
-// docs/ARCHITECTURE.md, "The steering joint", says why that mechanism). The steer angle is the
-// joint's state; the rider turns the bars by torque about the axis: his arms pull towards
-// eq. 3's bar angle with a finite stiffness, damping and torque (rider_steer_torque), and the
-// ground pushes them back through the trail.
+// The front assembly of a free-steering vehicle: fork, bars, hub and the front wheel's mass (less
+// the wheel's own mass where it slides on the fork, vehicle/unsprung_hub) as one rigid body on a
+// steering joint along the head axis (a btHingeConstraint to the frame; docs/ARCHITECTURE.md, "The
+// steering joint", says why that mechanism). The steer angle is the joint's state; the rider turns
+// the bars by torque about the axis: his arms pull towards eq. 3's bar angle with a finite
+// stiffness, damping and torque (rider_steer_torque), and the ground pushes them back through the
+// trail.
 #pragma once
 
 #include <memory>

@@ -28,6 +28,12 @@ MassProperties wheel_mass_properties(const WheelParams& w, double hub_x, double 
 
 MassProperties unsprung_mass_properties(const WheelParams& w, double hub_x, double hub_z) {
   MassProperties m;
+  if (w.mass_kg > 0) {
+    // The wheel with its own moments, the rest at the axle.
+    m = wheel_mass_properties(w, hub_x, hub_z);
+    m.mass_kg = w.unsprung_mass_kg;
+    return m;
+  }
   m.mass_kg = w.unsprung_mass_kg;
   m.x = hub_x;
   m.z = hub_z;
@@ -76,13 +82,27 @@ MassProperties separate(const MassProperties& whole, const MassProperties& part)
 
 MassProperties frame_body_mass_properties(const VehicleParams& p) {
   MassProperties frame = mass_properties(p.frame);
-  if (p.front_assembly) return combine(frame, wheel_mass_properties(p.rear, 0.0, p.rear.radius_m));
+  if (p.front_assembly) {
+    frame = combine(frame, wheel_mass_properties(p.rear, 0.0, p.rear.radius_m));
+    if (p.rear.has_unsprung_mass())
+      frame = separate(frame, unsprung_mass_properties(p.rear, 0.0, p.rear.radius_m));
+    return frame;
+  }
   if (p.front.has_unsprung_mass())
     frame = separate(frame,
                      unsprung_mass_properties(p.front, p.steering.wheelbase_m, p.front.radius_m));
   if (p.rear.has_unsprung_mass())
     frame = separate(frame, unsprung_mass_properties(p.rear, 0.0, p.rear.radius_m));
   return frame;
+}
+
+MassProperties front_assembly_mass_properties(const VehicleParams& p) {
+  const double L = p.steering.wheelbase_m;
+  MassProperties front = combine(mass_properties(p.front_assembly->body),
+                                 wheel_mass_properties(p.front, L, p.front.radius_m));
+  if (p.front.has_unsprung_mass())
+    front = separate(front, unsprung_mass_properties(p.front, L, p.front.radius_m));
+  return front;
 }
 
 PrincipalAxes principal_axes(const MassProperties& m) {

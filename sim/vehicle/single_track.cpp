@@ -163,7 +163,12 @@ SingleTrackBody::SingleTrackBody(const VehicleParams& params, World& world,
   }
   if (params_.front_assembly)
     front_assembly_ = std::make_unique<FrontAssembly>(params_, world, *frame_, body_frame());
-  front_hub_ = make_hub(params_, true, world, *frame_, body_frame(), front_);
+  // A free front's own mass slides on the front assembly (its fork), the rear's on the frame.
+  if (front_assembly_)
+    front_hub_ = make_hub(params_, true, world, front_assembly_->body(),
+                          front_assembly_->body_frame(), front_);
+  else
+    front_hub_ = make_hub(params_, true, world, *frame_, body_frame(), front_);
   rear_hub_ = make_hub(params_, false, world, *frame_, body_frame(), rear_);
   state_.drivetrain = drivetrain_.initial_state();
   place(start);
@@ -227,7 +232,9 @@ void SingleTrackBody::place(const StartState& start) {
   }
   // The wheels' own masses at their springs' lengths at rest, moving with the frame.
   const double g = environment_.gravity_mps2;
-  if (front_hub_) front_hub_->place(body_frame(), wheel_rest(params_, true, g).suspension_m);
+  if (front_hub_)
+    front_hub_->place(front_assembly_ ? front_assembly_->body_frame() : body_frame(),
+                      wheel_rest(params_, true, g).suspension_m);
   if (rear_hub_) rear_hub_->place(body_frame(), wheel_rest(params_, false, g).suspension_m);
   state_.front = WheelState{};
   state_.rear = WheelState{};
@@ -325,15 +332,17 @@ void SingleTrackBody::pre_step(double dt) {
 
 WheelCarrier SingleTrackBody::rear_carrier(const BodyFrame& body) const {
   const btVector3 axle = body.basis().getColumn(1);
-  return {*frame_, body, axle, front_assembly_ ? wheel_plane_down(axle) : -body.up(),
-          rear_hub_.get()};
+  // A wheel on its own mass meets the ground along its slider's line, the body's down axis.
+  const bool knife_edge = front_assembly_ && !rear_hub_;
+  return {*frame_, body, axle, knife_edge ? wheel_plane_down(axle) : -body.up(), rear_hub_.get()};
 }
 
 WheelCarrier SingleTrackBody::front_carrier(const BodyFrame& body, double zeta) const {
   if (front_assembly_) {
     const BodyFrame fork = front_assembly_->body_frame();
     const btVector3 axle = fork.basis().getColumn(1);
-    return {front_assembly_->body(), fork, axle, wheel_plane_down(axle)};
+    return {front_assembly_->body(), fork, axle, front_hub_ ? -fork.up() : wheel_plane_down(axle),
+            front_hub_.get()};
   }
   // Eq. 3's bars on the frame: the front axle turned by the ground steer angle about the
   // frame's up axis (bars to the right turn it clockwise).

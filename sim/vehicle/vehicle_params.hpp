@@ -30,9 +30,11 @@ struct WheelParams {
   // it: the rear on the frame, the front on the front assembly.
   double mass_kg = 0;
   double diametral_inertia_kg_m2 = 0;  // about a diameter (the disc's roll and yaw axes)
-  // Prescribed-steering vehicles: the share of the frame's mass that moves with the wheel on its
-  // suspension (vehicle/unsprung_hub), over the tyre's own vertical spring and damper. 0: the
-  // wheel rides rigidly on the frame and tyre and suspension act as one spring.
+  // The share of the mass of the body that carries the wheel (a prescribed-steering vehicle's
+  // frame; a free-steering one's frame for the rear, its front assembly for the front, each
+  // with its wheel) that moves with the wheel on its suspension (vehicle/unsprung_hub), over the
+  // tyre's own vertical spring and damper. 0: the wheel rides rigidly on its body and tyre and
+  // suspension act as one spring.
   double unsprung_mass_kg = 0;
   double tyre_stiffness_n_per_m = 0;   // the tyre's radial stiffness under the hub
   double tyre_damping_n_s_per_m = 0;   // and its damping

@@ -59,6 +59,11 @@ void check_table(std::string_view path, const io::TableReader& t, const VehicleP
     // A wheel's own mass stands on its tyre's vertical spring: one that gives nothing, or a rim
     // that meets the ground at once, is no tyre.
     if (w.has_unsprung_mass()) {
+      // On a free-steering vehicle the wheel is part of what moves on the suspension.
+      if (p.front_assembly && !(w.unsprung_mass_kg >= w.mass_kg))
+        t.fail("unsprung_mass_kg", "must be 0 or at least the wheel's own mass_kg (" +
+                                       std::to_string(w.mass_kg) +
+                                       " kg): the wheel moves with it on the suspension");
       if (!(w.tyre_stiffness_n_per_m > 0))
         t.fail("tyre_stiffness_n_per_m", "must be above 0 under an unsprung mass");
       if (!(w.tyre_deflection_limit_m > 0))
@@ -191,25 +196,34 @@ void validate_vehicle_params(const VehicleParams& p, double g, const std::string
       throw InputError(file, key + ".tyre_stiffness_n_per_m",
                        "too soft: the static load deflects the tyre to its rim");
   }
-  // The wheels' own masses come out of the frame's (which counts them): what is left must still
-  // be a body.
-  if (!p.front_assembly && (p.front.has_unsprung_mass() || p.rear.has_unsprung_mass())) {
-    const MassProperties sprung = frame_body_mass_properties(p);
-    const std::string key = p.front.has_unsprung_mass() ? "front_wheel.unsprung_mass_kg"
-                                                        : "rear_wheel.unsprung_mass_kg";
+  // The wheels' own masses come out of the bodies that carry them (a prescribed-steering frame
+  // counts both; a free-steering vehicle's frame the rear, its front assembly the front): what
+  // is left of each must still be a body.
+  const auto check_carrier = [&](const MassProperties& sprung, const std::string& wheel_key,
+                                 const std::string& table) {
     if (!(sprung.mass_kg > 0))
-      throw InputError(file, key,
-                       "the wheels' own masses weigh more than the frame that counts them");
+      throw InputError(file, wheel_key + ".unsprung_mass_kg",
+                       "the wheel's own mass weighs more than the " + table + " that carries it");
     BodyPart rest;
     rest.inertia_kg_m2 = {sprung.ixx, sprung.iyy, sprung.izz};
     rest.inertia_xz_kg_m2 = sprung.ixz;
     try {
-      check_inertia(rest, file, "frame");
+      check_inertia(rest, file, table);
     } catch (const InputError&) {
-      throw InputError(file, "frame.inertia_kg_m2",
-                       "too small to hold the wheels' own masses at their hubs (unsprung_mass_kg): "
-                       "the frame without them would not be a rigid body");
+      throw InputError(file, table + ".inertia_kg_m2",
+                       "too small to hold the wheel's own mass at its hub (" + wheel_key +
+                           ".unsprung_mass_kg): the " + table +
+                           " without it would not be a rigid body");
     }
+  };
+  if (p.front_assembly) {
+    if (p.rear.has_unsprung_mass())
+      check_carrier(frame_body_mass_properties(p), "rear_wheel", "frame");
+    if (p.front.has_unsprung_mass())
+      check_carrier(front_assembly_mass_properties(p), "front_wheel", "front_assembly");
+  } else if (p.front.has_unsprung_mass() || p.rear.has_unsprung_mass()) {
+    check_carrier(frame_body_mass_properties(p),
+                  p.front.has_unsprung_mass() ? "front_wheel" : "rear_wheel", "frame");
   }
   // A wheel's own mass is carried by its tyre, not its spring.
   const double sprung_rear = load_rear - p.rear.unsprung_mass_kg * g;

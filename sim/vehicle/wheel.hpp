@@ -18,9 +18,10 @@ struct WheelCarrier {
   btRigidBody& body;
   BodyFrame frame;
   btVector3 axle;  // the wheel's axle in the world, unit (+ = left)
-  // The suspension's line from its mount through the hub to the ground, unit: the frame's down
-  // axis on a prescribed-steering vehicle; a free-steering one's knife-edge wheel meets the
-  // ground straight below its hub in the wheel's plane (wheel_plane_down).
+  // The suspension's line from its mount through the hub to the ground, unit: the carrier's down
+  // axis on a prescribed-steering vehicle and under a wheel's own mass (its slider's line); a
+  // free-steering one's rigid knife-edge wheel meets the ground straight below its hub in the
+  // wheel's plane (wheel_plane_down).
   btVector3 down;
   // The wheel's own mass on its suspension (vehicle/unsprung_hub): the spring and damper push it
   // and the frame apart, the tyre's vertical spring carries it, the contact's forces act on it.
