@@ -354,6 +354,19 @@ WheelCarrier SingleTrackBody::front_carrier(const BodyFrame& body, double zeta) 
 
 void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double speed, double dt) {
   // Rider input -> gradual leaning (seed 001 sec. 3.4) -> steering law (seed 000 eq. 3).
+  // The last step's contacts: the wheels are cast after.
+  const bool both_down = state_.front.contact && state_.rear.contact;
+  // He lands balancing from the lean the bike has: with a wheel off the ground (longer than
+  // rider.air_feel_s: a tyre's hop over a ripple is not a flight) nothing at the bars turns its
+  // lean, and his lean target stands on the bike's roll until both wheels are down; the lean
+  // filter then carries it to his input at its own rates. Held at the input, a flight's roll met
+  // eq. 3's Cs (roll - target) the instant the wheels touched and put the bars across the
+  // landing (docs/PHYSICS.md, "He lands from the lean he has"). Where a roll assist holds the
+  // lean to the target, the target stays the input's.
+  const bool roll_assisted = params_.stabiliser.roll.enabled && params_.stabiliser.roll.assist > 0;
+  state_.wheel_up_s = both_down ? 0.0 : state_.wheel_up_s + dt;
+  if (params_.has_rider && !roll_assisted && state_.wheel_up_s > params_.rider.air_feel_s)
+    state_.lean_filter = LeanFilterState{pose.roll_rad, 0.0};
   state_.lean_target_rad =
       lean_filter_.update(state_.lean_filter, state_.controls.lean_deg * kRadPerDeg, dt);
   // Ay of eq. 3: the frame's heading against the velocity of "the bike" (seed 000 sec. 4.5),
@@ -375,8 +388,7 @@ void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double
   // points the front along the way the bike is going, Ay of eq. 3 (at most air_bar_max_deg), so
   // that it lands rolling: held straight on a bike yawing at 3 deg/s in the air, the free
   // motocross's front met the ground 2 deg off its path and its side force yawed the bike at
-  // 13 deg/s. The last step's contacts: the wheels are cast after.
-  const bool both_down = state_.front.contact && state_.rear.contact;
+  // 13 deg/s.
   const double air_bar = params_.has_rider ? params_.rider.air_bar_max_deg * kRadPerDeg : 0.0;
   state_.bar_target_rad = !both_down
                               ? std::clamp(yaw_slip, -air_bar, air_bar)

@@ -139,6 +139,10 @@ std::vector<ParamSpec> make_table() {
       in(rider, number("rider.air_bar_max_deg", between(0, 30), "deg",
                        "with a wheel up he points the front along the travel, at most this far",
                        [](VehicleParams& p) { return one(p.rider.air_bar_max_deg); })),
+      in(rider, number("rider.air_feel_s", between(0, 1), "s",
+                       "a wheel off the ground this long is in the air: his lean target then "
+                       "follows the bike's roll",
+                       [](VehicleParams& p) { return one(p.rider.air_feel_s); })),
       // [front_wheel], [rear_wheel]: the raycast wheels and their suspension.
       number(
           "front_wheel.radius_m", between(0.05, 2), "m", "rolling radius",

@@ -122,6 +122,9 @@ struct RiderParams {
   // With a wheel off the ground he points the front along the direction of travel, turning the
   // bars no further than this from straight.
   double air_bar_max_deg = 0;
+  // A wheel off the ground longer than this is one he rides as in the air: his lean target
+  // stands on the bike's roll until both wheels are down (a tyre's hop over a ripple is shorter).
+  double air_feel_s = 0;
 };
 
 struct DriveParams {

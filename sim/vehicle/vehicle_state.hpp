@@ -163,6 +163,7 @@ struct VehicleState {
   double steer_work_j = 0;      // what that torque has put into the bars since the start, J
   double yaw_rate_rad_s = 0;
   double drag_n = 0;
+  double wheel_up_s = 0;  // how long a wheel has been off the ground (0: both down)
   WheelState front, rear;
   RiderMountState rider_mount;
   DrivetrainState drivetrain;
@@ -171,8 +172,8 @@ struct VehicleState {
 
   auto fields() const {
     return std::tie(controls, lean_filter, lean_target_rad, steer_rad, steer_rate_rad_s,
-                    bar_target_rad, steer_torque_nm, steer_work_j, yaw_rate_rad_s, drag_n, front,
-                    rear, rider_mount, drivetrain, stabiliser, crash);
+                    bar_target_rad, steer_torque_nm, steer_work_j, yaw_rate_rad_s, drag_n,
+                    wheel_up_s, front, rear, rider_mount, drivetrain, stabiliser, crash);
   }
 };
 

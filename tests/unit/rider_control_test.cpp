@@ -143,6 +143,56 @@ TEST(BarsInTheAir, PointTheFrontAlongTheTravelWhileAWheelIsOffTheGround) {
   }
 }
 
+// Off the same ledge, leant 3 deg: once a wheel has been off the ground longer than
+// rider.air_feel_s he rides it as in the air -- his lean target stands on the bike's roll (as
+// the step began) until both wheels are down, and the lean filter carries it back to his input
+// from there. Before that, with a feel longer than any flight, or with a roll assist holding
+// the lean to his target, the target is the lean filter's of his input alone.
+TEST(LeanTargetInTheAir, FollowsTheBikesRollOnceAWheelIsOffLongerThanHeFeels) {
+  const auto ride = [](double assist, double feel) {
+    return test::run_text(
+        "track = \"ledge:distance_m=20,drop_m=0.4,size_m=200\"\nvehicle = \"bicycle\"\n"
+        "duration_s = 4.0\nstep_hz = 240\noutput_hz = 240\n[assist]\nroll = " +
+        std::to_string(assist) +
+        "\npitch = 0.0\n[params]\n\"rider.air_feel_s\" = " + std::to_string(feel) +
+        "\n[start]\nspeed_mps = 8.0\n[[input]]\nt = 0.0\npower_w = 150.0\nlean_deg = 3.0\n");
+  };
+  const double feel = test::vehicle_params("bicycle").rider.air_feel_s;
+  const auto input_only = ride(0.0, 1.0).telemetry.column("lean_target_deg");
+  const auto assisted = ride(1.0, feel).telemetry.column("lean_target_deg");
+  ASSERT_EQ(assisted.size(), input_only.size());
+  for (std::size_t i = 0; i < assisted.size(); ++i)
+    ASSERT_EQ(assisted[i], input_only[i]) << "row " << i << ": the assist holds his own target";
+
+  const test::Run run = ride(0.0, feel);
+  const auto front = run.telemetry.column("front_contact");
+  const auto rear = run.telemetry.column("rear_contact");
+  const auto target = run.telemetry.column("lean_target_deg");
+  const auto roll = run.telemetry.column("roll_deg");
+  const auto t = run.telemetry.column("t");
+  const double dt = t[2] - t[1];
+  double up = 0, longest = 0, farthest = 0;
+  std::size_t followed = 0, before = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    // Row i's target was set from the contacts and the roll of the step before it.
+    up = front[i - 1] == 1.0 && rear[i - 1] == 1.0 ? 0.0 : up + dt;
+    longest = std::max(longest, up);
+    if (up > feel + 0.5 * dt) {
+      ++followed;
+      // One step of the filter from rest on the roll moves it by at most max_accel dt^2.
+      EXPECT_NEAR(target[i], roll[i - 1], 0.01) << "at t = " << t[i];
+      farthest = std::max(farthest, std::fabs(roll[i - 1] - input_only[i]));
+    } else if (followed == 0 && up < feel - 0.5 * dt) {  // (a step at the feel itself: either)
+      ++before;
+      EXPECT_EQ(target[i], input_only[i]) << "before the first flight he feels, t = " << t[i];
+    }
+  }
+  EXPECT_LT(longest, 1.0) << "a flight as long as the reference's feel";
+  EXPECT_GT(followed, 10u) << "the ledge threw no wheel into the air for long";
+  EXPECT_GT(before, 100u);
+  EXPECT_GT(farthest, 0.5) << "the bike's roll in the air is not his target";
+}
+
 // --- The start -----------------------------------------------------------------------------
 
 // Started leant at 20 deg with the input at 20 deg, the rider's target is 20 deg from the first
