@@ -137,7 +137,17 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   // square: a small lean's rate carried through the flight is a small one.
   const double line_roll = -std::atan(v * v * kappa / g_);  // + = lean right
   const double approach_band = p_.jump_approach_lean_deg * kRadPerDeg;
-  const double roll = here.jump_flight     ? ground_roll
+  // For the last jump_square_s before the lip he holds it square: the band's last corrections
+  // took the free motocross off the lip rolling at 40-50 deg/s.
+  bool squaring = here.jump_flight;
+  if (here.jump_approach && !squaring) {
+    const std::size_t square_end = line_.ahead(at, v * p_.jump_square_s);
+    for (std::size_t i = at; i != square_end && !squaring;) {
+      i = line_.next(i);
+      squaring = pts[i].jump_flight;
+    }
+  }
+  const double roll = squaring             ? ground_roll
                       : here.jump_approach ? std::clamp(line_roll, ground_roll - approach_band,
                                                         ground_roll + approach_band)
                                            : line_roll;

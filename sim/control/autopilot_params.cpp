@@ -39,6 +39,7 @@ AutopilotParams read_autopilot_params(const toml::table& doc, const std::string&
   p.jump_approach_m = r.number("jump_approach_m", io::between(0.0, 1000.0));
   p.jump_max_speed_mps = r.number("jump_max_speed_mps", io::between(0.0, 200.0));
   p.jump_approach_lean_deg = r.number("jump_approach_lean_deg", io::between(0.0, 60.0));
+  p.jump_square_s = r.number("jump_square_s", io::between(0.0, 10.0));
   p.fatigue_budget = r.number("fatigue_budget", io::between(0.0, 1.0));
   p.fatigue_band = r.number("fatigue_band", {0.0, 1.0, true});
   p.lean_lookahead_s = r.number("lean_lookahead_s", io::between(0.0, 5.0));

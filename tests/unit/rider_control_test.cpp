@@ -421,6 +421,56 @@ TEST(AutopilotGroundAhead, OnAJumpsApproachHeSteersForTheLineWithinTheBand) {
   }
 }
 
+// For the last jump_square_s of travel before the lip he holds the bike square to the ground,
+// however far off the line he is; just before that, the band's correction.
+TEST(AutopilotGroundAhead, ForTheLastMomentsBeforeALipHeHoldsItSquare) {
+  const Track track = resolve_track("offroad", ".", "test", "track");
+  const AutopilotParams p = autopilot_params_at(7.0);
+  ASSERT_GT(p.jump_square_s, 0.0);
+  const RidingLine line(track, p, kG);
+  const auto& pts = line.points();
+  std::size_t lip = pts.size();
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (pts[i].jump_approach && pts[line.next(i)].jump_flight) {
+      lip = i;
+      break;
+    }
+  ASSERT_LT(lip, pts.size());
+  constexpr double kSpeed = 10.0;
+  // The line point a given distance before the lip.
+  const auto before_lip = [&](double metres) {
+    std::size_t i = lip;
+    double d = 0;
+    while (d < metres) {
+      std::size_t b = i == 0 ? pts.size() - 1 : i - 1;
+      d += std::hypot(pts[i].at.x - pts[b].at.x, pts[i].at.y - pts[b].at.y);
+      i = b;
+    }
+    return i;
+  };
+  const double square_m = kSpeed * p.jump_square_s;
+  for (const auto& [metres, square] :
+       {std::pair{0.5 * square_m, true}, std::pair{0.9 * square_m, true},
+        std::pair{square_m + 3.0, false}}) {
+    const std::size_t at = before_lip(metres);
+    ASSERT_TRUE(pts[at].jump_approach);
+    const RidingLine::Point& pt = pts[at];
+    for (const double side : {-3.0, 3.0}) {  // m off the line, + = left of it
+      SCOPED_TRACE(std::to_string(metres) + " m before the lip, " + std::to_string(side) +
+                   " m off the line");
+      Autopilot pilot(track, p, kG);
+      BodyState s = on_the_line(line, at, kSpeed);
+      s.position.x += -std::sin(pt.heading_rad) * side;
+      s.position.y += std::cos(pt.heading_rad) * side;
+      const double lean = pilot.control(s, {}, 1.0 / 240).lean_deg * kRadPerDeg;
+      if (square)
+        EXPECT_NEAR(lean, s.ground_roll_rad, 1e-12);
+      else
+        EXPECT_GT((lean - s.ground_roll_rad) * side, 0.0) << "he steers back for the line";
+    }
+  }
+}
+
 // In the air the brakes and a closed throttle would only stop the wheels: he lets the brakes go
 // and holds at least the throttle at which the engine neither drives nor brakes.
 TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {

@@ -44,6 +44,7 @@ struct AutopilotParams {
   double jump_approach_m = 0;
   double jump_max_speed_mps = 0;
   double jump_approach_lean_deg = 0;  // on the approach his lean stays this close to square
+  double jump_square_s = 0;           // and for this long before the lip, square
   double fatigue_budget = 0;
   double fatigue_band = 0;
   double lean_lookahead_s = 0;    // the lean is held to what the ground this far ahead holds
