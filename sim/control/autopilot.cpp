@@ -177,11 +177,13 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   // motocross's 0.25 m of lean shift). Taken the assist's way there, each shift turned the nose
   // further from the landing: the free-steering motocross of docs/PHYSICS.md at assist 0 met
   // the table's downslope 7 deg nose first (at -20.5 deg); the physical way, 2 deg (-8.7).
+  // The same error, -1 (the nose will be low) to +1 (high), for his rear wheel below.
+  double air_pitch = 0.0;
   if (!s.ground_contact) {
     const double landing = line_slope(line_.ahead(at, v * p_.landing_look_s));
     const double error = s.pitch_rad + p_.air_pitch_lead_s * s.pitch_rate_rad_s - landing;
-    const double shift = std::clamp(error / (p_.air_pitch_band_deg * kRadPerDeg), -1.0, 1.0);
-    c.rider_lean = s.pitch_assist > 0 ? shift : -shift;
+    air_pitch = std::clamp(error / (p_.air_pitch_band_deg * kRadPerDeg), -1.0, 1.0);
+    c.rider_lean = s.pitch_assist > 0 ? air_pitch : -air_pitch;
   }
 
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
@@ -236,11 +238,21 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   // so that the wheels meet the ground turning at its speed -- with an engine, its neutral
   // throttle less air_spin_gain per unit of the rim's overspin (the speed plan's throttle
   // spun the unloaded rear up); pedals he keeps turning.
+  // With the pitch assist off and an engine he turns the bike with the rear wheel too: throttle
+  // spins it up for a nose that will be low (its spin-up turns the bike back), the rear brake
+  // stops it for a high one, while the rim stays within air_wheel_spin_band of the ground's
+  // speed.
   if (!s.ground_contact) {
     c.brake_front = c.brake_rear = 0.0;
     if (effort.neutral_throttle > 0) {
       const double overspin = v > kCourseMinSpeedMps ? (s.rear_rim_speed_mps - v) / v : 0.0;
       c.throttle = std::clamp(effort.neutral_throttle - p_.air_spin_gain * overspin, 0.0, 1.0);
+      if (s.pitch_assist == 0 && air_pitch < 0 && overspin < p_.air_wheel_spin_band)
+        c.throttle = std::max(c.throttle, -air_pitch);
+      if (s.pitch_assist == 0 && air_pitch > 0 && overspin > -p_.air_wheel_spin_band) {
+        c.brake_rear = air_pitch;
+        c.throttle = 0.0;
+      }
     }
   }
   // Position: at speed he rides crouched low, where the drag (the power's main sink, seed 001

@@ -49,6 +49,7 @@ AutopilotParams read_autopilot_params(const toml::table& doc, const std::string&
   p.landing_look_s = r.number("landing_look_s", io::between(0.0, 5.0));
   p.air_pitch_lead_s = r.number("air_pitch_lead_s", io::between(0.0, 5.0));
   p.air_spin_gain = r.number("air_spin_gain", {0.0, 100.0, true});
+  p.air_wheel_spin_band = r.number("air_wheel_spin_band", io::between(0.0, 10.0));
   r.finish();
   return p;
 }

@@ -505,6 +505,54 @@ TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
   EXPECT_GT(cyclist.control(s, pedals, 1.0 / 240).throttle, 0.0);
 }
 
+// With the pitch assist off and an engine he turns the bike in the air with the rear wheel too:
+// for a nose that will be low, throttle (the wheel's spin-up turns the bike back), for a high
+// one the rear brake, in proportion to the error over air_pitch_band_deg, all the way past it --
+// while the rim's speed is within air_wheel_spin_band of the ground's. With the assist on, the
+// wheel is held at the ground's speed as before.
+TEST(AutopilotInTheAir, WithThePitchAssistOffHeTurnsTheBikeWithTheRearWheel) {
+  const AutopilotParams p = autopilot_params_at(5.0);
+  ASSERT_GT(p.air_wheel_spin_band, 0.0);
+  const Track track = resolve_track("velodrome", ".", "test", "track");
+  RiderEffort engine;
+  engine.neutral_throttle = 0.12;
+  constexpr double kSpeed = 12.0;
+  const auto in_air = [&](double pitch, double rim_ratio, double assist) {
+    Autopilot pilot(track, p, kG);
+    BodyState s = on_the_velodrome_line(track, kSpeed);
+    s.ground_contact = false;
+    s.pitch_rad = pitch;
+    s.pitch_assist = assist;
+    s.rear_rim_speed_mps = kSpeed * rim_ratio;
+    return pilot.control(s, engine, 1.0 / 240);
+  };
+  const double band = p.air_pitch_band_deg * kRadPerDeg;
+  // Past the band: all the way.
+  const Controls low = in_air(-2.0 * band, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(low.throttle, 1.0);
+  EXPECT_EQ(low.brake_rear, 0.0);
+  const Controls high = in_air(2.0 * band, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(high.brake_rear, 1.0);
+  EXPECT_EQ(high.throttle, 0.0);
+  EXPECT_EQ(high.brake_front, 0.0);
+  // Within it, in proportion (the velodrome's line is level: the landing ahead is at 0).
+  EXPECT_NEAR(in_air(-0.5 * band, 1.0, 0.0).throttle, 0.5, 0.02);
+  EXPECT_NEAR(in_air(0.5 * band, 1.0, 0.0).brake_rear, 0.5, 0.02);
+  // Spun up or slowed to the band's edge, the rim is left there: the neutral rule only.
+  const double edge = 1.0 + p.air_wheel_spin_band;
+  EXPECT_DOUBLE_EQ(
+      in_air(-2.0 * band, edge + 0.01, 0.0).throttle,
+      std::clamp(engine.neutral_throttle - p.air_spin_gain * (edge + 0.01 - 1.0), 0.0, 1.0));
+  EXPECT_EQ(in_air(2.0 * band, std::max(0.0, 1.0 - p.air_wheel_spin_band - 0.01), 0.0).brake_rear,
+            0.0);
+  // With the pitch assist on, the wheel is held at the ground's speed whatever the nose does.
+  for (const double pitch : {-2.0 * band, 2.0 * band}) {
+    const Controls assisted = in_air(pitch, 1.0, 1.0);
+    EXPECT_DOUBLE_EQ(assisted.throttle, engine.neutral_throttle);
+    EXPECT_EQ(assisted.brake_rear, 0.0);
+  }
+}
+
 // The front's grip is what the bars balance the bike with: past traction_peak_share of its
 // peak the cap on the front brake falls at 1 / traction_release_s, and rises again at
 // 1 / traction_recover_s once it grips; the rear brake is left as it was.

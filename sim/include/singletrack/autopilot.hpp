@@ -54,6 +54,8 @@ struct AutopilotParams {
   double landing_look_s = 0;      // ... against the ground this far ahead
   double air_pitch_lead_s = 0;    // ... and the pitch it will have this much later at its rate
   double air_spin_gain = 0;  // in the air: throttle off neutral per unit of the rear's overspin
+  double air_wheel_spin_band = 0;  // ... and the rim's speed, of the ground's, his pitch control
+                                   // through the rear wheel may take it from the ground's
 };
 // content/autopilot.toml with a scenario's [autopilot] table over it: load_autopilot_params
 // (singletrack/content_tables.hpp, inside the library).
