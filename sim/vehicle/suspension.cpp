@@ -15,8 +15,10 @@ constexpr double kPreloadRampM = 0.001;
 double suspension_force_n(const WheelParams& p, double c, double rate_mps) {
   // Past full extension (a hub the slider lets by a little, vehicle/unsprung_hub) the spring
   // has let go of its preload: the top-out stop holds it there.
+  // A damper has a coefficient for each way (bump and rebound): rate_mps > 0 is compressing.
+  const double damping = rate_mps > 0 ? p.damping_n_s_per_m : p.rebound_damping_n_s_per_m;
   double force = p.spring_preload_n * std::clamp(c / kPreloadRampM, 0.0, 1.0) +
-                 p.spring_n_per_m * c + p.damping_n_s_per_m * rate_mps;
+                 p.spring_n_per_m * c + damping * rate_mps;
   if (c > p.suspension_travel_m)
     force += kBumpStopStiffnessFactor * p.spring_n_per_m * (c - p.suspension_travel_m);
   return force;
@@ -33,6 +35,7 @@ WheelParams tyre_vertical_spring(const WheelParams& wheel) {
   WheelParams tyre;
   tyre.spring_n_per_m = wheel.tyre_stiffness_n_per_m;
   tyre.damping_n_s_per_m = wheel.tyre_damping_n_s_per_m;
+  tyre.rebound_damping_n_s_per_m = wheel.tyre_damping_n_s_per_m;  // a tyre damps alike both ways
   tyre.suspension_travel_m = wheel.tyre_deflection_limit_m;
   return tyre;
 }

@@ -163,6 +163,9 @@ std::vector<ParamSpec> make_table() {
              [](VehicleParams& p) { return one(p.front.spring_preload_n); }),
       number("front_wheel.damping_n_s_per_m", between(0, 1e7), "N s/m", "on the compression rate",
              [](VehicleParams& p) { return one(p.front.damping_n_s_per_m); }),
+      number("front_wheel.rebound_damping_n_s_per_m", between(0, 1e7), "N s/m",
+             "on the extension rate",
+             [](VehicleParams& p) { return one(p.front.rebound_damping_n_s_per_m); }),
       number(
           "front_wheel.max_brake_torque_nm", between(0, 1e5), "N m", "at brake input 1",
           [](VehicleParams& p) { return one(p.front.max_brake_torque_nm); },
@@ -205,6 +208,9 @@ std::vector<ParamSpec> make_table() {
              [](VehicleParams& p) { return one(p.rear.spring_preload_n); }),
       number("rear_wheel.damping_n_s_per_m", between(0, 1e7), "N s/m", "on the compression rate",
              [](VehicleParams& p) { return one(p.rear.damping_n_s_per_m); }),
+      number("rear_wheel.rebound_damping_n_s_per_m", between(0, 1e7), "N s/m",
+             "on the extension rate",
+             [](VehicleParams& p) { return one(p.rear.rebound_damping_n_s_per_m); }),
       number(
           "rear_wheel.max_brake_torque_nm", between(0, 1e5), "N m", "at brake input 1",
           [](VehicleParams& p) { return one(p.rear.max_brake_torque_nm); },

@@ -23,9 +23,10 @@ struct WheelParams {
   double suspension_length_m = 0;  // spring length at full extension, m
   double suspension_travel_m = 0;  // how far it can compress from full extension, m
   double spring_n_per_m = 0;
-  double spring_preload_n = 0;  // spring force already at full extension, N
-  double damping_n_s_per_m = 0;
-  double max_brake_torque_nm = 0;  // at brake input 1
+  double spring_preload_n = 0;           // spring force already at full extension, N
+  double damping_n_s_per_m = 0;          // on the compression rate
+  double rebound_damping_n_s_per_m = 0;  // on the extension rate
+  double max_brake_torque_nm = 0;        // at brake input 1
   // Free-steering vehicles (a [front_assembly]) carry each wheel's mass on the body that holds
   // it: the rear on the frame, the front on the front assembly.
   double mass_kg = 0;

@@ -112,8 +112,11 @@ TEST(UnsprungMass, AKickedWheelRingsAtItsSpringsAndDampersFrequency) {
   VehicleParams p = hub_params();
   constexpr double kKickMps = 0.3, kLightDampingNsPerM = 200.0;
   p.front.damping_n_s_per_m = p.rear.damping_n_s_per_m = kLightDampingNsPerM;
+  p.front.rebound_damping_n_s_per_m = p.rear.rebound_damping_n_s_per_m = kLightDampingNsPerM;
   const std::string light =
-      "\"front_wheel.damping_n_s_per_m\" = 200.0\n\"rear_wheel.damping_n_s_per_m\" = 200.0\n";
+      "\"front_wheel.damping_n_s_per_m\" = 200.0\n\"rear_wheel.damping_n_s_per_m\" = 200.0\n"
+      "\"front_wheel.rebound_damping_n_s_per_m\" = 200.0\n"
+      "\"rear_wheel.rebound_damping_n_s_per_m\" = 200.0\n";
   for (const bool front : {true, false}) {
     SCOPED_TRACE(front ? "front" : "rear");
     Simulation sim(scenario_text("flat:size_m=200", 3.0, 0.0, "", light));

@@ -167,6 +167,7 @@ WheelParams fork() {
   p.spring_n_per_m = 12000;
   p.spring_preload_n = 500;
   p.damping_n_s_per_m = 1400;
+  p.rebound_damping_n_s_per_m = 2800;
   return p;
 }
 
@@ -179,6 +180,23 @@ TEST(Suspension, SpringAndDamperWithinTheTravelAndNeverPulling) {
   EXPECT_DOUBLE_EQ(suspension_load_n(p, motion(0.1, 0.5, 0.5)), 500 + 12000 * 0.1 + 1400 * 0.5);
   EXPECT_DOUBLE_EQ(suspension_load_n(p, motion(0.1, -2.0, 0.0)), 0.0);         // rebounding fast
   EXPECT_NEAR(suspension_load_n(p, motion(0.0005, 0.0, 0.0)), 250 + 6, 1e-9);  // preload ramp
+}
+
+// A damper has a coefficient for each way: bump on the compression rate, rebound on the
+// extension rate (motorcycle dampers are set some 2-3 times stiffer in rebound).
+TEST(Suspension, DampsBumpAndReboundEachWithItsOwnCoefficient) {
+  const WheelParams p = fork();
+  EXPECT_DOUBLE_EQ(suspension_force_n(p, 0.1, 0.2), 500 + 12000 * 0.1 + 1400 * 0.2);
+  EXPECT_DOUBLE_EQ(suspension_force_n(p, 0.1, -0.2), 500 + 12000 * 0.1 - 2800 * 0.2);
+  EXPECT_DOUBLE_EQ(suspension_force_n(p, 0.1, 0.0), 500 + 12000 * 0.1);
+  // The tyre's own vertical spring under a wheel's mass damps alike both ways.
+  WheelParams w = p;
+  w.tyre_stiffness_n_per_m = 100000;
+  w.tyre_damping_n_s_per_m = 150;
+  w.tyre_deflection_limit_m = 0.05;
+  const WheelParams tyre = tyre_vertical_spring(w);
+  EXPECT_DOUBLE_EQ(suspension_force_n(tyre, 0.01, 0.5), 100000 * 0.01 + 150 * 0.5);
+  EXPECT_DOUBLE_EQ(suspension_force_n(tyre, 0.01, -0.5), 100000 * 0.01 - 150 * 0.5);
 }
 
 TEST(Suspension, BumpStopPastTheTravelTwentyTimesTheSpring) {
