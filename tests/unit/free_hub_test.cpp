@@ -18,6 +18,7 @@
 #include "vehicle/mass_properties.hpp"
 #include "vehicle/single_track.hpp"
 #include "vehicle_fixture.hpp"
+#include "whoops_ride.hpp"
 
 namespace singletrack {
 namespace {
@@ -131,48 +132,20 @@ TEST(FreeHub, OverWhoopsAtAssistZeroTheWheelsFollowTheGroundAndTheFrameMovesLess
       "whoops:distance_m=0,count=8,spacing_m=3,height_m=0.25,size_m=300,cell_m=0.25,"
       "surface=dirt",
       6.0, 7.0, "[[input]]\nt = 0\nthrottle = 0.12\n"));
-  const SingleTrackBody& bike = free_bike_of(sim);
-  const btRigidBody& frame = bike.frame();
-  const btRigidBody* hubs[2] = {&bike.hub(true)->body(), &bike.hub(false)->body()};
-  double frame_sq = 0, hub_sq[2] = {0, 0}, last_v[3] = {0, 0, 0};
-  int samples = 0, lifts[2] = {0, 0}, landings[2] = {0, 0};
-  bool was_down[2] = {true, true}, first = true;
-  while (!sim.done()) {
-    sim.step();
-    const VehicleState& s = bike.vehicle_state();
-    ASSERT_FALSE(s.crash.falling) << "t " << sim.time_s();
-    const double v[3] = {double(frame.getLinearVelocity().z()),
-                         double(hubs[0]->getLinearVelocity().z()),
-                         double(hubs[1]->getLinearVelocity().z())};
-    const double x = double(frame.getCenterOfMassPosition().x());
-    if (!first && x > 2.0 && x < 22.0) {
-      frame_sq += std::pow((v[0] - last_v[0]) / sim.dt(), 2);
-      for (int w = 0; w < 2; ++w) hub_sq[w] += std::pow((v[w + 1] - last_v[w + 1]) / sim.dt(), 2);
-      ++samples;
-      for (int w = 0; w < 2; ++w) {
-        const bool down = (w == 0 ? s.front : s.rear).contact;
-        if (was_down[w] && !down) ++lifts[w];
-        if (!was_down[w] && down) ++landings[w];
-        was_down[w] = down;
-      }
-    }
-    for (int i = 0; i < 3; ++i) last_v[i] = v[i];
-    first = false;
-  }
-  ASSERT_GT(samples, 100);
-  const double frame_rms = std::sqrt(frame_sq / samples);
-  for (int w = 0; w < 2; ++w) {
+  const test::WhoopsRide r = test::ride_over(sim, free_bike_of(sim), 2.0, 22.0);
+  ASSERT_FALSE(r.fell) << "t " << r.fell_at_s;
+  ASSERT_GT(r.samples, 100);
+  for (std::size_t w = 0; w < 2; ++w) {
     SCOPED_TRACE(w == 0 ? "front" : "rear");
-    const double hub_rms = std::sqrt(hub_sq[w] / samples);
-    EXPECT_LT(frame_rms, 0.5 * hub_rms) << "frame " << frame_rms << " m/s^2, wheel " << hub_rms;
-    EXPECT_GE(lifts[w], 1);
-    EXPECT_GE(landings[w], 1);
+    EXPECT_LT(r.frame_rms_mps2, 0.5 * r.hub_rms_mps2[w])
+        << "frame " << r.frame_rms_mps2 << " m/s^2, wheel " << r.hub_rms_mps2[w];
+    EXPECT_GE(r.lifts[w], 1);
+    EXPECT_GE(r.landings[w], 1);
   }
   std::printf(
       "measured: the free motocross over 0.25 m whoops at 7 m/s, assist 0: the frame's vertical "
       "acceleration RMS %.1f m/s^2, the wheels' %.1f and %.1f; front lifts %d, rear %d\n",
-      frame_rms, std::sqrt(hub_sq[0] / samples), std::sqrt(hub_sq[1] / samples), lifts[0],
-      lifts[1]);
+      r.frame_rms_mps2, r.hub_rms_mps2[0], r.hub_rms_mps2[1], r.lifts[0], r.lifts[1]);
 }
 
 TEST(FreeHub, AWheelMassThatCannotBeItsOwnIsAnErrorNamingTheKey) {

@@ -19,6 +19,7 @@
 #include "vehicle/mass_properties.hpp"
 #include "vehicle/single_track.hpp"
 #include "vehicle_fixture.hpp"
+#include "whoops_ride.hpp"
 
 namespace singletrack {
 namespace {
@@ -173,52 +174,23 @@ TEST(UnsprungMass, OverWhoopsTheWheelsFollowTheGroundAndTheFrameMovesLess) {
                     "surface=dirt",
                     6.0, 7.0, "[assist]\npitch = 0.0\n[[input]]\nt = 0\nthrottle = 0.12\n"));
   const SingleTrackBody& bike = bike_of(sim);
-  const btRigidBody& frame = bike.frame();
-  const btRigidBody* hubs[2] = {&bike.hub(true)->body(), &bike.hub(false)->body()};
-  double frame_sq = 0, hub_sq[2] = {0, 0};
-  int samples = 0, lifts[2] = {0, 0}, landings[2] = {0, 0};
-  bool was_down[2] = {true, true};
-  double last_v[3] = {0, 0, 0};
-  bool first = true;
-  while (!sim.done()) {
-    sim.step();
-    const VehicleState& s = bike.vehicle_state();
-    ASSERT_FALSE(s.crash.falling) << "t " << sim.time_s();
-    const double v[3] = {double(frame.getLinearVelocity().z()),
-                         double(hubs[0]->getLinearVelocity().z()),
-                         double(hubs[1]->getLinearVelocity().z())};
-    const double x = double(frame.getCenterOfMassPosition().x());
-    // Over the whoops (0..24 m), the frame's centre and both wheels on them.
-    if (!first && x > 2.0 && x < 22.0) {
-      frame_sq += std::pow((v[0] - last_v[0]) / sim.dt(), 2);
-      for (int w = 0; w < 2; ++w) hub_sq[w] += std::pow((v[w + 1] - last_v[w + 1]) / sim.dt(), 2);
-      ++samples;
-      for (int w = 0; w < 2; ++w) {
-        const bool down = (w == 0 ? s.front : s.rear).contact;
-        if (was_down[w] && !down) ++lifts[w];
-        if (!was_down[w] && down) ++landings[w];
-        was_down[w] = down;
-      }
-    }
-    for (int i = 0; i < 3; ++i) last_v[i] = v[i];
-    first = false;
-  }
-  ASSERT_GT(samples, 100);
-  const double frame_rms = std::sqrt(frame_sq / samples);
-  for (int w = 0; w < 2; ++w) {
+  const test::WhoopsRide r = test::ride_over(sim, bike, 2.0, 22.0);  // the whoops: 0..24 m
+  ASSERT_FALSE(r.fell) << "t " << r.fell_at_s;
+  ASSERT_GT(r.samples, 100);
+  for (std::size_t w = 0; w < 2; ++w) {
     SCOPED_TRACE(w == 0 ? "front" : "rear");
-    const double hub_rms = std::sqrt(hub_sq[w] / samples);
-    RecordProperty(w == 0 ? "front_hub_rms_mps2" : "rear_hub_rms_mps2", std::to_string(hub_rms));
-    EXPECT_LT(frame_rms, 0.5 * hub_rms) << "frame " << frame_rms << " m/s^2, wheel " << hub_rms;
-    EXPECT_GE(lifts[w], 1);
-    EXPECT_GE(landings[w], 1);
+    RecordProperty(w == 0 ? "front_hub_rms_mps2" : "rear_hub_rms_mps2",
+                   std::to_string(r.hub_rms_mps2[w]));
+    EXPECT_LT(r.frame_rms_mps2, 0.5 * r.hub_rms_mps2[w])
+        << "frame " << r.frame_rms_mps2 << " m/s^2, wheel " << r.hub_rms_mps2[w];
+    EXPECT_GE(r.lifts[w], 1);
+    EXPECT_GE(r.landings[w], 1);
   }
-  RecordProperty("frame_rms_mps2", std::to_string(frame_rms));
+  RecordProperty("frame_rms_mps2", std::to_string(r.frame_rms_mps2));
   std::printf(
       "measured: over 0.25 m whoops at 7 m/s the frame's vertical acceleration RMS is "
       "%.1f m/s^2, the wheels' %.1f and %.1f; front lifts %d, rear %d\n",
-      frame_rms, std::sqrt(hub_sq[0] / samples), std::sqrt(hub_sq[1] / samples), lifts[0],
-      lifts[1]);
+      r.frame_rms_mps2, r.hub_rms_mps2[0], r.hub_rms_mps2[1], r.lifts[0], r.lifts[1]);
 }
 
 // The offroad track's own whoops (content/generators/offroad.toml: 8 bumps, 3 m apart, 0.45 m
