@@ -13,10 +13,10 @@ constexpr double kPreloadRampM = 0.001;
 }  // namespace
 
 double suspension_force_n(const WheelParams& p, double c, double rate_mps) {
-  // Past full extension (a hub the slider lets by a little, vehicle/unsprung_hub) the spring
-  // has let go of its preload: the top-out stop holds it there.
   // A damper has a coefficient for each way (bump and rebound): rate_mps > 0 is compressing.
   const double damping = rate_mps > 0 ? p.damping_n_s_per_m : p.rebound_damping_n_s_per_m;
+  // Past full extension (a hub the slider lets by a little, vehicle/unsprung_hub) the spring
+  // has let go of its preload: the top-out stop holds it there.
   double force = p.spring_preload_n * std::clamp(c / kPreloadRampM, 0.0, 1.0) +
                  p.spring_n_per_m * c + damping * rate_mps;
   if (c > p.suspension_travel_m)
