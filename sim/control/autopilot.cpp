@@ -120,8 +120,9 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   }
   const RidingLine::Point& preview = pts[line_.ahead(at, 0.5 * v * p_.preview_s)];
   const double settle_m = std::max(p_.settle_min_m, v * p_.settle_time_s);
-  const double kappa = kappa_sum / double(kappa_n) - lateral / (settle_m * settle_m) +
-                       2.0 * p_.damping * heading_error / settle_m;
+  const double line_return =
+      -lateral / (settle_m * settle_m) + 2.0 * p_.damping * heading_error / settle_m;
+  const double kappa = kappa_sum / double(kappa_n) + line_return;
   // The lean that curvature needs, within what the ground holds here: the roll from the
   // ground's normal at most atan(grip_use mu) (lean danger below grip_use), and the lean limit.
   // The ground is the one under the wheels where the body feels it, else the line's there.
@@ -187,14 +188,20 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   }
 
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
-  // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)).
+  // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)). That is
+  // the curvature of the line here and the return onto it, against the ground here: the
+  // preview's average reads the corner to come, on the ground it lies on -- a berm's, banked --
+  // and set against the flat ground before it, it braked the free motocross at 12 m/s from 11.7
+  // to 8 m/s in the last 0.5 s before the offroad track's berm, leant over (the plan rides the
+  // berm at 11-12 m/s on its bank), and the rear lifted (docs/PHYSICS.md).
   // On a jump's approach the floor here holds up to the lip: the preview may already see past it.
   state_.target_speed_mps = here.jump_approach
                                 ? std::max(here.planned_speed_mps, preview.planned_speed_mps)
                                 : preview.planned_speed_mps;
-  const double roll_room = std::fabs(kappa > 0 ? std::min(lo, hi) : std::max(lo, hi));
-  if (std::fabs(kappa) > 1e-9) {
-    const double turnable = std::sqrt(g_ * std::tan(roll_room) / std::fabs(kappa));
+  const double kappa_now = here.curvature + line_return;
+  const double roll_room = std::fabs(kappa_now > 0 ? std::min(lo, hi) : std::max(lo, hi));
+  if (std::fabs(kappa_now) > 1e-9) {
+    const double turnable = std::sqrt(g_ * std::tan(roll_room) / std::fabs(kappa_now));
     state_.target_speed_mps =
         std::min(state_.target_speed_mps,
                  std::max(turnable, std::min(state_.target_speed_mps, p_.steer_min_speed_mps)));

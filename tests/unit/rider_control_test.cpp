@@ -471,6 +471,72 @@ TEST(AutopilotGroundAhead, ForTheLastMomentsBeforeALipHeHoldsItSquare) {
   }
 }
 
+// The speed he may carry through the turn he is asked for now, v^2 kappa <= g tan(room), reads
+// the curvature here (and the return onto the line) against the ground here. On the flat before
+// the offroad track's berm, the berm's curvature in the preview does not brake him below the
+// plan (which rides the berm on its bank); heading off the line there, the turn back does.
+TEST(AutopilotGroundAhead, TheTurnAheadOnItsBankDoesNotBrakeHimOnTheFlatBeforeIt) {
+  const Track track = resolve_track("offroad", ".", "test", "track");
+  const AutopilotParams p = autopilot_params_at(12.0);
+  const RidingLine line(track, p, kG);
+  const auto& pts = line.points();
+  // The ground's room from point i over the lean look ahead, as the lean limit reads it.
+  const auto room_from = [&](std::size_t i, double v) {
+    double lo = -p.max_lean_deg * kRadPerDeg, hi = p.max_lean_deg * kRadPerDeg;
+    for (std::size_t k = i;; k = line.next(k)) {
+      const double room = std::atan(p.lean_grip_use * pts[k].mu);
+      lo = std::max(lo, pts[k].ground_roll_rad - room);
+      hi = std::min(hi, pts[k].ground_roll_rad + room);
+      if (k == line.ahead(i, v * p.lean_lookahead_s)) break;
+    }
+    return std::pair{lo, hi};
+  };
+  // A point on level ground with a berm's bank and sharper curvature in the preview, which the
+  // room on the turn's side here could not turn at the plan's speed, though the curvature here
+  // can be.
+  std::size_t at = pts.size();
+  for (std::size_t i = 0; i < pts.size() && at == pts.size(); ++i) {
+    const double v = pts[i].planned_speed_mps;
+    if (pts[i].jump_approach || v < 8.0 || std::fabs(pts[i].ground_roll_rad) > 3 * kRadPerDeg)
+      continue;
+    double kappa_sum = pts[i].curvature, n = 1, bank = 0;
+    for (std::size_t k = i; k != line.ahead(i, v * p.preview_s);) {
+      k = line.next(k);
+      kappa_sum += pts[k].curvature, ++n;
+      bank = std::max(bank, std::fabs(pts[k].ground_roll_rad));
+    }
+    const auto [lo, hi] = room_from(i, v);
+    const double room = std::fabs(kappa_sum > 0 ? lo : hi);
+    const double preview_turnable = std::sqrt(kG * std::tan(room) / std::fabs(kappa_sum / n));
+    const double here_turnable = std::sqrt(kG * std::tan(room) / std::fabs(pts[i].curvature));
+    if (bank > 15 * kRadPerDeg && preview_turnable < 0.8 * v && here_turnable > v) at = i;
+  }
+  ASSERT_LT(at, pts.size()) << "the offroad track has a berm after level ground";
+  const double v = pts[at].planned_speed_mps;
+  const RidingLine::Point& preview = pts[line.ahead(at, 0.5 * v * p.preview_s)];
+  {
+    Autopilot pilot(track, p, kG);
+    pilot.control(on_the_line(line, at, v), {}, 1.0 / 240);
+    EXPECT_DOUBLE_EQ(pilot.target_speed_mps(), preview.planned_speed_mps)
+        << "on the line before the berm he rides the plan";
+  }
+  // Heading 0.3 rad across the line towards the outside of the turn: the return, 2 zeta psi / D,
+  // is a turn he must make now, on this ground.
+  const double psi = std::copysign(0.3, pts[at].curvature);
+  BodyState s = on_the_line(line, at, v);
+  const double course = pts[at].heading_rad - psi;
+  s.velocity = {v * std::cos(course), v * std::sin(course), 0.0};
+  Autopilot pilot(track, p, kG);
+  pilot.control(s, {}, 1.0 / 240);
+  const double settle_m = std::max(p.settle_min_m, v * p.settle_time_s);
+  const double kappa_now = pts[at].curvature + 2.0 * p.damping * psi / settle_m;
+  const auto [lo, hi] = room_from(at, v);
+  const double room = std::fabs(kappa_now > 0 ? lo : hi);
+  const double turnable = std::sqrt(kG * std::tan(room) / std::fabs(kappa_now));
+  ASSERT_LT(turnable, preview.planned_speed_mps);
+  EXPECT_NEAR(pilot.target_speed_mps(), std::max(turnable, p.steer_min_speed_mps), 1e-9);
+}
+
 // In the air the brakes and a closed throttle would only stop the wheels: he lets the brakes go
 // and holds at least the throttle at which the engine neither drives nor brakes.
 TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
