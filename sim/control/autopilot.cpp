@@ -189,9 +189,10 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
 
   // Speed: the plan half the preview ahead, and no faster than the lean allowed turns the curvature
   // asked now (back onto the line after a jump or a reset: v^2 kappa <= g tan(roll)). That is
-  // the curvature of the line here and the return onto it, against the ground here: the
-  // preview's average reads the corner to come, on the ground it lies on -- a berm's, banked --
-  // and set against the flat ground before it, it braked the free motocross at 12 m/s from 11.7
+  // the curvature of the line here and the return onto it, against the room the lean limit
+  // above leaves (the ground here and over the lean look ahead): the preview's average reads
+  // the corner to come, on the ground it lies on -- a berm's, banked -- and set against the flat
+  // ground before it, it braked the free motocross at 12 m/s from 11.7
   // to 8 m/s in the last 0.5 s before the offroad track's berm, leant over (the plan rides the
   // berm at 11-12 m/s on its bank), and the rear lifted (docs/PHYSICS.md).
   // On a jump's approach the floor here holds up to the lip: the preview may already see past it.
