@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "singletrack/angles.hpp"
 #include "singletrack/autopilot.hpp"
@@ -344,6 +345,21 @@ BodyState on_the_line(const RidingLine& line, std::size_t i, double speed) {
   return s;
 }
 
+// The lean the autopilot's limit leaves from line point i at speed v: every point's cross slope
+// +- atan(lean_grip_use mu) from i over the next lean_lookahead_s of travel, within max_lean_deg.
+std::pair<double, double> lean_room(const RidingLine& line, const AutopilotParams& p, std::size_t i,
+                                    double v) {
+  const auto& pts = line.points();
+  double lo = -p.max_lean_deg * kRadPerDeg, hi = p.max_lean_deg * kRadPerDeg;
+  for (std::size_t k = i;; k = line.next(k)) {
+    const double room = std::atan(p.lean_grip_use * pts[k].mu);
+    lo = std::max(lo, pts[k].ground_roll_rad - room);
+    hi = std::min(hi, pts[k].ground_roll_rad + room);
+    if (k == line.ahead(i, v * p.lean_lookahead_s)) break;
+  }
+  return {lo, hi};
+}
+
 // A lean takes time to change: at a berm's end he already leans no more than the flat ground
 // just past it holds (lean_lookahead_s), where with no look ahead he leant for the berm.
 TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
@@ -375,16 +391,8 @@ TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
     Autopilot pilot(track, q, kG);
     return pilot.control(s, {}, 1.0 / 240).lean_deg * kRadPerDeg;
   };
-  // What the ground from here to the look ahead's end holds: every point's cross slope
-  // +- atan(lean_grip_use mu).
-  double lo = -p.max_lean_deg * kRadPerDeg, hi = p.max_lean_deg * kRadPerDeg;
-  for (std::size_t i = end;;) {
-    const double room = std::atan(p.lean_grip_use * line.points()[i].mu);
-    lo = std::max(lo, line.points()[i].ground_roll_rad - room);
-    hi = std::min(hi, line.points()[i].ground_roll_rad + room);
-    if (i == line.ahead(end, speed * p.lean_lookahead_s)) break;
-    i = line.next(i);
-  }
+  // What the ground from here to the look ahead's end holds.
+  const auto [lo, hi] = lean_room(line, p, end, speed);
   ASSERT_LE(lo, hi);
   const double berm = lean(0.0), looking = lean(p.lean_lookahead_s);
   EXPECT_TRUE(berm < lo - 2 * kRadPerDeg || berm > hi + 2 * kRadPerDeg)
@@ -480,17 +488,6 @@ TEST(AutopilotGroundAhead, TheTurnAheadOnItsBankDoesNotBrakeHimOnTheFlatBeforeIt
   const AutopilotParams p = autopilot_params_at(12.0);
   const RidingLine line(track, p, kG);
   const auto& pts = line.points();
-  // The ground's room from point i over the lean look ahead, as the lean limit reads it.
-  const auto room_from = [&](std::size_t i, double v) {
-    double lo = -p.max_lean_deg * kRadPerDeg, hi = p.max_lean_deg * kRadPerDeg;
-    for (std::size_t k = i;; k = line.next(k)) {
-      const double room = std::atan(p.lean_grip_use * pts[k].mu);
-      lo = std::max(lo, pts[k].ground_roll_rad - room);
-      hi = std::min(hi, pts[k].ground_roll_rad + room);
-      if (k == line.ahead(i, v * p.lean_lookahead_s)) break;
-    }
-    return std::pair{lo, hi};
-  };
   // A point on level ground with a berm's bank and sharper curvature in the preview, which the
   // room on the turn's side here could not turn at the plan's speed, though the curvature here
   // can be.
@@ -505,7 +502,7 @@ TEST(AutopilotGroundAhead, TheTurnAheadOnItsBankDoesNotBrakeHimOnTheFlatBeforeIt
       kappa_sum += pts[k].curvature, ++n;
       bank = std::max(bank, std::fabs(pts[k].ground_roll_rad));
     }
-    const auto [lo, hi] = room_from(i, v);
+    const auto [lo, hi] = lean_room(line, p, i, v);
     const double room = std::fabs(kappa_sum > 0 ? lo : hi);
     const double preview_turnable = std::sqrt(kG * std::tan(room) / std::fabs(kappa_sum / n));
     const double here_turnable = std::sqrt(kG * std::tan(room) / std::fabs(pts[i].curvature));
@@ -530,7 +527,7 @@ TEST(AutopilotGroundAhead, TheTurnAheadOnItsBankDoesNotBrakeHimOnTheFlatBeforeIt
   pilot.control(s, {}, 1.0 / 240);
   const double settle_m = std::max(p.settle_min_m, v * p.settle_time_s);
   const double kappa_now = pts[at].curvature + 2.0 * p.damping * psi / settle_m;
-  const auto [lo, hi] = room_from(at, v);
+  const auto [lo, hi] = lean_room(line, p, at, v);
   const double room = std::fabs(kappa_now > 0 ? lo : hi);
   const double turnable = std::sqrt(kG * std::tan(room) / std::fabs(kappa_now));
   ASSERT_LT(turnable, preview.planned_speed_mps);
