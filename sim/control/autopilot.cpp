@@ -42,6 +42,15 @@ const AutopilotParams& checked(const AutopilotParams& p) {
           " must be > 0 (load_autopilot_params reads content/autopilot.toml)");
   return p;
 }
+// The same for the tyres' grip a caller passes by hand (Body::tyre_grip reads a vehicle file
+// that was checked).
+const TyreGrip& checked(const TyreGrip& t) {
+  if (!(t.lateral_friction_ratio > 0) || !std::isfinite(t.lateral_friction_ratio))
+    throw std::invalid_argument("TyreGrip.lateral_friction_ratio must be > 0");
+  if (!(t.load_sensitivity >= 0) || !(t.load_sensitivity < 1))
+    throw std::invalid_argument("TyreGrip.load_sensitivity must be in [0, 1)");
+  return t;
+}
 // A tyre's feel: the cap he keeps on a control falls over traction_release_s while the tyre is
 // past traction_peak_share of its grip's peak, and rises over traction_recover_s once it grips
 // (content/autopilot.toml).
@@ -52,8 +61,8 @@ double felt_cap(double cap, double grip_used, const AutopilotParams& p, double d
 }
 }  // namespace
 
-Autopilot::Autopilot(const Track& track, AutopilotParams params, double g)
-    : line_(track, checked(params), g), p_(params), g_(g) {}
+Autopilot::Autopilot(const Track& track, AutopilotParams params, const TyreGrip& tyres, double g)
+    : line_(track, checked(params), checked(tyres), g), p_(params), tyres_(tyres), g_(g) {}
 
 std::size_t Autopilot::locate(const Vec3d& p) {
   const auto& pts = line_.points();
@@ -124,7 +133,9 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
       -lateral / (settle_m * settle_m) + 2.0 * p_.damping * heading_error / settle_m;
   const double kappa = kappa_sum / double(kappa_n) + line_return;
   // The lean that curvature needs, within what the ground holds here: the roll from the
-  // ground's normal at most atan(grip_use mu) (lean danger below grip_use), and the lean limit.
+  // ground's normal at most atan(lean_grip_use mu_side) (lean danger below lean_grip_use, mu_side
+  // the tyres' side axis per newton at rest's load: the surface's mu times their lateral
+  // friction ratio), and the lean limit.
   // The ground is the one under the wheels where the body feels it, else the line's there.
   const bool feels_ground = s.mu > 0;
   const double mu = feels_ground ? s.mu : here.mu;
@@ -152,7 +163,8 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
                       : here.jump_approach ? std::clamp(line_roll, ground_roll - approach_band,
                                                         ground_roll + approach_band)
                                            : line_roll;
-  const double grip_roll = std::atan(p_.lean_grip_use * mu);
+  const double side = tyres_.lateral_friction_ratio;
+  const double grip_roll = std::atan(p_.lean_grip_use * side * mu);
   const double max_lean = p_.max_lean_deg * kRadPerDeg;
   double lo = std::max(-max_lean, ground_roll - grip_roll);
   double hi = std::min(max_lean, ground_roll + grip_roll);
@@ -163,7 +175,7 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   const std::size_t lean_end = line_.ahead(at, v * p_.lean_lookahead_s);
   for (std::size_t i = at; i != lean_end;) {
     i = line_.next(i);
-    const double room = std::atan(p_.lean_grip_use * pts[i].mu);
+    const double room = std::atan(p_.lean_grip_use * side * pts[i].mu);
     lo_ahead = std::max(lo_ahead, pts[i].ground_roll_rad - room);
     hi_ahead = std::min(hi_ahead, pts[i].ground_roll_rad + room);
   }

@@ -16,6 +16,28 @@ namespace {
 // Curvature is measured over this much line either side of a point (m): centerline points lie
 // up to 2 m apart, and a heading change over one short segment is noise, not a corner.
 constexpr double kCurvatureSpanM = 3.0;
+// The fixed point of a banked turn's grip speed and its load (below) settles to well under
+// 0.1 % in this many rounds: the load sensitivity's exponent is a small fraction.
+constexpr int kTurnLoadRounds = 4;
+// Bisections of the speed braking reaches over one line step: 2^-30 of a m/s or so.
+constexpr int kBrakeBisections = 30;
+
+// The wheels' load in a steady turn at speed v over their load at rest, N / (m g): the ground's
+// normal carries the weight's share g cos(beta) and the turn's v^2 kappa sin(beta), beta the
+// bank into the turn (seed 001 sec. 2.4.1's resultant resolved on the ground's normal).
+double turn_load(double bank_into_turn_rad, double kappa_abs, double v, double g) {
+  return std::max(
+      0.0, std::cos(bank_into_turn_rad) + v * v * kappa_abs * std::sin(bank_into_turn_rad) / g);
+}
+
+// The friction ellipse's axes per newton of load at that load (vehicle/tyre.hpp): drive and
+// brake mu (N / N0)^-q, the side the lateral ratio times that. At rest's load, the surface's mu.
+double brake_friction(const TyreGrip& t, double mu, double load) {
+  return load > 0 ? mu * std::pow(load, -t.load_sensitivity) : mu;
+}
+double side_friction(const TyreGrip& t, double mu, double load) {
+  return t.lateral_friction_ratio * brake_friction(t, mu, load);
+}
 }  // namespace
 
 std::size_t RidingLine::next(std::size_t i, std::size_t steps) const {
@@ -110,7 +132,8 @@ void RidingLine::plan_jumps(const AutopilotParams& p, double g) {
   }
 }
 
-RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
+RidingLine::RidingLine(const Track& track, const AutopilotParams& p, const TyreGrip& tyres,
+                       double g)
     : closed_(track.centerline_closed) {
   const std::vector<Vec3d>& line = track.centerline;
   const std::size_t n = line.size();
@@ -172,24 +195,46 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
                       surfaces.by_id(hm.surface_at(pi.x - lx * b_m, pi.y - ly * b_m)).mu});
   }
 
+  plan_speeds(p, tyres, g);
+  // Jumps last: a lip's speed is a floor that the corners beyond the landing do not lower (the
+  // braking for them comes after the landing, not in the air).
+  plan_jumps(p, g);
+}
+
+void RidingLine::plan_speeds(const AutopilotParams& p, const TyreGrip& tyres, double g) {
+  const std::size_t n = points_.size();
   // The speed each point allows on its own: the cruising speed, the lean limit
-  // (v^2 kappa <= g tan(max lean)) and the grip limit of the banked turn (seed 001 sec. 2.4.1's
-  // v_max with grip_use of the friction); on a bank steeper than the friction holds, at least
-  // the slowest safe speed with a margin.
+  // (v^2 kappa <= g tan(max lean)) and the tyres' side grip in the banked turn (seed 001
+  // sec. 2.4.1's v_max, with the share grip_use of the side axis of the tyres' friction
+  // ellipse at the turn's load: banked, the wheels carry more than their weight, and a tyre's
+  // grip per newton falls with its load, so the turn's speed and its load are solved together).
+  // On a bank steeper than the friction holds, at least the slowest safe speed with a margin
+  // (the side axis at rest's load: a bike that slows slides down the bank with less load).
+  // Camber does not enter the limit: camber thrust and slip share one side force, and the
+  // ellipse bounds it whichever makes it (vehicle/tyre.hpp).
   const double tan_max_lean = std::tan(p.max_lean_deg * kRadPerDeg);
   for (Point& pt : points_) {
     double v = p.speed_mps;
     const double k = std::fabs(pt.curvature);
     double level_v2 = std::numeric_limits<double>::infinity();  // the turn's limits, V^2
+    pt.grip_speed_mps = std::numeric_limits<double>::infinity();
     if (k > 1e-9) {
       const double r = 1.0 / k;
       const double bank_for_turn = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
       const double lean_v2 = g * tan_max_lean * r;
-      const double grip_v = safe_speeds(bank_for_turn, r, p.grip_use * pt.mu, g).v_max_mps;
+      double load = std::cos(bank_for_turn);
+      for (int round = 0; round < kTurnLoadRounds; ++round) {
+        const double grip = p.grip_use * side_friction(tyres, pt.mu, load);
+        pt.grip_speed_mps = safe_speeds(bank_for_turn, r, grip, g).v_max_mps;
+        if (!std::isfinite(pt.grip_speed_mps)) break;
+        load = turn_load(bank_for_turn, k, pt.grip_speed_mps, g);
+      }
+      const double grip_v = pt.grip_speed_mps;
       level_v2 = std::min(lean_v2, grip_v * grip_v);
       v = std::min(v, std::sqrt(lean_v2));
       v = std::min(v, grip_v);
-      const double v_min = safe_speeds(bank_for_turn, r, pt.mu, g).v_min_mps;
+      const double v_min =
+          safe_speeds(bank_for_turn, r, side_friction(tyres, pt.mu, 1.0), g).v_min_mps;
       if (std::isfinite(v_min)) v = std::max(v, std::min(p.speed_mps, p.min_speed_margin * v_min));
     }
     // Over a crest the wheels carry m (g - v^2 k_v): the lean limit and seed 001 sec. 2.4.1's
@@ -206,23 +251,43 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, double g)
   }
   // An open line ends at rest.
   if (!closed_) points_.back().planned_speed_mps = 0.0;
-  // Braking in time: walking back from each point, v^2 <= v_next^2 + 2 a ds, the deceleration
-  // what the plan allows and the surface holds. Twice round a loop carries a corner over the
-  // start.
+  // Braking in time: walking back from each point, v^2 <= v_next^2 + 2 a ds. The deceleration is
+  // the planned one, brake_decel_g, at most what the friction ellipse leaves beside the turn
+  // there: with the share u of the side grip the turn takes at that speed, the brakes have
+  // sqrt(1 - u^2) of the braking axis (both at the share grip_use), times the turn's load.
+  // So the braking is done before a turn taken at its grip's limit, and eased into a gentler
+  // one. Twice round a loop carries a corner over the start.
   const std::size_t passes = closed_ ? 2 * n : n - 1;
   std::size_t j = n - 1;
-  for (std::size_t k = 0; k < passes; ++k) {
+  for (std::size_t pass = 0; pass < passes; ++pass) {
     const std::size_t i = previous(j);
-    const double ds = std::hypot(line[j].x - line[i].x, line[j].y - line[i].y);
-    const double decel = std::min(p.brake_decel_g, p.grip_use * points_[i].mu) * g;
-    const double reach =
-        std::sqrt(points_[j].planned_speed_mps * points_[j].planned_speed_mps + 2.0 * decel * ds);
+    const Point& pt = points_[i];
+    const double ds = std::hypot(pt.at.x - points_[j].at.x, pt.at.y - points_[j].at.y);
+    const double k = std::fabs(pt.curvature);
+    const double bank_for_turn = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
+    const double v_next = points_[j].planned_speed_mps;
+    // The deceleration the ellipse leaves at i falls as the speed there rises (the turn takes
+    // more of the side grip): the speed at i is where v^2 = v_next^2 + 2 a(v) ds, bisected
+    // between the next point's speed and what the planned braking alone reaches.
+    const auto decel_at = [&](double v) {
+      if (k <= 1e-9) return std::min(p.brake_decel_g, p.grip_use * pt.mu) * g;
+      const double load = turn_load(bank_for_turn, k, v, g);
+      const double side_share =
+          std::min(1.0, lean_danger_from_bank(v, 1.0 / k, bank_for_turn,
+                                              p.grip_use * side_friction(tyres, pt.mu, load), g));
+      const double axis = p.grip_use * brake_friction(tyres, pt.mu, load) * load *
+                          std::sqrt(1.0 - side_share * side_share);
+      return std::min(p.brake_decel_g, axis) * g;
+    };
+    double slow = v_next, fast = std::sqrt(v_next * v_next + 2.0 * p.brake_decel_g * g * ds);
+    for (int round = 0; round < kBrakeBisections; ++round) {
+      const double v = 0.5 * (slow + fast);
+      (v * v <= v_next * v_next + 2.0 * decel_at(v) * ds ? slow : fast) = v;
+    }
+    const double reach = slow;
     points_[i].planned_speed_mps = std::min(points_[i].planned_speed_mps, reach);
     j = i;
   }
-  // Jumps last: a lip's speed is a floor that the corners beyond the landing do not lower (the
-  // braking for them comes after the landing, not in the air).
-  plan_jumps(p, g);
 }
 
 }  // namespace singletrack

@@ -80,8 +80,8 @@ Simulation::Simulation(const Scenario& scenario, TrackCache* cache) : scenario_(
     if (track_->centerline.size() < 2)
       throw InputError(scenario_.file, "autopilot",
                        "track '" + track_->name + "' has no centerline to follow");
-    autopilot_ =
-        std::make_unique<Autopilot>(*track_, scenario_.autopilot_params, environment_.gravity_mps2);
+    autopilot_ = std::make_unique<Autopilot>(*track_, scenario_.autopilot_params,
+                                             body_->tyre_grip(), environment_.gravity_mps2);
   }
 }
 

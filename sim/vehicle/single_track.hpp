@@ -61,6 +61,9 @@ class SingleTrackBody : public Body {
   const VehicleParams& params() const { return params_; }
   const VehicleState& vehicle_state() const { return state_; }
   RiderEffort effort() const override { return drivetrain_.effort(state_.drivetrain); }
+  TyreGrip tyre_grip() const override {
+    return {params_.tyre.lateral_friction_ratio, params_.tyre.load_sensitivity};
+  }
   double stored_energy_j() const override;
   double stabiliser_work_j() const override;
   double rider_steer_work_j() const override { return state_.steer_work_j; }

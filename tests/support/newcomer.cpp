@@ -33,7 +33,8 @@ Newcomer::Newcomer(const std::string& track, const std::string& vehicle, Device 
   s_start_m_ = s_last_m_ = line_->locate(sim_->body().state().position).s_m;
   const AutopilotParams line_params =
       load_autopilot_params(toml::table{{"speed_mps", p_.cruise_mps}}, "newcomer");
-  bends_ = std::make_unique<RidingLine>(t, line_params, sim_->environment().gravity_mps2);
+  bends_ = std::make_unique<RidingLine>(t, line_params, sim_->body().tyre_grip(),
+                                        sim_->environment().gravity_mps2);
   jump_square_deg_ = line_params.jump_approach_lean_deg;
 }
 

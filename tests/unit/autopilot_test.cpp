@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "probe/crash_rules.hpp"
 #include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/procedural.hpp"
@@ -82,7 +83,7 @@ TEST(Autopilot, PlansSlowerForTighterCornersAndBrakesToAStopAtAnOpenEnd) {
   const Simulation sim(
       parse_scenario_text(ride("mountain_road", "bicycle", 1.0, "speed_mps = 15.0\n"), "t"));
   AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 15.0}}, "t");
-  const RidingLine line(sim.track(), p, 9.81);
+  const RidingLine line(sim.track(), p, TyreGrip{}, 9.81);
   double straight = 0, tightest = 1e9, kappa_max = 0;
   for (const auto& pt : line.points()) {
     EXPECT_LE(pt.planned_speed_mps, 15.0 + 1e-9);
@@ -104,13 +105,101 @@ TEST(Autopilot, PlansSlowerForTighterCornersAndBrakesToAStopAtAnOpenEnd) {
   }
 }
 
+// The speed plan reads the vehicle's tyres (vehicle/tyre.hpp's friction ellipse): the wheels'
+// load in a steady turn over their load at rest, n = cos(beta) + v^2 kappa sin(beta) / g for the
+// bank beta into the turn, and the ellipse's axes per newton there, mu n^-q (brake) and the
+// lateral ratio times that (side).
+double turn_load(const RidingLine::Point& pt, double v, double g) {
+  const double bank = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
+  return std::cos(bank) + v * v * std::fabs(pt.curvature) * std::sin(bank) / g;
+}
+
+// A turn's grip speed is seed 001 sec. 2.4.1's v_max on the share grip_use of the tyres' side
+// axis at the load of that very turn: twice as much side grip where the ellipse is twice as
+// wide across, and less than the load-blind speed on a bank (the wheels carry more than their
+// weight there, and a tyre's grip per newton falls with load).
+TEST(SpeedPlanReadsTheTyres, ATurnsGripSpeedIsTheSideAxisAtTheTurnsOwnLoad) {
+  const double g = 9.81;
+  const Simulation sim(
+      parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 20.0\n"), "t"));
+  const AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 20.0}}, "t");
+  const RidingLine plain(sim.track(), p, TyreGrip{1.0, 0.0}, g);
+  const RidingLine narrow(sim.track(), p, TyreGrip{0.5, 0.0}, g);
+  const double q = 0.2;
+  const RidingLine loaded(sim.track(), p, TyreGrip{1.0, q}, g);
+  int banked = 0;
+  for (std::size_t i = 0; i < plain.points().size(); ++i) {
+    const RidingLine::Point& pt = plain.points()[i];
+    const double k = std::fabs(pt.curvature);
+    if (k < 1e-9) {
+      EXPECT_TRUE(std::isinf(pt.grip_speed_mps)) << "a straight at " << i;
+      continue;
+    }
+    const double r = 1.0 / k;
+    const double bank = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
+    const double side_narrow = p.grip_use * 0.5 * pt.mu;
+    EXPECT_NEAR(narrow.points()[i].grip_speed_mps, safe_speeds(bank, r, side_narrow, g).v_max_mps,
+                1e-9 * narrow.points()[i].grip_speed_mps)
+        << "at " << i;
+    const double v = loaded.points()[i].grip_speed_mps;
+    if (!std::isfinite(v)) continue;
+    // v solves v = v_max(grip_use mu n(v)^-q).
+    const double side_loaded = p.grip_use * pt.mu * std::pow(turn_load(pt, v, g), -q);
+    EXPECT_NEAR(safe_speeds(bank, r, side_loaded, g).v_max_mps, v, 1e-3 * v) << "at " << i;
+    if (turn_load(pt, v, g) > 1.2) {
+      ++banked;
+      EXPECT_LT(v, pt.grip_speed_mps) << "at " << i;
+    }
+    for (const RidingLine* line : {&plain, &narrow, &loaded})
+      EXPECT_LE(line->points()[i].planned_speed_mps, line->points()[i].grip_speed_mps + 1e-9);
+  }
+  EXPECT_GT(banked, 10) << "the velodrome's banked bends";
+}
+
+// Braking into a turn shares the tyres' grip with it (the friction ellipse): at the speed v
+// the turn takes the share u of the side grip, and the brakes have sqrt(1 - u^2) of the braking
+// axis, times the turn's load. Between neighbours the plan never slows faster than that, and on
+// the mountain road's bends the ellipse, not the planned braking, sets where braking starts.
+TEST(SpeedPlanReadsTheTyres, BrakingIntoATurnSharesTheEllipseWithIt) {
+  const double g = 9.81;
+  const Simulation sim(
+      parse_scenario_text(ride("mountain_road", "bicycle", 1.0, "speed_mps = 15.0\n"), "t"));
+  const AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 15.0}}, "t");
+  const TyreGrip tyres{1.0, 0.1};
+  const RidingLine line(sim.track(), p, tyres, g);
+  const auto ellipse_decel = [&](const RidingLine::Point& pt, double v) {
+    const double k = std::fabs(pt.curvature);
+    if (k < 1e-9) return std::min(p.brake_decel_g, p.grip_use * pt.mu) * g;
+    const double bank = pt.curvature > 0 ? -pt.ground_roll_rad : pt.ground_roll_rad;
+    const double n = turn_load(pt, v, g);
+    const double per_newton = pt.mu * std::pow(n, -tyres.load_sensitivity);
+    const double need = std::fabs(std::tan(std::atan(v * v * k / g) - bank));
+    const double u = std::min(1.0, need / (p.grip_use * tyres.lateral_friction_ratio * per_newton));
+    return std::min(p.brake_decel_g, p.grip_use * per_newton * n * std::sqrt(1.0 - u * u)) * g;
+  };
+  const auto& pts = line.points();
+  int eased = 0;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double ds = pts[i + 1].s_m - pts[i].s_m;
+    const double v0 = pts[i].planned_speed_mps, v1 = pts[i + 1].planned_speed_mps;
+    if (v0 <= v1) continue;
+    const double a = ellipse_decel(pts[i], v0);
+    EXPECT_LE(v0 * v0 - v1 * v1, 2.0 * a * ds + 1e-6) << "at " << i;
+    // Braking that binds where the turn leaves less than the planned braking.
+    const double plain = std::min(p.brake_decel_g, p.grip_use * pts[i].mu) * g;
+    if (std::fabs(v0 * v0 - v1 * v1 - 2.0 * a * ds) < 1e-4 && a < 0.9 * plain) ++eased;
+  }
+  std::printf("measured: %d line steps brake within what the turn leaves of the ellipse\n", eased);
+  EXPECT_GT(eased, 5);
+}
+
 // A double's gap: the plan takes its lip at the speed whose ballistic arc clears the landing,
 // above the cruising speed; a track without gaps has no such floor.
 TEST(Autopilot, PlansTheSpeedThatClearsAGap) {
   const AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 10.0}}, "t");
   const Simulation offroad(
       parse_scenario_text(ride("offroad", "motocross", 1.0, "speed_mps = 10.0\n"), "t"));
-  const RidingLine line(offroad.track(), p, 9.81);
+  const RidingLine line(offroad.track(), p, TyreGrip{}, 9.81);
   std::vector<double> lips;
   for (const auto& pt : line.points())
     if (pt.jump_speed_mps > 0) lips.push_back(pt.jump_speed_mps);
@@ -133,7 +222,7 @@ TEST(Autopilot, PlansTheSpeedThatClearsAGap) {
   EXPECT_LT(flown, 12.0);
   const Simulation velodrome(
       parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 10.0\n"), "t"));
-  const RidingLine laps(velodrome.track(), p, 9.81);
+  const RidingLine laps(velodrome.track(), p, TyreGrip{}, 9.81);
   for (const auto& pt : laps.points()) EXPECT_EQ(pt.jump_speed_mps, 0.0);
 }
 
@@ -149,7 +238,7 @@ TEST(Autopilot, PlansACrestNoFasterThanKeepsTheWheelsOnIt) {
     track.centerline.push_back({double(x), 0.0, track.heightmap.height(double(x), 0.0)});
   track.centerline_closed = false;
   const AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 20.0}}, "t");
-  const RidingLine line(track, p, 9.81);
+  const RidingLine line(track, p, TyreGrip{}, 9.81);
   const double k_top = 0.5 * std::pow(2 * std::numbers::pi / 20.0, 2);
   const auto at_x = [&](double x) {
     for (const auto& pt : line.points())

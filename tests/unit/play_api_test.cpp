@@ -253,7 +253,7 @@ TEST(StateGuard, LiveControlsAreChecked) {
   c.crouch = 0;
   AutopilotParams bad;
   bad.speed_mps = 5;
-  EXPECT_THROW(Autopilot(sim.track(), bad, 9.81), std::invalid_argument);
+  EXPECT_THROW(Autopilot(sim.track(), bad, TyreGrip{}, 9.81), std::invalid_argument);
 }
 
 }  // namespace

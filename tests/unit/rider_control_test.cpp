@@ -222,7 +222,7 @@ TEST(AutopilotInTheAir, MovesHisWeightToMeetTheLanding) {
   for (const double assist : {1.0, 0.5, 0.0}) {
     const double way = assist > 0 ? 1.0 : -1.0;
     const auto lean = [&](double pitch, double rate, bool on_ground) {
-      Autopilot pilot(track, p, kG);
+      Autopilot pilot(track, p, TyreGrip{}, kG);
       BodyState s;
       s.position = track.centerline.front();
       s.velocity = {10.0, 0.0, 0.0};
@@ -259,7 +259,7 @@ BodyState on_the_velodrome_line(const Track& track, double speed) {
 TEST(AutopilotTraction, RollsTheThrottleOffWhileTheRearSpinsAndBackOnOnceItGrips) {
   const AutopilotParams p = autopilot_params_at(20.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
-  Autopilot pilot(track, p, kG);
+  Autopilot pilot(track, p, TyreGrip{}, kG);
   BodyState s = on_the_velodrome_line(track, 5.0);
   const double dt = 1.0 / 240;
   ASSERT_DOUBLE_EQ(pilot.control(s, {}, dt).throttle, 1.0) << "far under the plan: full";
@@ -282,7 +282,7 @@ TEST(AutopilotTraction, InALeanAtTheLimitHeShutsTheThrottleNoFurtherThanNeutral)
   RiderEffort engine;
   engine.neutral_throttle = 0.12;
   const auto throttle = [&](double roll, bool on_ground) {
-    Autopilot pilot(track, p, kG);
+    Autopilot pilot(track, p, TyreGrip{}, kG);
     BodyState s = on_the_velodrome_line(track, 15.0);
     s.roll_rad = roll;
     s.ground_contact = on_ground;
@@ -306,7 +306,7 @@ TEST(AutopilotPosition, CrouchesAtSpeedAndSitsUpSlowerOrToBrake) {
   const Track track = resolve_track("velodrome", ".", "test", "track");
   const AutopilotParams p = autopilot_params_at(30.0);
   const auto crouch = [&](const AutopilotParams& params, double speed) {
-    Autopilot pilot(track, params, kG);
+    Autopilot pilot(track, params, TyreGrip{}, kG);
     return pilot.control(on_the_velodrome_line(track, speed), {}, 1.0 / 240).crouch;
   };
   EXPECT_EQ(crouch(p, p.crouch_speed_mps + 0.5), 1.0);
@@ -315,7 +315,7 @@ TEST(AutopilotPosition, CrouchesAtSpeedAndSitsUpSlowerOrToBrake) {
   toml::table slow;
   slow.insert("speed_mps", 2.0);  // far over the plan: he brakes
   const AutopilotParams braking = load_autopilot_params(slow, "test");
-  Autopilot pilot(track, braking, kG);
+  Autopilot pilot(track, braking, TyreGrip{}, kG);
   const Controls c =
       pilot.control(on_the_velodrome_line(track, braking.crouch_speed_mps + 5.0), {}, 1.0 / 240);
   ASSERT_GT(c.brake_front, 0.0);
@@ -346,13 +346,14 @@ BodyState on_the_line(const RidingLine& line, std::size_t i, double speed) {
 }
 
 // The lean the autopilot's limit leaves from line point i at speed v: every point's cross slope
-// +- atan(lean_grip_use mu) from i over the next lean_lookahead_s of travel, within max_lean_deg.
+// +- atan(lean_grip_use mu_side) from i over the next lean_lookahead_s of travel, within
+// max_lean_deg (mu_side the tyres' side axis per newton, the lateral ratio times the surface's mu).
 std::pair<double, double> lean_room(const RidingLine& line, const AutopilotParams& p, std::size_t i,
-                                    double v) {
+                                    double v, double lateral_friction_ratio = 1.0) {
   const auto& pts = line.points();
   double lo = -p.max_lean_deg * kRadPerDeg, hi = p.max_lean_deg * kRadPerDeg;
   for (std::size_t k = i;; k = line.next(k)) {
-    const double room = std::atan(p.lean_grip_use * pts[k].mu);
+    const double room = std::atan(p.lean_grip_use * lateral_friction_ratio * pts[k].mu);
     lo = std::max(lo, pts[k].ground_roll_rad - room);
     hi = std::min(hi, pts[k].ground_roll_rad + room);
     if (k == line.ahead(i, v * p.lean_lookahead_s)) break;
@@ -366,7 +367,7 @@ TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
   const Track track = resolve_track("offroad", ".", "test", "track");
   const AutopilotParams p = autopilot_params_at(7.0);
   const double speed = 7.0;
-  const RidingLine line(track, p, kG);
+  const RidingLine line(track, p, TyreGrip{}, kG);
   // Where the berm ends: steep ground here, flat within the look ahead; the sharpest such point
   // (where the turn asks for the most lean).
   std::size_t end = line.points().size();
@@ -388,7 +389,7 @@ TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
   const auto lean = [&](double lookahead_s) {
     AutopilotParams q = p;
     q.lean_lookahead_s = lookahead_s;
-    Autopilot pilot(track, q, kG);
+    Autopilot pilot(track, q, TyreGrip{}, kG);
     return pilot.control(s, {}, 1.0 / 240).lean_deg * kRadPerDeg;
   };
   // What the ground from here to the look ahead's end holds.
@@ -401,13 +402,45 @@ TEST(AutopilotGroundAhead, AtABermsEndHeLeansForTheGroundPastIt) {
   EXPECT_LE(looking, hi + 1e-9);
 }
 
+// The lean's limit reads the tyres' side grip: a tyre whose friction ellipse is half as wide
+// across as along leaves him the lean atan(lean_grip_use mu / 2) from the ground's normal, where
+// the surface's whole mu would let him lean further.
+TEST(AutopilotGroundAhead, HeLeansNoFurtherThanTheTyresSideGripHolds) {
+  const Track track = resolve_track("offroad", ".", "test", "track");
+  const double speed = 10.0;
+  const AutopilotParams p = autopilot_params_at(speed);
+  const RidingLine line(track, p, TyreGrip{}, kG);
+  int checked = 0;
+  for (std::size_t i = 0; i < line.points().size(); i += 25) {
+    const RidingLine::Point& pt = line.points()[i];
+    if (pt.jump_approach || pt.jump_flight) continue;
+    // Heading 0.5 rad off the line: the turn back asks for a hard lean either way.
+    for (const double off : {-0.5, 0.5}) {
+      BodyState s = on_the_line(line, i, speed);
+      const double course = pt.heading_rad + off;
+      s.velocity = {speed * std::cos(course), speed * std::sin(course), 0.0};
+      const auto lean = [&](const TyreGrip& tyres) {
+        Autopilot pilot(track, p, tyres, kG);
+        return pilot.control(s, {}, 1.0 / 240).lean_deg * kRadPerDeg;
+      };
+      const auto [lo, hi] = lean_room(line, p, i, speed, 0.5);
+      if (lo > hi) continue;  // the ground ahead leaves no room: he takes the room here
+      const double narrow = lean(TyreGrip{0.5, 0.0}), wide = lean(TyreGrip{});
+      EXPECT_GE(narrow, lo - 1e-9) << "at " << i;
+      EXPECT_LE(narrow, hi + 1e-9) << "at " << i;
+      if (wide < lo - 1e-3 || wide > hi + 1e-3) ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10) << "where the whole mu would lean him further";
+}
+
 // On a jump's approach he steers back towards the line, leaning at most jump_approach_lean_deg
 // from square to the ground (a lean's rate at the lip carries through the flight); in the
 // flight he holds the bike square.
 TEST(AutopilotGroundAhead, OnAJumpsApproachHeSteersForTheLineWithinTheBand) {
   const Track track = resolve_track("offroad", ".", "test", "track");
   const AutopilotParams p = autopilot_params_at(7.0);
-  const RidingLine line(track, p, kG);
+  const RidingLine line(track, p, TyreGrip{}, kG);
   std::size_t approach = line.points().size();
   for (std::size_t i = 0; i < line.points().size(); ++i)
     if (line.points()[i].jump_approach && !line.points()[i].jump_flight) {
@@ -418,7 +451,7 @@ TEST(AutopilotGroundAhead, OnAJumpsApproachHeSteersForTheLineWithinTheBand) {
   const RidingLine::Point& pt = line.points()[approach];
   const double band = p.jump_approach_lean_deg * kRadPerDeg;
   for (const double side : {-3.0, 3.0}) {  // m off the line, + = left of it
-    Autopilot pilot(track, p, kG);
+    Autopilot pilot(track, p, TyreGrip{}, kG);
     BodyState s = on_the_line(line, approach, 10.0);
     s.position.x += -std::sin(pt.heading_rad) * side;
     s.position.y += std::cos(pt.heading_rad) * side;
@@ -435,7 +468,7 @@ TEST(AutopilotGroundAhead, ForTheLastMomentsBeforeALipHeHoldsItSquare) {
   const Track track = resolve_track("offroad", ".", "test", "track");
   const AutopilotParams p = autopilot_params_at(7.0);
   ASSERT_GT(p.jump_square_s, 0.0);
-  const RidingLine line(track, p, kG);
+  const RidingLine line(track, p, TyreGrip{}, kG);
   const auto& pts = line.points();
   std::size_t lip = pts.size();
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -466,7 +499,7 @@ TEST(AutopilotGroundAhead, ForTheLastMomentsBeforeALipHeHoldsItSquare) {
     for (const double side : {-3.0, 3.0}) {  // m off the line, + = left of it
       SCOPED_TRACE(std::to_string(metres) + " m before the lip, " + std::to_string(side) +
                    " m off the line");
-      Autopilot pilot(track, p, kG);
+      Autopilot pilot(track, p, TyreGrip{}, kG);
       BodyState s = on_the_line(line, at, kSpeed);
       s.position.x += -std::sin(pt.heading_rad) * side;
       s.position.y += std::cos(pt.heading_rad) * side;
@@ -486,7 +519,7 @@ TEST(AutopilotGroundAhead, ForTheLastMomentsBeforeALipHeHoldsItSquare) {
 TEST(AutopilotGroundAhead, TheTurnAheadOnItsBankDoesNotBrakeHimOnTheFlatBeforeIt) {
   const Track track = resolve_track("offroad", ".", "test", "track");
   const AutopilotParams p = autopilot_params_at(12.0);
-  const RidingLine line(track, p, kG);
+  const RidingLine line(track, p, TyreGrip{}, kG);
   const auto& pts = line.points();
   // A point on level ground with a berm's bank and sharper curvature in the preview, which the
   // room on the turn's side here could not turn at the plan's speed, though the curvature here
@@ -512,7 +545,7 @@ TEST(AutopilotGroundAhead, TheTurnAheadOnItsBankDoesNotBrakeHimOnTheFlatBeforeIt
   const double v = pts[at].planned_speed_mps;
   const RidingLine::Point& preview = pts[line.ahead(at, 0.5 * v * p.preview_s)];
   {
-    Autopilot pilot(track, p, kG);
+    Autopilot pilot(track, p, TyreGrip{}, kG);
     pilot.control(on_the_line(line, at, v), {}, 1.0 / 240);
     EXPECT_DOUBLE_EQ(pilot.target_speed_mps(), preview.planned_speed_mps)
         << "on the line before the berm he rides the plan";
@@ -523,7 +556,7 @@ TEST(AutopilotGroundAhead, TheTurnAheadOnItsBankDoesNotBrakeHimOnTheFlatBeforeIt
   BodyState s = on_the_line(line, at, v);
   const double course = pts[at].heading_rad - psi;
   s.velocity = {v * std::cos(course), v * std::sin(course), 0.0};
-  Autopilot pilot(track, p, kG);
+  Autopilot pilot(track, p, TyreGrip{}, kG);
   pilot.control(s, {}, 1.0 / 240);
   const double settle_m = std::max(p.settle_min_m, v * p.settle_time_s);
   const double kappa_now = pts[at].curvature + 2.0 * p.damping * psi / settle_m;
@@ -541,7 +574,7 @@ TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
   const Track track = resolve_track("velodrome", ".", "test", "track");
   RiderEffort engine;
   engine.neutral_throttle = 0.12;
-  Autopilot on_ground(track, p, kG), flying(track, p, kG);
+  Autopilot on_ground(track, p, TyreGrip{}, kG), flying(track, p, TyreGrip{}, kG);
   BodyState s = on_the_velodrome_line(track, 12.0);  // far over the plan
   const Controls braking = on_ground.control(s, engine, 1.0 / 240);
   ASSERT_GT(braking.brake_front, 0.5);
@@ -562,7 +595,7 @@ TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
   EXPECT_DOUBLE_EQ(flying.control(s, engine, 1.0 / 240).throttle, 0.0);
   // Pedals (nothing brakes the wheel): he keeps them turning as the plan asks.
   RiderEffort pedals;
-  Autopilot cyclist(track, p, kG);
+  Autopilot cyclist(track, p, TyreGrip{}, kG);
   s.rear_rim_speed_mps = 0.0;
   s.velocity = {4.0, 0.0, 0.0};  // under the plan: he pedals
   EXPECT_GT(cyclist.control(s, pedals, 1.0 / 240).throttle, 0.0);
@@ -581,7 +614,7 @@ TEST(AutopilotInTheAir, WithThePitchAssistOffHeTurnsTheBikeWithTheRearWheel) {
   engine.neutral_throttle = 0.12;
   constexpr double kSpeed = 12.0;
   const auto in_air = [&](double pitch, double rim_ratio, double assist) {
-    Autopilot pilot(track, p, kG);
+    Autopilot pilot(track, p, TyreGrip{}, kG);
     BodyState s = on_the_velodrome_line(track, kSpeed);
     s.ground_contact = false;
     s.pitch_rad = pitch;
@@ -622,7 +655,7 @@ TEST(AutopilotInTheAir, WithThePitchAssistOffHeTurnsTheBikeWithTheRearWheel) {
 TEST(AutopilotTraction, EasesTheFrontBrakeWhileTheFrontTyreSlides) {
   const AutopilotParams p = autopilot_params_at(5.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
-  Autopilot pilot(track, p, kG);
+  Autopilot pilot(track, p, TyreGrip{}, kG);
   BodyState s = on_the_velodrome_line(track, 15.0);
   const double dt = 1.0 / 240;
   ASSERT_DOUBLE_EQ(pilot.control(s, {}, dt).brake_front, 1.0) << "far over the plan: full";
@@ -643,7 +676,7 @@ TEST(AutopilotTraction, EasesTheFrontBrakeWhileTheFrontTyreSlides) {
 TEST(AutopilotTraction, EasesTheEngineBrakingAndTheRearBrakeWhileTheRearLocks) {
   const AutopilotParams p = autopilot_params_at(5.0);
   const Track track = resolve_track("velodrome", ".", "test", "track");
-  Autopilot pilot(track, p, kG);
+  Autopilot pilot(track, p, TyreGrip{}, kG);
   BodyState s = on_the_velodrome_line(track, 15.0);
   RiderEffort effort;
   effort.neutral_throttle = 0.2;
@@ -662,7 +695,7 @@ TEST(AutopilotTraction, EasesTheEngineBrakingAndTheRearBrakeWhileTheRearLocks) {
   c = pilot.control(s, effort, dt);
   EXPECT_NEAR(c.brake_rear, 1.0 - eased + dt / p.traction_recover_s, 1e-9);
   s.drive_grip_used = p.traction_peak_share + 0.1;  // spinning under drive: not this feel
-  Autopilot fresh(track, p, kG);
+  Autopilot fresh(track, p, TyreGrip{}, kG);
   for (int i = 0; i < locking; ++i) c = fresh.control(s, effort, dt);
   EXPECT_DOUBLE_EQ(c.brake_rear, 1.0);
 }

@@ -24,8 +24,8 @@ struct AutopilotParams {
   double damping = 0;       // zeta of line keeping
   double relocate_m = 0;    // farther than this from the line: find the place anew
   double max_lean_deg = 0;
-  double grip_use = 0;       // share of the surface's friction the plan's corners use
-  double lean_grip_use = 0;  // share the lean may use
+  double grip_use = 0;       // share of the tyres' grip (their friction ellipse) the plan uses
+  double lean_grip_use = 0;  // share of their side grip the lean may use
   double bank_probe_m = 0;
   double min_speed_margin = 0;
   double steer_min_speed_mps = 0;
@@ -61,10 +61,12 @@ struct AutopilotParams {
 // (singletrack/content_tables.hpp, inside the library).
 
 // The line the autopilot rides, with what it needs along it: the track's centerline, the
-// curvature, the ground's cross slope and grip, and the speed plan. Constant once built.
+// curvature, the ground's cross slope and grip, and the speed plan the vehicle's tyres allow
+// there. Constant once built.
 class RidingLine {
  public:
-  RidingLine(const Track& track, const AutopilotParams& params, double gravity_mps2);
+  RidingLine(const Track& track, const AutopilotParams& params, const TyreGrip& tyres,
+             double gravity_mps2);
 
   struct Point {
     Vec3d at;                    // m
@@ -74,6 +76,9 @@ class RidingLine {
     double crest_curvature = 0;  // 1/m: the profile's, + = bending down (a crest), - = a dip
     double ground_roll_rad = 0;  // the ground's cross slope as a roll (+ = its normal leans right)
     double mu = 0;               // the least friction across the riding width
+    // The speed at which the turn here takes the share grip_use of the tyres' side grip
+    // (infinite on a straight, or where the bank holds the turn at any speed).
+    double grip_speed_mps = 0;
     double planned_speed_mps = 0;
     double jump_speed_mps = 0;   // at a jump's lip: the speed it needs (0 elsewhere)
     bool jump_approach = false;  // on the way to a lip: its floor holds here
@@ -92,6 +97,8 @@ class RidingLine {
  private:
   // The speed each jump's lip needs, and the floor it sets over the approach.
   void plan_jumps(const AutopilotParams& params, double gravity_mps2);
+  // Each point's own limits, then the braking to them within the friction ellipse.
+  void plan_speeds(const AutopilotParams& params, const TyreGrip& tyres, double gravity_mps2);
   std::vector<Point> points_;
   bool closed_ = false;
   double length_m_ = 0;
@@ -110,7 +117,8 @@ struct AutopilotState {
 
 class Autopilot {
  public:
-  Autopilot(const Track& track, AutopilotParams params, double gravity_mps2);
+  // tyres: the vehicle's (Body::tyre_grip), which the speed plan and the lean limit read.
+  Autopilot(const Track& track, AutopilotParams params, const TyreGrip& tyres, double gravity_mps2);
   // The controls for this instant from the body's state and the rider's effort; dt_s is the
   // time since the last call (the step: what the rider's feel of the rear's grip integrates).
   Controls control(const BodyState& state, const RiderEffort& effort, double dt_s);
@@ -127,6 +135,7 @@ class Autopilot {
   double line_slope(std::size_t at) const;  // the ground's pitch along the line there, rad
   RidingLine line_;
   AutopilotParams p_;
+  TyreGrip tyres_;
   double g_;
   AutopilotState state_;
 };

@@ -144,6 +144,15 @@ struct RiderEffort {
   double neutral_throttle = 0.0;
 };
 
+// What a controller that plans its speed may know of the tyres' grip (vehicle/tyre.hpp): the
+// friction ellipse's axes per newton of load are mu (N / N0)^-q for drive and brake and
+// lateral_friction_ratio times that for the side force, N0 the wheel's load at rest. A body
+// without tyres (the sphere) grips as the surface's mu alike every way.
+struct TyreGrip {
+  double lateral_friction_ratio = 1.0;
+  double load_sensitivity = 0.0;  // q
+};
+
 // A parameter a player may tune live (play's tuning panel): its vehicle-file key (dotted, with
 // [i] for an array element), value, sane range and unit.
 struct Tunable {
@@ -176,6 +185,7 @@ class Body {
   // The pose for drawing.
   virtual BodyPose pose() const = 0;
   virtual RiderEffort effort() const { return {}; }
+  virtual TyreGrip tyre_grip() const { return {}; }
   // Energy the body holds that its rigid bodies' motion does not show, J: a bike's wheel spin,
   // its suspension springs and the rider's mount springs. With the rigid bodies' kinetic and
   // potential energy it is what coasting may not increase (the chaos campaign's rule).
