@@ -390,7 +390,15 @@ void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double
   // motocross's front met the ground 2 deg off its path and its side force yawed the bike at
   // 13 deg/s.
   const double air_bar = params_.has_rider ? params_.rider.air_bar_max_deg * kRadPerDeg : 0.0;
-  state_.bar_target_rad = !both_down
+  // Rolling backwards (down a hill he could not climb) he holds the bars straight: eq. 3 steers
+  // into the fall of a bike going forwards, its Ay there read half a turn (pi) off the heading
+  // and slammed the bars to the lock, and on a free front the reversed trail swung the front
+  // round until the bike faced down the hill. His feet, or the assist, hold the lean.
+  const double forward_mps = double(bike_velocity.x()) * std::cos(pose.heading_rad) +
+                             double(bike_velocity.y()) * std::sin(pose.heading_rad);
+  const bool rolling_back = forward_mps < -kYawSlipMinSpeedMps;
+  state_.bar_target_rad = rolling_back ? 0.0
+                          : !both_down
                               ? std::clamp(yaw_slip, -air_bar, air_bar)
                               : handlebar_angle(params_.steering, pose.roll_rad,
                                                 state_.lean_target_rad, yaw_slip, speed, grip_lock);

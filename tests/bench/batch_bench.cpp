@@ -94,6 +94,12 @@ BENCHMARK_CAPTURE(BM_AutopilotLap, mountain_road_motocross, "mountain_road", "mo
 BENCHMARK_CAPTURE(BM_AutopilotLap, offroad_motocross, "offroad", "motocross", 10.0, 400.0)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// The game bike the preset replaced (prescribed bars, two bodies fewer): the free machine's cost
+// against it in the same run (docs/PERFORMANCE.md).
+BENCHMARK_CAPTURE(BM_AutopilotLap, offroad_motocross_prescribed, "offroad", "motocross_prescribed",
+                  10.0, 400.0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace singletrack

@@ -18,11 +18,12 @@
 namespace singletrack {
 namespace {
 
+// At assist 0: the rider's steering alone holds the bike (a physics test at speed).
 std::string ride(const std::string& track, const std::string& vehicle, double duration_s,
                  const std::string& autopilot) {
   return "track = \"" + track + "\"\nvehicle = \"" + vehicle +
-         "\"\nduration_s = " + std::to_string(duration_s) + "\noutput_hz = 10\n[autopilot]\n" +
-         autopilot;
+         "\"\nduration_s = " + std::to_string(duration_s) +
+         "\noutput_hz = 10\n[assist]\nroll = 0.0\npitch = 0.0\n[autopilot]\n" + autopilot;
 }
 
 int count(const RunSummary& s, const std::string& type) {

@@ -81,6 +81,8 @@ struct Outcome {
 
 // Rides at `speed`, held by the power its resistances take, onto `track`. `controls` adds keys to
 // the t = 0 input; `tables` adds whole tables to the scenario.
+// At assist 0 (a physics test: nothing from the world holds the bike) unless `tables` sets its
+// own [assist].
 Outcome ride(const std::string& vehicle, const std::string& track, double speed, double duration,
              const std::string& controls = "", const std::string& tables = "") {
   const test::Run probe =
@@ -91,11 +93,12 @@ Outcome ride(const std::string& vehicle, const std::string& track, double speed,
       (p.at("mass_total_kg") * p.at("g") * p.at("crr") +
        0.5 * p.at("air_density") * p.at("cd") * p.at("frontal_area_m2") * speed * speed) /
       p.at("drivetrain_efficiency");
-  return {test::run_text("track = \"" + track + "\"\nvehicle = \"" + vehicle +
-                         "\"\nduration_s = " + std::to_string(duration) +
-                         "\noutput_hz = 40\n[start]\nspeed_mps = " + std::to_string(speed) + "\n" +
-                         tables + "\n[[input]]\nt = 0.0\npower_w = " + std::to_string(power) +
-                         "\n" + controls)};
+  return {test::run_text(
+      "track = \"" + track + "\"\nvehicle = \"" + vehicle +
+      "\"\nduration_s = " + std::to_string(duration) + "\noutput_hz = 40\n" +
+      (tables.find("[assist]") == std::string::npos ? "[assist]\nroll = 0.0\npitch = 0.0\n" : "") +
+      "[start]\nspeed_mps = " + std::to_string(speed) + "\n" + tables +
+      "\n[[input]]\nt = 0.0\npower_w = " + std::to_string(power) + "\n" + controls)};
 }
 
 std::string wall(double angle_deg) {

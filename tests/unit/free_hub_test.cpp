@@ -33,7 +33,7 @@ const char* const kFreeHubParams =
     "\"front_wheel.spring_preload_n\" = 100.0\n\"rear_wheel.spring_preload_n\" = 100.0\n";
 
 VehicleParams free_hub_params() {
-  VehicleParams p = test::vehicle_params("motocross_free");
+  VehicleParams p = test::vehicle_params("motocross");
   p.front.unsprung_mass_kg = 9.5;
   p.rear.unsprung_mass_kg = 13.5;
   p.front.spring_preload_n = p.rear.spring_preload_n = 100.0;
@@ -46,11 +46,10 @@ const SingleTrackBody& free_bike_of(const Simulation& sim) {
 
 Scenario free_hub_scenario(const std::string& track, double duration, double speed,
                            const std::string& rest = "") {
-  return parse_scenario_text(
-      "track = \"" + track +
-          "\"\nvehicle = \"motocross_free\"\nduration_s = " + std::to_string(duration) + "\n" +
-          kFreeHubParams + rest + "[start]\nspeed_mps = " + std::to_string(speed) + "\nx = -20\n",
-      "free_hub");
+  return parse_scenario_text("track = \"" + track + "\"\nvehicle = \"motocross\"\nduration_s = " +
+                                 std::to_string(duration) + "\n" + kFreeHubParams + rest +
+                                 "[start]\nspeed_mps = " + std::to_string(speed) + "\nx = -20\n",
+                             "free_hub");
 }
 
 TEST(FreeHub, TheHubsComeOutOfTheBodiesThatCarryThemAndAddUpToTheFile) {
@@ -149,7 +148,7 @@ TEST(FreeHub, OverWhoopsAtAssistZeroTheWheelsFollowTheGroundAndTheFrameMovesLess
 }
 
 TEST(FreeHub, AWheelMassThatCannotBeItsOwnIsAnErrorNamingTheKey) {
-  const std::string scenario = "track = \"flat\"\nvehicle = \"motocross_free\"\nduration_s = 0.1\n";
+  const std::string scenario = "track = \"flat\"\nvehicle = \"motocross\"\nduration_s = 0.1\n";
   for (const auto& [sets, key] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            // Less than the wheel: the wheel itself moves on the suspension.
            {{"params.front_wheel.unsprung_mass_kg=5"}, "front_wheel.unsprung_mass_kg"},

@@ -41,7 +41,7 @@ struct FrameShape {
 
 TEST(PartShape, APartThatIsTheWholeBodyIsItsPlainBox) {
   // The prescribed motocross's frame without hubs: the body is the file's frame.
-  const FrameShape f("motocross");
+  const FrameShape f("motocross_prescribed");
   EXPECT_EQ(f.shape.shape().getShapeType(), BOX_SHAPE_PROXYTYPE);
   EXPECT_TRUE(f.shape.box_in_body().getOrigin().isZero());
 }
@@ -49,7 +49,7 @@ TEST(PartShape, APartThatIsTheWholeBodyIsItsPlainBox) {
 TEST(PartShape, TheForksBoxStaysOnTheForkNotOnItsWheel) {
   // The free motocross's front assembly carries the 8 kg wheel at its hub (0.36 m up): the
   // body's centre is 0.16 m below the fork's own. The box is the fork's, about its com_m.
-  const VehicleParams p = test::vehicle_params("motocross_free");
+  const VehicleParams p = test::vehicle_params("motocross");
   ASSERT_TRUE(p.front_assembly);
   const BodyPart& fork = p.front_assembly->body;
   const MassProperties body =

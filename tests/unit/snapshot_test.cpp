@@ -128,11 +128,12 @@ TEST(Snapshot, ABicycleRestoredMidFallTumblesOnAsTheUninterruptedRun) {
 }
 
 // Head on into a wall at 8 m/s: over the bars, the bike and rider down on the terrain; `params`
-// a [params] table for the vehicle, or nothing.
+// a [params] table for the vehicle, or nothing. The game bike (motocross_prescribed.toml): its
+// prescribed hubs are what the second case restores.
 Scenario motocross_into_a_wall(const std::string& params) {
   return parse_scenario_text(R"(
 track = "wall:distance_m=6,height_m=1,angle_deg=90,size_m=200"
-vehicle = "motocross"
+vehicle = "motocross_prescribed"
 duration_s = 5.0
 )" + params + R"(
 [start]

@@ -26,7 +26,8 @@ namespace {
 
 constexpr double kG = 9.81;
 
-// The motocross with its wheels' own masses (docs/PHYSICS.md, "The wheels' own masses"): 12 and
+// The game bike (motocross_prescribed.toml: its hubs slide on the frame, prescribed) with its
+// wheels' own masses (docs/PHYSICS.md, "The wheels' own masses"): 12 and
 // 15 kg on the fork and the swingarm, the frame's tensor (wheels included) large enough to hold
 // them, the preloads that keep its sag with the springs no longer carrying the wheels.
 const char* const kHubParams =
@@ -35,7 +36,7 @@ const char* const kHubParams =
     "\"rear_wheel.spring_preload_n\" = 550.0\n";
 
 VehicleParams hub_params() {
-  VehicleParams p = test::vehicle_params("motocross");
+  VehicleParams p = test::vehicle_params("motocross_prescribed");
   p.front.unsprung_mass_kg = 12.0;
   p.rear.unsprung_mass_kg = 15.0;
   p.frame.inertia_kg_m2 = {9.0, 26.0, 21.0};
@@ -51,11 +52,11 @@ const SingleTrackBody& bike_of(const Simulation& sim) {
 // rest: more of the scenario's tables before [start]; extra_params: more [params] lines.
 Scenario scenario_text(const std::string& track, double duration, double speed,
                        const std::string& rest = "", const std::string& extra_params = "") {
-  return parse_scenario_text("track = \"" + track + "\"\nvehicle = \"motocross\"\nduration_s = " +
-                                 std::to_string(duration) + "\n" + kHubParams + extra_params +
-                                 rest + "[start]\nspeed_mps = " + std::to_string(speed) +
-                                 "\nx = -20\n",
-                             "unsprung");
+  return parse_scenario_text(
+      "track = \"" + track + "\"\nvehicle = \"motocross_prescribed\"\nduration_s = " +
+          std::to_string(duration) + "\n" + kHubParams + extra_params + rest +
+          "[start]\nspeed_mps = " + std::to_string(speed) + "\nx = -20\n",
+      "unsprung");
 }
 
 // The wheel's static load: the whole bike's weight shared by the lever rule about the COM.
@@ -213,11 +214,12 @@ TEST(UnsprungMass, OverTheOffroadTracksWhoopsTheFrameMovesLessThanTheWheels) {
   const Vec3d& p0 = track.centerline[at];
   const Vec3d& p1 = track.centerline[at + 1];
   const double heading = std::atan2(p1.y - p0.y, p1.x - p0.x) * 180.0 / std::numbers::pi;
-  const std::string text = "track = \"offroad\"\nvehicle = \"motocross\"\nduration_s = 8.0\n" +
-                           std::string(kHubParams) +
-                           "[autopilot]\nspeed_mps = 7.3\n[start]\nx = " + std::to_string(p0.x) +
-                           "\ny = " + std::to_string(p0.y) +
-                           "\nheading_deg = " + std::to_string(heading) + "\nspeed_mps = 7.0\n";
+  const std::string text =
+      "track = \"offroad\"\nvehicle = \"motocross_prescribed\"\nduration_s = 8.0\n" +
+      std::string(kHubParams) +
+      "[autopilot]\nspeed_mps = 7.3\n[start]\nx = " + std::to_string(p0.x) +
+      "\ny = " + std::to_string(p0.y) + "\nheading_deg = " + std::to_string(heading) +
+      "\nspeed_mps = 7.0\n";
   Simulation sim(parse_scenario_text(text, "offroad_whoops"));
   const SingleTrackBody& bike = bike_of(sim);
   const btRigidBody& frame = bike.frame();
@@ -291,7 +293,8 @@ TEST(UnsprungMass, ABadWheelMassOrTyreIsAnErrorNamingTheKey) {
             "front_wheel.tyre_deflection_limit_m"},
            {{front, "params.rear_wheel.unsprung_mass_kg=15"}, "frame.inertia_kg_m2"}}) {
     try {
-      test::run_text("track = \"flat\"\nvehicle = \"motocross\"\nduration_s = 0.1\n", sets);
+      test::run_text("track = \"flat\"\nvehicle = \"motocross_prescribed\"\nduration_s = 0.1\n",
+                     sets);
       ADD_FAILURE() << sets.back() << " accepted";
     } catch (const InputError& e) {
       EXPECT_NE(e.key().find(key), std::string::npos) << sets.back() << ": " << e.what();

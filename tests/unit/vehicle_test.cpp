@@ -17,12 +17,21 @@
 namespace singletrack {
 namespace {
 
+// Physics tests at speed ride at assist 0, nothing from the world holding the bike, unless the
+// test sets its own [assist]; the game bike (motocross_prescribed) rides at its file's, the
+// assist holding the lean that its prescribed bars do not.
+std::string assist_off(const std::string& vehicle, const std::string& inputs) {
+  return vehicle == "motocross_prescribed" || inputs.find("[assist]") != std::string::npos
+             ? ""
+             : "[assist]\nroll = 0.0\npitch = 0.0\n";
+}
+
 std::string scenario(const std::string& vehicle, const std::string& track, double duration,
                      double speed, const std::string& inputs = "", double heading = 0.0,
                      double start_x = 0.0) {
   return "track = \"" + track + "\"\nvehicle = \"" + vehicle +
-         "\"\nduration_s = " + std::to_string(duration) +
-         "\noutput_hz = 20\n[start]\nspeed_mps = " + std::to_string(speed) +
+         "\"\nduration_s = " + std::to_string(duration) + "\noutput_hz = 20\n" +
+         assist_off(vehicle, inputs) + "[start]\nspeed_mps = " + std::to_string(speed) +
          "\nheading_deg = " + std::to_string(heading) + "\nx = " + std::to_string(start_x) + "\n" +
          inputs;
 }
@@ -133,10 +142,12 @@ class Countersteer : public ::testing::TestWithParam<std::string> {};
 
 // Seed 001 sec. 2.3.3 / seed 000 sec. 2: to turn right the bars first go left, which leans the
 // bike right; only then do they turn into the turn. Nothing in the code steers left on purpose:
-// it comes out of eq. 3 and the tyre forces.
+// it comes out of eq. 3 through the rider's arms, the free front and the tyre forces (at assist
+// 0: nothing from the world leans the bike).
 TEST_P(Countersteer, EnteringARightTurnTheBarsFirstGoLeft) {
   const test::Run run = test::run_text(
-      scenario(GetParam(), "flat", 4.0, 8.0, "[[input]]\nt = 0.5\nlean_deg = 20.0\n"));
+      scenario(GetParam(), "flat", 4.0, 8.0,
+               "[[input]]\nt = 0.5\nlean_deg = 20.0\n[assist]\nroll = 0.0\npitch = 0.0\n"));
   const auto t = run.telemetry.column("t");
   const auto steer = run.telemetry.column("steer_deg");
   const auto roll = run.telemetry.column("roll_deg");
@@ -432,11 +443,15 @@ class Wheelie : public ::testing::TestWithParam<double> {};
 // Power ramps up slowly; the front must stay down below the at-rest figure and lift within 1.5 %
 // of it taken from where the centre of mass is at that moment: the drive goes through the rear
 // tyre (F is its force at the ground), and the rider sitting back on his mount and the frame's
-// squat move the centre of mass some 2.5 cm back, the lift some 5 % earlier than at rest.
+// squat move the centre of mass some 2.5 cm back, the lift some 5 % earlier than at rest. The
+// machine's law, at assist 0 (no pitch torque from the world) and with a rider who lets the front
+// rise (front_keep_share 0: his drive cap of vehicle/wheelie_guard.hpp keeps a fifth of the
+// front's load on it, and the front never lifts).
 TEST_P(Wheelie, FrontLiftsAtGLrOverHMinusHt) {
   const double thrust_height = GetParam();
   std::string inputs =
-      "[params]\n\"drive.thrust_point_m\" = [0.0, " + std::to_string(thrust_height) + "]\n";
+      "[assist]\nroll = 0.0\npitch = 0.0\n[params]\n\"drive.thrust_point_m\" = [0.0, " +
+      std::to_string(thrust_height) + "]\n\"rider.front_keep_share\" = 0.0\n";
   for (int i = 0; i < 160; ++i)
     inputs += "[[input]]\nt = " + std::to_string(0.05 * i) +
               "\npower_w = " + std::to_string(500.0 * i) + "\n";
@@ -466,6 +481,34 @@ TEST_P(Wheelie, FrontLiftsAtGLrOverHMinusHt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ThrustHeights, Wheelie, ::testing::Values(0.0, 0.1));
+
+// --- Rolling back ----------------------------------------------------------------------------
+
+// Facing up a 40 % hill from a standstill he rolls back down: he holds the bars straight (eq. 3
+// steers into the fall of a bike going forwards; its Ay read half a turn off the heading put the
+// bars on the lock, and the free front's reversed trail swung the bike round to face down the
+// hill). The assist holds the lean, as his feet would.
+TEST(RollingBack, TheRiderHoldsTheBarsStraightAndTheBikeKeepsFacingUpTheHill) {
+  for (const char* vehicle : {"bicycle", "motocross"}) {
+    const test::Run run = test::run_text(
+        "track = \"incline:grade_pct=40,size_m=400,cell_m=2\"\nvehicle = \"" +
+        std::string(vehicle) +
+        "\"\nduration_s = 4.0\noutput_hz = 20\n[assist]\nroll = 1.0\npitch = 1.0\n[start]\n"
+        "x = 0.0\nspeed_mps = 0.0\n");
+    const auto vx = run.telemetry.column("vx"), heading = run.telemetry.column("heading_deg");
+    const auto target = run.telemetry.column("rider_steer_target_deg");
+    const auto steer = run.telemetry.column("steer_deg");
+    int rolling_back = 0;
+    for (std::size_t i = 0; i < vx.size(); ++i) {
+      EXPECT_LT(std::fabs(heading[i]), 5.0) << vehicle << " row " << i;
+      if (vx[i] > -0.5) continue;
+      ++rolling_back;
+      EXPECT_EQ(target[i], 0.0) << vehicle << " row " << i;
+      EXPECT_LT(std::fabs(steer[i]), 2.0) << vehicle << " row " << i;
+    }
+    EXPECT_GT(rolling_back, 40) << vehicle << ": it rolls back down";
+  }
+}
 
 // --- Jumps
 // ------------------------------------------------------------------------------------------
@@ -508,20 +551,39 @@ TEST(Jump, LandsWhereAPointMassWithTheSameDragWould) {
 }
 
 // Seed 000 sec. 4.3: leaning forward or back is the rider's one control of pitch in the air.
-TEST(Jump, RiderLeanPitchesTheBikeInTheAir) {
-  auto pitch_mid_flight = [](double lean) {
-    const test::Run run = test::run_text(
-        scenario("motocross", kJump, 3.2, 15.0,
-                 "[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 2.45\nrider_lean = " +
-                     std::to_string(lean) + "\n"));
-    return run.telemetry.column("pitch_deg").back();
-  };
-  // In the air the bike is held along its flight path; the rider's lean pitches it off that.
-  const double back = pitch_mid_flight(-1.0), neutral = pitch_mid_flight(0.0),
-               forward = pitch_mid_flight(1.0);
+// The pitch in mid-flight off the ramp after the rider's lean from 2.45 s (just before the lip),
+// at the assist level `assist` (roll and pitch).
+double pitch_mid_flight(double lean, double assist) {
+  const std::string level = std::to_string(assist);
+  const test::Run run = test::run_text(
+      scenario("motocross", kJump, 3.2, 15.0,
+               "[assist]\nroll = " + level + "\npitch = " + level +
+                   "\n[[input]]\nt = 0.0\npower_w = 0.0\n[[input]]\nt = 2.45\nrider_lean = " +
+                   std::to_string(lean) + "\n"));
+  return run.telemetry.column("pitch_deg").back();
+}
+
+// With the pitch assist on, the bike is held along its flight path and the rider's lean offsets
+// the assist's target (content: stabiliser.rider_lean_pitch_deg): nose up leaning back.
+TEST(Jump, RiderLeanPitchesTheBikeInTheAirThroughTheAssist) {
+  const double back = pitch_mid_flight(-1.0, 1.0), neutral = pitch_mid_flight(0.0, 1.0),
+               forward = pitch_mid_flight(1.0, 1.0);
   EXPECT_GT(back - forward, 15.0) << "back " << back << " forward " << forward;
   EXPECT_GT(back, neutral + 5.0);     // nose up leaning back
   EXPECT_LT(forward, neutral - 5.0);  // nose down leaning forward
+}
+
+// At assist 0 nothing turns the bike in the air but the rider's own weight: bike and rider keep
+// one angular momentum, and his weight moving back above their common centre of mass turns the
+// bike nose down for as long as it stays back (forward, nose up): the physical way, the
+// opposite of the assist's.
+TEST(Jump, AtAssistZeroTheRidersWeightTurnsTheBikeTheOtherWay) {
+  const double back = pitch_mid_flight(-1.0, 0.0), neutral = pitch_mid_flight(0.0, 0.0),
+               forward = pitch_mid_flight(1.0, 0.0);
+  std::printf("measured: mid-flight pitch at assist 0, back %.2f neutral %.2f forward %.2f deg\n",
+              back, neutral, forward);
+  EXPECT_LT(back, neutral - 0.5);
+  EXPECT_GT(forward, neutral + 0.5);
 }
 
 // --- The rider's mount (seed 000 sec. 4.4)
@@ -595,9 +657,10 @@ TEST_P(StabiliserOff, WithoutRollItFallsOntoItsSide) {
 // (The motocross: the bicycle's 400 W cannot lift its front. Three quarters: wide open in first
 // the drive spins the rear tyre past its peak, and the sliding tyre cannot lift the front --
 // Wheelspin below.)
+// The game bike's pitch axis (motocross_prescribed.toml: the free preset's roll is its rider's).
 TEST(StabiliserPitchOff, FullThrottleFlipsTheMotocross) {
   const std::string full = "[[input]]\nt = 0.2\nthrottle = 0.75\n";
-  const std::string vehicle = "motocross";
+  const std::string vehicle = "motocross_prescribed";
   const test::Run on =
       test::run_text(scenario(vehicle, kLongFlat, 3.0, 3.0, full, 0.0, kLongStartX));
   const test::Run off = test::run_text(
@@ -653,11 +716,12 @@ TEST(Wheelspin, FullThrottleInFirstOnGrassSpinsTheRearUp) {
 
 // Full throttle in first from 3 m/s: sat neutral the front lifts a little and the bike rides
 // on; with the rider's weight back the pitch target rises, 40 kW beats the stabiliser's 600 N m,
-// and past loop_out_deg on the rear wheel the rider is off the back.
+// and past loop_out_deg on the rear wheel the rider is off the back. (The pitch assist's own
+// behaviour: the game bike, motocross_prescribed.toml.)
 TEST(LoopOut, FullThrottleLeaningBackLoopsOutSatNeutralItRidesOn) {
   auto full_throttle = [](double rider_lean) {
     return test::run_text(scenario(
-        "motocross", kLongFlat, 4.0, 3.0,
+        "motocross_prescribed", kLongFlat, 4.0, 3.0,
         "[[input]]\nt = 0.2\nthrottle = 1.0\nrider_lean = " + std::to_string(rider_lean) + "\n",
         0.0, kLongStartX));
   };
