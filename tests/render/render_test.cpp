@@ -77,8 +77,14 @@ class Render : public ::testing::Test {
   test::TempDir dir;
 };
 
+// 15 frames (a quarter of a second): the chase camera is behind the bike from the first, and the
+// three renders (full, no bike, no HUD) are of the same instant. At 40 frames the three took
+// 37 s of the release suite and 42 s of the sanitizer suite on the 2-core machine.
+constexpr int kPictureFrames = 15;
+
 TEST_F(Render, VelodromeFrameShowsSkyTrackBikeAndHud) {
-  const Image img = render(dir, "full", {"--track", "velodrome", "--vehicle", "bicycle"});
+  const Image img =
+      render(dir, "full", {"--track", "velodrome", "--vehicle", "bicycle"}, kPictureFrames);
   ASSERT_EQ(img.w, 1280);
   ASSERT_EQ(img.h, 720);
   // Not blank: the pixels vary.
@@ -102,12 +108,14 @@ TEST_F(Render, VelodromeFrameShowsSkyTrackBikeAndHud) {
   EXPECT_GT(red, 500);
   // The bike and rider near the centre: a render without them differs there, not in the sky.
   const Image no_bike =
-      render(dir, "no_bike", {"--track", "velodrome", "--vehicle", "bicycle", "--hide-bike"});
+      render(dir, "no_bike", {"--track", "velodrome", "--vehicle", "bicycle", "--hide-bike"},
+             kPictureFrames);
   EXPECT_GT(difference(img, no_bike, 0.45, 0.4, 0.55, 0.8), 15.0);
   EXPECT_LT(difference(img, no_bike, 0.4, 0.0, 0.6, 0.15), 1.0);
   // The HUD: top left.
   const Image no_hud =
-      render(dir, "no_hud", {"--track", "velodrome", "--vehicle", "bicycle", "--hide-hud"});
+      render(dir, "no_hud", {"--track", "velodrome", "--vehicle", "bicycle", "--hide-hud"},
+             kPictureFrames);
   EXPECT_GT(difference(img, no_hud, 0.0, 0.0, 0.22, 0.2), 10.0);
   EXPECT_LT(difference(img, no_hud, 0.4, 0.35, 0.6, 0.85), 1.0);
 }
