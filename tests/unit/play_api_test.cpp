@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "singletrack/autopilot.hpp"
+#include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/scenario.hpp"
 #include "singletrack/simulation.hpp"
@@ -254,6 +255,13 @@ TEST(StateGuard, LiveControlsAreChecked) {
   AutopilotParams bad;
   bad.speed_mps = 5;
   EXPECT_THROW(Autopilot(sim.track(), bad, TyreGrip{}, 9.81), std::invalid_argument);
+  // Tyres' grip given by hand must make an ellipse: a side axis above 0, q in [0, 1).
+  const AutopilotParams good = load_autopilot_params(toml::table{{"speed_mps", 5.0}}, "t");
+  EXPECT_NO_THROW(Autopilot(sim.track(), good, TyreGrip{}, 9.81));
+  for (const TyreGrip& tyres :
+       {TyreGrip{0.0, 0.1}, TyreGrip{std::nan(""), 0.1}, TyreGrip{1.0, -0.1}, TyreGrip{1.0, 1.0}})
+    EXPECT_THROW(Autopilot(sim.track(), good, tyres, 9.81), std::invalid_argument)
+        << tyres.lateral_friction_ratio << " " << tyres.load_sensitivity;
 }
 
 }  // namespace
