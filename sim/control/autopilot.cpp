@@ -262,11 +262,20 @@ Controls Autopilot::control(const BodyState& s, const RiderEffort& effort, doubl
   // spins it up for a nose that will be low (its spin-up turns the bike back), the rear brake
   // stops it for a high one, while the rim stays within air_wheel_spin_band of the ground's
   // speed.
+  // The same for the rear alone when only the front is down (the nose dropping off a whoop's
+  // back): there too the speed plan's throttle spun the free rear up, to three times the
+  // ground's speed, and it landed spinning, its side grip spent on the spin, and stepped out.
+  const double overspin = v > kCourseMinSpeedMps ? (s.rear_rim_speed_mps - v) / v : 0.0;
+  const double spin_holding_throttle =
+      std::clamp(effort.neutral_throttle - p_.air_spin_gain * overspin, 0.0, 1.0);
+  if (s.ground_contact && s.drive_wheel_up && effort.neutral_throttle > 0) {
+    c.brake_rear = 0.0;
+    c.throttle = spin_holding_throttle;
+  }
   if (!s.ground_contact) {
     c.brake_front = c.brake_rear = 0.0;
     if (effort.neutral_throttle > 0) {
-      const double overspin = v > kCourseMinSpeedMps ? (s.rear_rim_speed_mps - v) / v : 0.0;
-      c.throttle = std::clamp(effort.neutral_throttle - p_.air_spin_gain * overspin, 0.0, 1.0);
+      c.throttle = spin_holding_throttle;
       if (s.pitch_assist == 0 && air_pitch < 0 && overspin < p_.air_wheel_spin_band)
         c.throttle = std::max(c.throttle, -air_pitch);
       if (s.pitch_assist == 0 && air_pitch > 0 && overspin > -p_.air_wheel_spin_band) {

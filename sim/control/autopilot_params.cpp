@@ -22,6 +22,7 @@ AutopilotParams read_autopilot_params(const toml::table& doc, const std::string&
   p.grip_use = r.number("grip_use", {0.0, 1.0, true});
   p.lean_grip_use = r.number("lean_grip_use", {0.0, 1.0, true});
   p.bank_probe_m = r.number("bank_probe_m", io::between(0.05, 10.0));
+  p.crest_chord_m = r.number("crest_chord_m", io::between(0.1, 20.0));
   p.min_speed_margin = r.number("min_speed_margin", io::between(1.0, 3.0));
   p.steer_min_speed_mps = r.number("steer_min_speed_mps", io::between(0.0, 50.0));
   p.brake_decel_g = r.number("brake_decel_g", {0.0, 2.0, true});

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "probe/crash_rules.hpp"
 #include "singletrack/angles.hpp"
@@ -159,6 +160,22 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, const TyreG
     }
     return i;
   };
+  // The point d metres of the line on from point i (forwards or back), between its points; none
+  // past an open line's end.
+  const auto along_line = [&](std::size_t i, double d, bool forwards) -> std::optional<Vec3d> {
+    for (;;) {
+      const std::size_t j = forwards ? next(i) : previous(i);
+      if (j == i) return std::nullopt;
+      const double step = std::hypot(line[j].x - line[i].x, line[j].y - line[i].y);
+      if (step >= d) {
+        const double f = step > 0 ? d / step : 0.0;
+        return Vec3d{line[i].x + f * (line[j].x - line[i].x),
+                     line[i].y + f * (line[j].y - line[i].y), 0.0};
+      }
+      d -= step;
+      i = j;
+    }
+  };
   const Heightmap& hm = track.heightmap;
   const SurfaceTable& surfaces = SurfaceTable::standard();
   for (std::size_t i = 0; i < n; ++i) {
@@ -171,12 +188,16 @@ RidingLine::RidingLine(const Track& track, const AutopilotParams& p, const TyreG
     const double run_out = std::hypot(pb.x - pi.x, pb.y - pi.y);
     const double arc = run_in + run_out;
     pt.heading_rad = std::atan2(pb.y - pa.y, pb.x - pa.x);
-    // The profile over the same chords: its slope turns down at a crest (+), up in a dip.
-    if (a != i && b != i && run_in > 0 && run_out > 0) {
-      const double z_a = hm.height(pa.x, pa.y), z_i = hm.height(pi.x, pi.y),
-                   z_b = hm.height(pb.x, pb.y);
-      pt.crest_curvature =
-          -2.0 * (std::atan2(z_b - z_i, run_out) - std::atan2(z_i - z_a, run_in)) / arc;
+    // The profile's curvature over crest_chord_m of the line each way (content/autopilot.toml:
+    // a crest shorter than the turn's chords, a whoop, at the scale the bike's wheels cross
+    // it): its slope turns down at a crest (+), up in a dip. Read on the line itself, not
+    // along a chord: on a banked bend a chord cuts inside and down the bank.
+    const double c = p.crest_chord_m;
+    const std::optional<Vec3d> behind = along_line(i, c, false), beyond = along_line(i, c, true);
+    if (behind && beyond) {
+      const double z_a = hm.height(behind->x, behind->y), z_b = hm.height(beyond->x, beyond->y);
+      const double z_i = hm.height(pi.x, pi.y);
+      pt.crest_curvature = -(std::atan2(z_b - z_i, c) - std::atan2(z_i - z_a, c)) / c;
     }
     // The heading turns between the two chords' middles, half the arc apart (the very ends of
     // an open line have one chord: straight).

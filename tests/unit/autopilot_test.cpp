@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "probe/crash_rules.hpp"
+#include "singletrack/angles.hpp"
 #include "singletrack/content_tables.hpp"
 #include "singletrack/error.hpp"
 #include "singletrack/procedural.hpp"
@@ -247,7 +248,7 @@ TEST(Autopilot, PlansACrestNoFasterThanKeepsTheWheelsOnIt) {
     ADD_FAILURE() << "no line point at x = " << x;
     return line.points().front();
   };
-  // The 3 m chords read the top's curvature within 10 %, the plan there within 5 % of the law.
+  // The crest chords read the top's curvature within 10 %, the plan there within 5 % of the law.
   EXPECT_NEAR(at_x(10).crest_curvature, k_top, 0.1 * k_top);
   EXPECT_NEAR(at_x(10).planned_speed_mps, std::sqrt(9.81 / k_top), 0.05 * std::sqrt(9.81 / k_top));
   // The bump's concave feet are dips: no limit of their own (only the braking to the top).
@@ -257,6 +258,65 @@ TEST(Autopilot, PlansACrestNoFasterThanKeepsTheWheelsOnIt) {
   // bump has no crest at all.
   EXPECT_DOUBLE_EQ(at_x(-60).planned_speed_mps, 20.0);
   EXPECT_DOUBLE_EQ(at_x(40).crest_curvature, 0.0);
+}
+
+// Whoops (rounded bumps 3 m apart, 0.45 m high): their crests are read over crest_chord_m of the
+// line each way, the scale at which a bike's two wheels cross them. Over 1.5 m a top reads
+// 2 atan(h / c) / c against the troughs either side, and the plan takes it no faster than
+// v^2 = g / k_v; over 3 m each way the neighbouring tops read level and the row is ridden at
+// the cruising speed (the offroad track's whoops until physics 22).
+TEST(Autopilot, ReadsAWhoopsCrestsOverTheCrestChord) {
+  Track track =
+      make_procedural_track("whoops:distance_m=0,count=8,spacing_m=3,height_m=0.45,size_m=200");
+  for (int i = -160; i <= 160; ++i) {
+    const double x = 0.5 * i;
+    track.centerline.push_back({x, 0.0, track.heightmap.height(x, 0.0)});
+  }
+  track.centerline_closed = false;
+  const double g = 9.81, h = 0.45, cruise = 12.0;
+  const auto plan = [&](double chord) {
+    return RidingLine(
+        track,
+        load_autopilot_params(toml::table{{"speed_mps", cruise}, {"crest_chord_m", chord}}, "t"),
+        TyreGrip{}, g);
+  };
+  const auto at_x = [](const RidingLine& line, double x) {
+    for (const auto& pt : line.points())
+      if (std::fabs(pt.at.x - x) < 1e-6) return pt;
+    ADD_FAILURE() << "no line point at x = " << x;
+    return line.points().front();
+  };
+  const RidingLine read = plan(1.5), missed = plan(3.0);
+  const double k_top = 2.0 * std::atan(h / 1.5) / 1.5;
+  for (int top = 1; top < 7; ++top) {
+    const double x = 1.5 + 3.0 * top;
+    SCOPED_TRACE(x);
+    EXPECT_NEAR(at_x(read, x).crest_curvature, k_top, 0.05 * k_top);
+    EXPECT_NEAR(at_x(read, x).planned_speed_mps, std::sqrt(g / k_top), 0.05 * std::sqrt(g / k_top));
+    EXPECT_LT(std::fabs(at_x(missed, x).crest_curvature), 0.05 * k_top);
+    EXPECT_DOUBLE_EQ(at_x(missed, x).planned_speed_mps, cruise);
+  }
+  std::printf("measured: whoops' tops %.3f 1/m over 1.5 m (law %.3f), planned %.2f m/s\n",
+              at_x(read, 10.5).crest_curvature, k_top, at_x(read, 10.5).planned_speed_mps);
+}
+
+// On a banked bend the line runs level along the bank: its profile, read on the line itself,
+// has no crest there (read along straight chords, which cut inside and down the bank, the
+// velodrome's bends read 0.03 1/m and were planned 2.6 m/s slower).
+TEST(Autopilot, ReadsNoCrestAlongABankedBend) {
+  const Simulation velodrome(
+      parse_scenario_text(ride("velodrome", "motocross", 1.0, "speed_mps = 14.0\n"), "t"));
+  const AutopilotParams p = load_autopilot_params(toml::table{{"speed_mps", 14.0}}, "t");
+  const RidingLine line(velodrome.track(), p, TyreGrip{}, 9.81);
+  double worst = 0, steepest = 0;
+  for (const auto& pt : line.points()) {
+    worst = std::max(worst, std::fabs(pt.crest_curvature));
+    steepest = std::max(steepest, std::fabs(pt.ground_roll_rad));
+  }
+  std::printf("measured: velodrome banked to %.1f deg, crest reading at most %.4f 1/m\n",
+              steepest / kRadPerDeg, worst);
+  EXPECT_GT(steepest / kRadPerDeg, 20.0);
+  EXPECT_LT(worst, 0.01);
 }
 
 // After a reset the bike is somewhere else: the autopilot finds the line there and goes on.

@@ -101,6 +101,15 @@ TEST(WheelieCap, ASprintStartKeepsTheFrontDown) {
 
 // --- The bars with a wheel in the air -------------------------------------------------------
 
+// The bar target of a wheel in the air for the row after `row`: the frame's yaw to the path of
+// the centre of mass as that row stood (Ay of eq. 3), at most max_deg each way.
+double path_bar_target_deg(const test::Run& run, std::size_t row, double max_deg) {
+  const double heading = run.telemetry.column("heading_deg")[row] * kRadPerDeg;
+  const double vx = run.telemetry.column("com_vx")[row], vy = run.telemetry.column("com_vy")[row];
+  const double yaw_to_path = std::remainder(heading - std::atan2(vy, vx), 2 * std::numbers::pi);
+  return std::clamp(yaw_to_path / kRadPerDeg, -max_deg, max_deg);
+}
+
 // Off a 40 cm ledge at 8 m/s, leaning a little: while either wheel is off the ground the
 // rider does not answer the lean (eq. 3 sets the bars only with both wheels down) but points
 // the front the way the bike is going -- the bar target is the frame's yaw to the path of the
@@ -115,9 +124,6 @@ TEST(BarsInTheAir, PointTheFrontAlongTheTravelWhileAWheelIsOffTheGround) {
     const auto front = run.telemetry.column("front_contact");
     const auto rear = run.telemetry.column("rear_contact");
     const auto target = run.telemetry.column("rider_steer_target_deg");
-    const auto heading = run.telemetry.column("heading_deg");
-    const auto vx = run.telemetry.column("com_vx");
-    const auto vy = run.telemetry.column("com_vy");
     const auto t = run.telemetry.column("t");
     std::size_t airborne = 0, down = 0;
     double turned = 0;
@@ -126,10 +132,8 @@ TEST(BarsInTheAir, PointTheFrontAlongTheTravelWhileAWheelIsOffTheGround) {
       const bool both = front[i - 1] == 1.0 && rear[i - 1] == 1.0;
       if (!both) {
         ++airborne;
-        const double yaw_to_path = std::remainder(
-            heading[i - 1] * kRadPerDeg - std::atan2(vy[i - 1], vx[i - 1]), 2 * std::numbers::pi);
-        const double expected = std::clamp(yaw_to_path / kRadPerDeg, -max_deg, max_deg);
-        EXPECT_NEAR(target[i], expected, 0.01) << "at t = " << t[i] << ", bars " << max_deg;
+        EXPECT_NEAR(target[i], path_bar_target_deg(run, i - 1, max_deg), 0.01)
+            << "at t = " << t[i] << ", bars " << max_deg;
         turned = std::max(turned, std::fabs(target[i]));
       } else if (target[i] != 0.0) {
         ++down;
@@ -142,6 +146,32 @@ TEST(BarsInTheAir, PointTheFrontAlongTheTravelWhileAWheelIsOffTheGround) {
     EXPECT_GT(turned, std::min(max_deg, 1.0) - 1e-6);
     EXPECT_LE(turned, max_deg + 1e-6);
   }
+}
+
+// Coasting over whoops, leant 3 deg, the rear's ray can still reach the ground while its damper,
+// extending, leaves it no load, the front alone carrying the bike off a whoop's back. The rear is
+// not down there: eq. 3 (whose Ay reads a rear that slides, not a bike pivoting about its front)
+// leaves the bars to the path's angle, as in the air. Answered by eq. 3, the bars went to 28 deg.
+TEST(BarsInTheAir, ARearThatTouchesWithoutLoadIsOffTheGround) {
+  const test::Run run = test::run_text(
+      "track = \"whoops:distance_m=20,count=8,spacing_m=3,height_m=0.45,size_m=200\"\n"
+      "vehicle = \"motocross\"\nduration_s = 6.0\nstep_hz = 240\noutput_hz = 240\n"
+      "[assist]\nroll = 0.0\npitch = 0.0\n[start]\nspeed_mps = 8.0\n"
+      "[[input]]\nt = 0.0\nthrottle = 0.0\nlean_deg = 3.0\n");
+  const double max_deg = test::vehicle_params("motocross").rider.air_bar_max_deg;
+  const auto front = run.telemetry.column("front_contact");
+  const auto rear = run.telemetry.column("rear_contact");
+  const auto rear_load = run.telemetry.column("rear_load_n");
+  const auto target = run.telemetry.column("rider_steer_target_deg");
+  const auto t = run.telemetry.column("t");
+  std::size_t touching_unloaded = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (!(front[i - 1] == 1.0 && rear[i - 1] == 1.0 && rear_load[i - 1] == 0.0)) continue;
+    ++touching_unloaded;
+    EXPECT_NEAR(target[i], path_bar_target_deg(run, i - 1, max_deg), 0.01) << "at t = " << t[i];
+  }
+  EXPECT_GT(touching_unloaded, 5u) << "the whoops never left the rear touching without load";
+  for (const Event& e : run.summary.events) EXPECT_NE(e.type, "fall_start") << "at " << e.t;
 }
 
 // Off the same ledge, leant 3 deg: once a wheel has been off the ground longer than
@@ -599,6 +629,36 @@ TEST(AutopilotInTheAir, NoBrakesAndTheWheelsKeepTurning) {
   s.rear_rim_speed_mps = 0.0;
   s.velocity = {4.0, 0.0, 0.0};  // under the plan: he pedals
   EXPECT_GT(cyclist.control(s, pedals, 1.0 / 240).throttle, 0.0);
+}
+
+// With only the front on the ground (the nose dropping off a whoop's back) the rear turns free
+// as in the air: he holds it at the ground's speed and lets its brake go, while the front brake
+// stays the plan's. Under the plan's throttle the free rear spun up to three times the ground's
+// speed and landed spinning, its side grip spent on the spin.
+TEST(AutopilotInTheAir, WithOnlyTheFrontDownHeHoldsTheRearAtTheGroundsSpeed) {
+  const AutopilotParams p = autopilot_params_at(20.0);
+  const Track track = resolve_track("velodrome", ".", "test", "track");
+  RiderEffort engine;
+  engine.neutral_throttle = 0.12;
+  Autopilot both(track, p, TyreGrip{}, kG), front_only(track, p, TyreGrip{}, kG);
+  BodyState s = on_the_velodrome_line(track, 12.0);  // under the plan: full throttle
+  s.rear_rim_speed_mps = 12.0;
+  ASSERT_DOUBLE_EQ(both.control(s, engine, 1.0 / 240).throttle, 1.0);
+  s.drive_wheel_up = true;
+  EXPECT_DOUBLE_EQ(front_only.control(s, engine, 1.0 / 240).throttle, engine.neutral_throttle);
+  s.rear_rim_speed_mps = 12.0 * 1.05;
+  EXPECT_NEAR(front_only.control(s, engine, 1.0 / 240).throttle,
+              engine.neutral_throttle - 0.05 * p.air_spin_gain, 1e-9);
+  s.rear_rim_speed_mps = 12.0 * 3;
+  EXPECT_DOUBLE_EQ(front_only.control(s, engine, 1.0 / 240).throttle, 0.0);
+  // Over the plan: the front brakes as on the ground, the free rear's brake is let go.
+  const AutopilotParams slow = autopilot_params_at(5.0);
+  Autopilot braking(track, slow, TyreGrip{}, kG);
+  s.rear_rim_speed_mps = 12.0;
+  const Controls c = braking.control(s, engine, 1.0 / 240);
+  EXPECT_GT(c.brake_front, 0.5);
+  EXPECT_EQ(c.brake_rear, 0.0);
+  EXPECT_DOUBLE_EQ(c.throttle, engine.neutral_throttle);
 }
 
 // With the pitch assist off and an engine he turns the bike in the air with the rear wheel too:

@@ -27,6 +27,7 @@ struct AutopilotParams {
   double grip_use = 0;       // share of the tyres' grip (their friction ellipse) the plan uses
   double lean_grip_use = 0;  // share of their side grip the lean may use
   double bank_probe_m = 0;
+  double crest_chord_m = 0;  // the profile's crests are read this far each way along the line
   double min_speed_margin = 0;
   double steer_min_speed_mps = 0;
   double brake_decel_g = 0;

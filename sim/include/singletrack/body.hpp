@@ -63,6 +63,9 @@ struct BodyState {
   double pitch_rad = 0.0;         // + = nose up
   double pitch_rate_rad_s = 0.0;  // + = nose rising
   bool ground_contact = false;
+  // The driven wheel off the ground (carrying no load) while the body touches it: with only the
+  // front down the rear turns free, as in the air.
+  bool drive_wheel_up = false;
   // What a rider feels of the ground under the wheels (0 where a body does not measure it):
   // its cross slope as a roll (+ = its normal leans right) and the tyre friction there.
   double ground_roll_rad = 0.0;

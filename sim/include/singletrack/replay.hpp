@@ -17,7 +17,7 @@ namespace singletrack {
 
 // Bumped whenever a change to the physics changes any run's trajectory: a replay recorded
 // under another version is refused (or re-run with --force, flagged).
-inline constexpr const char* kPhysicsVersion = "singletrack-physics-21";
+inline constexpr const char* kPhysicsVersion = "singletrack-physics-22";
 // Format 2 adds live-tuning entries ('t'); a format-1 file (none) reads as before. Format 3
 // escapes the header's values (io::escape_line: a backslash, CR and LF), so that a track folder
 // or scenario name holding a line break reads back; formats 1 and 2 read their values as they are.
