@@ -354,6 +354,17 @@ TEST(Autopilot, NeedsACenterlineAndValidSettings) {
     EXPECT_EQ(e.file(), "s.toml");
     EXPECT_EQ(e.key(), "autopilot.grip_use");
   }
+  // A crest chord of nothing, or one longer than any bump it could read, is no reading at all.
+  for (const char* chord : {"0.0", "-1.5", "nan", "50.0"}) {
+    try {
+      parse_scenario_text(ride("velodrome", "bicycle", 1.0,
+                               std::string("speed_mps = 5.0\ncrest_chord_m = ") + chord + "\n"),
+                          "s.toml");
+      ADD_FAILURE() << "crest_chord_m " << chord << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "autopilot.crest_chord_m") << chord;
+    }
+  }
   EXPECT_THROW(
       parse_scenario_text(ride("velodrome", "bicycle", 1.0, "speed_mps = 5.0\nno_such = 1\n"), "t"),
       InputError);
