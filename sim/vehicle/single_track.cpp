@@ -356,14 +356,13 @@ void SingleTrackBody::steer(const BodyFrame& body, const BodyState& pose, double
   // Rider input -> gradual leaning (seed 001 sec. 3.4) -> steering law (seed 000 eq. 3).
   // The last step's contacts: the wheels are cast after.
   // Eq. 3 balances with both wheels on the ground, and its Ay reads a rear that slides: the rear
-  // is down when it carries load. Its ray may still reach the ground while its damper,
-  // extending, leaves it none (a rigid wheel cannot leave the ground faster than its spring
-  // extends), and there, the front alone carrying the bike off a whoop, the frame's sideslip was
-  // the bike pivoting about its front and eq. 3 slammed the bars to 28 deg. The front's ray is
-  // enough: a front gone light for a few steps under drive (a standing start on full throttle,
-  // its load 0 to 760 N and back) is steered as on the ground; answering each such step with
-  // the path's angle switched the bars lock to lock.
-  const bool both_down = state_.front.contact && state_.rear.contact && state_.rear.load_n > 0;
+  // is down when it bears load. With its ray touching and no load on it, the front alone
+  // carrying the bike off a whoop, the frame's sideslip was the bike pivoting about its front
+  // and eq. 3 slammed the bars to 28 deg. The front's ray is enough: a front gone light for a
+  // few steps under drive (a standing start on full throttle, its load 0 to 760 N and back) is
+  // steered as on the ground; answering each such step with the path's angle switched the bars
+  // lock to lock.
+  const bool both_down = state_.front.contact && state_.rear.bears_load();
   // He lands balancing from the lean the bike has: with a wheel off the ground (longer than
   // rider.air_feel_s: a tyre's hop over a ripple is not a flight) nothing at the bars turns its
   // lean, and his lean target stands on the bike's roll until both wheels are down; the lean

@@ -47,7 +47,7 @@ BodyState SingleTrackBody::state() const {
     s.pitch_rate_rad_s = -double(frame_->getAngularVelocity().dot(left_h));
   }
   s.ground_contact = state_.front.contact || state_.rear.contact;
-  s.drive_wheel_up = s.ground_contact && !(state_.rear.contact && state_.rear.load_n > 0);
+  s.drive_wheel_up = s.ground_contact && !state_.rear.bears_load();
   s.ground_roll_rad = state_.crash.bank_rad;
   s.mu = state_.crash.mu;
   // The slip ratio of the tyre's peak grip on this surface (tyre_peak_slip_ratio; its r* kept).

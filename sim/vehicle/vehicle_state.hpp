@@ -38,6 +38,10 @@ struct WheelState {
   std::uint8_t surface = 0;
   bool contact = false;
 
+  // On the ground and carrying load: the ray can reach the ground while the damper, extending,
+  // leaves the wheel none (a rigid wheel cannot leave the ground faster than its spring extends).
+  bool bears_load() const { return contact && load_n > 0; }
+
   auto fields() const {
     return std::tie(suspension_m, compression_m, tyre_deflection_m, load_n, spin_rad_s,
                     spin_angle_rad, slip_angle_rad, carcass_slip_rad, carcass_slip_ratio,
